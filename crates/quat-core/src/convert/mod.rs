@@ -1,0 +1,4 @@
+//! Conversions between quaternions and the other representations of a rotation, one file each.
+
+mod axis_angle;
+mod rotvec;

@@ -1,0 +1,50 @@
+//! # quat-core
+//!
+//! Accurate, `no_std` quaternion and 3D-rotation maths for `f32` and `f64`: no allocation, no
+//! panics on any float input.
+//!
+//! ## Conventions
+//!
+//! - Hamilton product (`ij = k`); quaternions stored scalar first, [`Quat`] `{ w, x, y, z }`.
+//! - Rotations are active: `q.rotate(v)` turns the vector `v`. Matrices act on column vectors and are
+//!   stored row-major (`m[i][j]`, row `i`, column `j`), as numpy stores them.
+//! - `p * q` applies `q` first, then `p`.
+//! - `q` and `-q` are the same rotation. Results keep the sign they compute, unless a function says
+//!   `canonical` (`w > 0`; if `w = 0` the first non-zero of `x, y, z` positive).
+//! - Angles are in radians.
+//!
+//! ## Accuracy
+//!
+//! Every conversion states its error bound in units of the type's machine epsilon (`eps`), measured
+//! as the angle of the relative rotation against a higher-precision reference; the tests enforce
+//! those bounds in the hard bands (near identity, near 180 degrees, gimbal lock, tiny slerp angles).
+//! See `ACCURACY.md` in the crate for the measured table.
+//!
+//! ## Bad input
+//!
+//! NaN or infinity in gives NaN out. A zero quaternion or zero axis gives NaN; the `try_*` forms
+//! return `None` instead.
+//!
+//! ```
+//! use quat_core::Quat;
+//! let q = Quat::from_axis_angle([0.0, 0.0, 1.0], core::f64::consts::FRAC_PI_2);
+//! let v = q.rotate([1.0, 0.0, 0.0]);
+//! assert!((v[1] - 1.0).abs() < 1e-15);
+//! ```
+#![cfg_attr(not(feature = "std"), no_std)]
+#![deny(missing_docs)]
+#![forbid(unsafe_op_in_unsafe_fn)]
+
+#[cfg(not(any(feature = "std", feature = "libm")))]
+compile_error!(
+    "quat-core needs its math functions from `std` or `libm`: enable one of those features"
+);
+
+mod convert;
+mod quat;
+mod real;
+pub mod vec3;
+
+pub use quat::Quat;
+pub use real::Real;
+pub use vec3::{Mat3, Vec3};

@@ -1,0 +1,8 @@
+//! The accuracy contract of DESIGN.md section 3, enforced per operation and band in f32 and f64.
+//! `cargo test -p quat-core --test accuracy -- --nocapture --test-threads 1` prints the table of
+//! measured maxima (in eps of the type) that ACCURACY.md records.
+
+mod common;
+
+#[path = "accuracy/algebra.rs"]
+mod algebra;

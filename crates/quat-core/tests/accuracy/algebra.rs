@@ -1,0 +1,173 @@
+//! Algebra, axis-angle and rotation vectors.
+
+use crate::common::*;
+use quat_core::{Quat, Real};
+
+fn from_rotvec_band<T: Real>() {
+    let mut rng = Rng::new(11);
+    for (band, angles) in angle_bands(&mut rng, 300) {
+        let mut errs = vec![];
+        for &a in &angles {
+            let axis = rng.unit_vec3();
+            let r: [T; 3] = [
+                T::from_f64(axis[0] * a),
+                T::from_f64(axis[1] * a),
+                T::from_f64(axis[2] * a),
+            ];
+            let hr = hv(r);
+            let t = (&(&(&hr[0] * &hr[0]) + &(&hr[1] * &hr[1])) + &(&hr[2] * &hr[2])).sqrt();
+            let half = &t * &hp(0.5);
+            let k = if t.is_zero() {
+                hp(0.5)
+            } else {
+                &half.sin() / &t
+            };
+            let reference = [half.cos(), &hr[0] * &k, &hr[1] * &k, &hr[2] * &k];
+            let q = Quat::from_rotvec(r);
+            errs.push(rot_err(q, &reference).max(norm_err(q)));
+        }
+        check_band("from_rotvec", band, type_name::<T>(), errs, 2.0);
+    }
+}
+
+fn to_rotvec_band<T: Real>() {
+    let mut rng = Rng::new(12);
+    for (band, angles) in angle_bands(&mut rng, 300) {
+        let mut errs = vec![];
+        for &a in &angles {
+            let q: Quat<T> = quat_t(rng.quat_with_angle(a));
+            let h = hq(q);
+            let (h, q) = if h[0].is_neg() { (hq(-q), -q) } else { (h, q) };
+            let vn = (&(&(&h[1] * &h[1]) + &(&h[2] * &h[2])) + &(&h[3] * &h[3])).sqrt();
+            let r = q.to_rotvec();
+            if vn.is_zero() {
+                errs.push(if r == [T::ZERO; 3] {
+                    0.0
+                } else {
+                    f64::INFINITY
+                });
+                continue;
+            }
+            let k = &(&hp(2.0) * &vn.atan2(&h[0])) / &vn;
+            for i in 0..3 {
+                let reference = &h[i + 1] * &k;
+                // Relative to the vector's length: the angle's relative error.
+                let err = (&hp(r[i].to_f64()) - &reference).abs().to_f64()
+                    / (&vn * &k).to_f64()
+                    / eps::<T>();
+                errs.push(err);
+            }
+        }
+        check_band("to_rotvec (relative)", band, type_name::<T>(), errs, 2.0);
+    }
+}
+
+fn compose_band<T: Real>() {
+    let mut rng = Rng::new(13);
+    let mut errs = vec![];
+    let mut norms = vec![];
+    for _ in 0..2000 {
+        let p: Quat<T> = quat_t(rng.uniform_quat());
+        let q: Quat<T> = quat_t(rng.uniform_quat());
+        let reference = hmul(&hq(p), &hq(q));
+        let r = p * q;
+        errs.push(rot_err(r, &reference));
+        norms.push((&hnorm(&hq(r)) - &hnorm(&reference)).abs().to_f64() / eps::<T>());
+    }
+    check_band("compose", "uniform", type_name::<T>(), errs, 2.0);
+    check_band(
+        "compose |norm| change",
+        "uniform",
+        type_name::<T>(),
+        norms,
+        2.0,
+    );
+}
+
+fn rotate_band<T: Real>() {
+    let mut rng = Rng::new(14);
+    let mut errs = vec![];
+    for _ in 0..2000 {
+        let q: Quat<T> = quat_t::<T>(rng.uniform_quat()).normalize();
+        let v0 = rng.unit_vec3();
+        let v = [T::from_f64(v0[0]), T::from_f64(v0[1]), T::from_f64(v0[2])];
+        let h = hq(q);
+        let n2 = &(&(&(&h[0] * &h[0]) + &(&h[1] * &h[1])) + &(&h[2] * &h[2])) + &(&h[3] * &h[3]);
+        let hvq = [
+            hp(0.0),
+            hp(v[0].to_f64()),
+            hp(v[1].to_f64()),
+            hp(v[2].to_f64()),
+        ];
+        // Reference: R(q/|q|) v = q v q* / |q|^2, exact on the rounded q.
+        let r = hmul(&hmul(&h, &hvq), &hconj(&h));
+        let got = q.rotate(v);
+        for i in 0..3 {
+            errs.push(abs_err(got[i], &(&r[i + 1] / &n2)));
+        }
+    }
+    check_band(
+        "rotate vector (abs, |v| = 1)",
+        "uniform",
+        type_name::<T>(),
+        errs,
+        3.0,
+    );
+}
+
+fn angle_between_band<T: Real>() {
+    let mut rng = Rng::new(15);
+    for (band, angles) in angle_bands(&mut rng, 300) {
+        let mut errs = vec![];
+        for &a in &angles {
+            let p: Quat<T> = quat_t(rng.uniform_quat());
+            let d: Quat<T> = quat_t(rng.quat_with_angle(a));
+            let q = (p * d).normalize();
+            let q = if rng.sign() < 0.0 { -q } else { q };
+            let d = hmul(&hconj(&hq(p.normalize())), &hq(q));
+            let vn = (&(&(&d[1] * &d[1]) + &(&d[2] * &d[2])) + &(&d[3] * &d[3])).sqrt();
+            let reference = &hp(2.0) * &vn.atan2(&d[0].abs());
+            let got = p.angle_between(q);
+            // Relative where the inputs resolve the angle (above a few eps), absolute below.
+            let floor = hp(8.0 * eps::<T>());
+            let scale = if (&reference - &floor).is_neg() {
+                floor
+            } else {
+                reference.clone()
+            };
+            errs.push(
+                (&hp(got.to_f64()) - &reference).abs().to_f64() / scale.to_f64() / eps::<T>(),
+            );
+        }
+        check_band(
+            "angle_between (relative)",
+            band,
+            type_name::<T>(),
+            errs,
+            2.0,
+        );
+    }
+}
+
+#[test]
+fn rotvec_f32() {
+    from_rotvec_band::<f32>();
+    to_rotvec_band::<f32>();
+}
+#[test]
+fn rotvec_f64() {
+    from_rotvec_band::<f64>();
+    to_rotvec_band::<f64>();
+}
+#[test]
+fn compose_and_rotate() {
+    compose_band::<f32>();
+    compose_band::<f64>();
+    rotate_band::<f32>();
+    rotate_band::<f64>();
+}
+#[test]
+fn angle_between() {
+    angle_between_band::<f32>();
+    angle_between_band::<f64>();
+}

@@ -1,0 +1,334 @@
+//! Shared test support: a high-precision reference number (`Hp`, 192-bit binary floats from
+//! astro-float), reference quaternions, the rotation error metric, deterministic input bands and
+//! the accuracy report.
+#![allow(dead_code)]
+
+use std::cell::RefCell;
+use std::ops::{Add, Div, Mul, Neg, Sub};
+
+use astro_float::{BigFloat, Consts, RoundingMode};
+use quat_core::{Quat, Real};
+
+const P: usize = 192;
+const RM: RoundingMode = RoundingMode::ToEven;
+
+thread_local! {
+    static CC: RefCell<Consts> = RefCell::new(Consts::new().expect("astro-float constants"));
+}
+
+/// A 192-bit float: the reference arithmetic, about 57 decimal digits.
+#[derive(Clone, Debug)]
+pub struct Hp(BigFloat);
+
+/// `Hp` from an `f64` (exact).
+pub fn hp(x: f64) -> Hp {
+    Hp(BigFloat::from_f64(x, P))
+}
+
+impl Hp {
+    pub fn sqrt(&self) -> Hp {
+        Hp(self.0.sqrt(P, RM))
+    }
+    pub fn sin(&self) -> Hp {
+        CC.with(|c| Hp(self.0.sin(P, RM, &mut c.borrow_mut())))
+    }
+    pub fn cos(&self) -> Hp {
+        CC.with(|c| Hp(self.0.cos(P, RM, &mut c.borrow_mut())))
+    }
+    pub fn atan(&self) -> Hp {
+        CC.with(|c| Hp(self.0.atan(P, RM, &mut c.borrow_mut())))
+    }
+    pub fn pi() -> Hp {
+        CC.with(|c| Hp(c.borrow_mut().pi(P, RM)))
+    }
+    /// Four-quadrant `atan2(self, x)` in (-pi, pi].
+    pub fn atan2(&self, x: &Hp) -> Hp {
+        let y = self;
+        if x.is_zero() {
+            if y.is_zero() {
+                return hp(0.0);
+            }
+            let h = &Hp::pi() * &hp(0.5);
+            return if y.is_neg() { -h } else { h };
+        }
+        let a = (y / x).atan();
+        if !x.is_neg() {
+            a
+        } else if y.is_neg() {
+            &a - &Hp::pi()
+        } else {
+            &a + &Hp::pi()
+        }
+    }
+    pub fn hypot(&self, y: &Hp) -> Hp {
+        (&(self * self) + &(y * y)).sqrt()
+    }
+    pub fn abs(&self) -> Hp {
+        if self.is_neg() {
+            -self
+        } else {
+            self.clone()
+        }
+    }
+    pub fn is_neg(&self) -> bool {
+        self.0.is_negative() && !self.0.is_zero()
+    }
+    pub fn is_zero(&self) -> bool {
+        self.0.is_zero()
+    }
+    /// Rounded to the nearest `f64` (through the shortest decimal string; exact enough for metrics).
+    pub fn to_f64(&self) -> f64 {
+        if self.0.is_zero() {
+            return 0.0;
+        }
+        let s = format!("{}", self.0);
+        s.parse::<f64>()
+            .unwrap_or_else(|_| panic!("cannot parse {s}"))
+    }
+}
+
+macro_rules! binop {
+    ($tr:ident, $f:ident, $m:ident) => {
+        impl $tr<&Hp> for &Hp {
+            type Output = Hp;
+            fn $f(self, o: &Hp) -> Hp {
+                Hp(self.0.$m(&o.0, P, RM))
+            }
+        }
+        impl $tr<Hp> for Hp {
+            type Output = Hp;
+            fn $f(self, o: Hp) -> Hp {
+                Hp(self.0.$m(&o.0, P, RM))
+            }
+        }
+    };
+}
+binop!(Add, add, add);
+binop!(Sub, sub, sub);
+binop!(Mul, mul, mul);
+binop!(Div, div, div);
+
+impl Neg for &Hp {
+    type Output = Hp;
+    fn neg(self) -> Hp {
+        Hp(BigFloat::neg(&self.0))
+    }
+}
+impl Neg for Hp {
+    type Output = Hp;
+    fn neg(self) -> Hp {
+        Hp(self.0.neg())
+    }
+}
+
+/// A reference quaternion `[w, x, y, z]`.
+pub type HQ = [Hp; 4];
+
+/// The exact value of a rounded quaternion.
+pub fn hq<T: Real>(q: Quat<T>) -> HQ {
+    [
+        hp(q.w.to_f64()),
+        hp(q.x.to_f64()),
+        hp(q.y.to_f64()),
+        hp(q.z.to_f64()),
+    ]
+}
+
+/// Exact value of a rounded vector.
+pub fn hv<T: Real>(v: [T; 3]) -> [Hp; 3] {
+    [hp(v[0].to_f64()), hp(v[1].to_f64()), hp(v[2].to_f64())]
+}
+
+/// Hamilton product in high precision.
+pub fn hmul(p: &HQ, q: &HQ) -> HQ {
+    let [pw, px, py, pz] = p;
+    let [qw, qx, qy, qz] = q;
+    [
+        &(&(&(pw * qw) - &(px * qx)) - &(py * qy)) - &(pz * qz),
+        &(&(&(pw * qx) + &(px * qw)) + &(py * qz)) - &(pz * qy),
+        &(&(&(pw * qy) - &(px * qz)) + &(py * qw)) + &(pz * qx),
+        &(&(&(pw * qz) + &(px * qy)) - &(py * qx)) + &(pz * qw),
+    ]
+}
+
+pub fn hconj(q: &HQ) -> HQ {
+    [q[0].clone(), -&q[1], -&q[2], -&q[3]]
+}
+
+pub fn hnorm(q: &HQ) -> Hp {
+    (&(&(&(&q[0] * &q[0]) + &(&q[1] * &q[1])) + &(&q[2] * &q[2])) + &(&q[3] * &q[3])).sqrt()
+}
+
+/// Machine epsilon of `T` as `f64`.
+pub fn eps<T: Real>() -> f64 {
+    T::EPSILON.to_f64()
+}
+
+/// The angle (radians) of the rotation between `got` and the reference, `2 atan2(|vec(g* r)|,
+/// |w(g* r)|)`, computed on the exact values; independent of the sign and the norms.
+pub fn rot_angle<T: Real>(got: Quat<T>, reference: &HQ) -> f64 {
+    let d = hmul(&hconj(&hq(got)), reference);
+    let v = (&(&(&d[1] * &d[1]) + &(&d[2] * &d[2])) + &(&d[3] * &d[3])).sqrt();
+    2.0 * v.to_f64().atan2(d[0].abs().to_f64())
+}
+
+/// [`rot_angle`] in units of `T`'s epsilon.
+pub fn rot_err<T: Real>(got: Quat<T>, reference: &HQ) -> f64 {
+    rot_angle(got, reference) / eps::<T>()
+}
+
+/// `| |q| - 1 |` in units of `T`'s epsilon.
+pub fn norm_err<T: Real>(q: Quat<T>) -> f64 {
+    (&hnorm(&hq(q)) - &hp(1.0)).abs().to_f64() / eps::<T>()
+}
+
+/// Absolute error of a value against the reference, in units of `T`'s epsilon.
+pub fn abs_err<T: Real>(got: T, reference: &Hp) -> f64 {
+    (&hp(got.to_f64()) - reference).abs().to_f64() / eps::<T>()
+}
+
+/// Relative error of a value against the reference, in units of `T`'s epsilon.
+pub fn rel_err<T: Real>(got: T, reference: &Hp) -> f64 {
+    if reference.is_zero() {
+        return if got == T::ZERO { 0.0 } else { f64::INFINITY };
+    }
+    ((&hp(got.to_f64()) - reference) / reference.clone())
+        .abs()
+        .to_f64()
+        / eps::<T>()
+}
+
+/// A small deterministic generator (SplitMix64): the same inputs on every run.
+pub struct Rng(u64);
+
+impl Rng {
+    pub fn new(seed: u64) -> Self {
+        Rng(seed)
+    }
+    pub fn next_u64(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+    /// Uniform in [0, 1).
+    pub fn uniform(&mut self) -> f64 {
+        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
+    }
+    /// Uniform in [lo, hi).
+    pub fn range(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * self.uniform()
+    }
+    /// Log-uniform in [lo, hi], lo > 0.
+    pub fn log_uniform(&mut self, lo: f64, hi: f64) -> f64 {
+        (lo.ln() + (hi.ln() - lo.ln()) * self.uniform()).exp()
+    }
+    pub fn sign(&mut self) -> f64 {
+        if self.next_u64() & 1 == 0 {
+            1.0
+        } else {
+            -1.0
+        }
+    }
+    /// A uniformly distributed unit vector.
+    pub fn unit_vec3(&mut self) -> [f64; 3] {
+        let z = self.range(-1.0, 1.0);
+        let phi = self.range(0.0, std::f64::consts::TAU);
+        let r = (1.0 - z * z).sqrt();
+        [r * phi.cos(), r * phi.sin(), z]
+    }
+    /// A uniformly distributed rotation (Shoemake 1992), `[w, x, y, z]`.
+    pub fn uniform_quat(&mut self) -> [f64; 4] {
+        let (u1, u2, u3) = (self.uniform(), self.uniform(), self.uniform());
+        let (a, b) = ((1.0 - u1).sqrt(), u1.sqrt());
+        let t = std::f64::consts::TAU;
+        [
+            b * (t * u3).cos(),
+            a * (t * u2).sin(),
+            a * (t * u2).cos(),
+            b * (t * u3).sin(),
+        ]
+    }
+    /// A rotation by `angle` about a random axis, `[w, x, y, z]`, computed in f64.
+    pub fn quat_with_angle(&mut self, angle: f64) -> [f64; 4] {
+        let a = self.unit_vec3();
+        let (s, c) = (angle / 2.0).sin_cos();
+        [c, a[0] * s, a[1] * s, a[2] * s]
+    }
+}
+
+/// Rounds an f64 quaternion `[w, x, y, z]` to `T`.
+pub fn quat_t<T: Real>(q: [f64; 4]) -> Quat<T> {
+    Quat::new(
+        T::from_f64(q[0]),
+        T::from_f64(q[1]),
+        T::from_f64(q[2]),
+        T::from_f64(q[3]),
+    )
+}
+
+/// The named angle bands of DESIGN.md section 3: (name, angles). Near identity: 0 and log-uniform
+/// 1e-10..1e-1; near pi: pi - (1e-9..1e-1), and exactly pi; plus uniform angles.
+pub fn angle_bands(rng: &mut Rng, n: usize) -> Vec<(&'static str, Vec<f64>)> {
+    let pi = std::f64::consts::PI;
+    let mut near_id = vec![0.0];
+    near_id.extend((0..n).map(|_| rng.log_uniform(1e-10, 1e-1)));
+    let near_pi: Vec<f64> = (0..n).map(|_| pi - rng.log_uniform(1e-9, 1e-1)).collect();
+    let uniform: Vec<f64> = (0..n).map(|_| rng.range(0.0, pi)).collect();
+    vec![
+        ("uniform", uniform),
+        ("near identity", near_id),
+        ("near pi", near_pi),
+        ("exactly pi", vec![pi; n.min(64)]),
+    ]
+}
+
+/// Axis-aligned and diagonal unit axes: exact zeros in the inputs.
+pub fn special_axes() -> Vec<[f64; 3]> {
+    let r = std::f64::consts::FRAC_1_SQRT_2;
+    let t = 1.0 / 3f64.sqrt();
+    vec![
+        [1.0, 0.0, 0.0],
+        [0.0, 1.0, 0.0],
+        [0.0, 0.0, 1.0],
+        [-1.0, 0.0, 0.0],
+        [r, r, 0.0],
+        [0.0, -r, r],
+        [r, 0.0, r],
+        [t, t, t],
+        [-t, t, -t],
+    ]
+}
+
+/// Records the maximum error of one operation in one band and asserts it against the bound.
+/// Prints a row of the accuracy table (`--nocapture` shows it).
+pub fn check_band(
+    op: &str,
+    band: &str,
+    ty: &str,
+    errors: impl IntoIterator<Item = f64>,
+    bound: f64,
+) {
+    let mut max = 0.0f64;
+    let mut count = 0usize;
+    for e in errors {
+        assert!(!e.is_nan(), "{op} [{band}, {ty}]: NaN error");
+        max = max.max(e);
+        count += 1;
+    }
+    println!("| {op} | {band} | {ty} | {count} | {max:.2} | {bound} |");
+    assert!(
+        max <= bound,
+        "{op} [{band}, {ty}]: max error {max:.3} eps exceeds the bound {bound} eps"
+    );
+}
+
+/// The type name for reports.
+pub fn type_name<T: Real>() -> &'static str {
+    if T::EPSILON.to_f64() > 1e-10 {
+        "f32"
+    } else {
+        "f64"
+    }
+}
