@@ -329,8 +329,10 @@ impl<T: Real> Quat<T> {
 
     /// The angle of the rotation that takes `self` to `other`, in `[0, pi]`, treating `q` and `-q`
     /// as one rotation: `4 atan2(|b - a|, |b + a|)` on the normalised inputs, after flipping `b` into
-    /// `a`'s hemisphere (Kahan's angle between vectors). Relative error within 2 eps down to 1e-8 rad
-    /// and below; NaN for zero or non-finite input.
+    /// `a`'s hemisphere (Kahan's angle between vectors). Error within 2.5 eps relative above 1 rad
+    /// and 2.5 eps absolute below: rounding the two normalised inputs leaves about 1 eps of absolute
+    /// error whatever the angle (an `acos` of the dot product loses `sqrt(eps)` there). NaN for zero
+    /// or non-finite input.
     ///
     /// ```
     /// use quat_core::Quat;

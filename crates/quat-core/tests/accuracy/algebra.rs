@@ -7,6 +7,7 @@ fn from_rotvec_band<T: Real>() {
     let mut rng = Rng::new(11);
     for (band, angles) in angle_bands(&mut rng, 300) {
         let mut errs = vec![];
+        let mut norms = vec![];
         for &a in &angles {
             let axis = rng.unit_vec3();
             let r: [T; 3] = [
@@ -24,9 +25,12 @@ fn from_rotvec_band<T: Real>() {
             };
             let reference = [half.cos(), &hr[0] * &k, &hr[1] * &k, &hr[2] * &k];
             let q = Quat::from_rotvec(r);
-            errs.push(rot_err(q, &reference).max(norm_err(q)));
+            // Relative to the angle, as the contract states; the angle 0 must give the identity.
+            errs.push(rot_angle(q, &reference) / t.to_f64().max(f64::MIN_POSITIVE) / eps::<T>());
+            norms.push(norm_err(q));
         }
-        check_band("from_rotvec", band, type_name::<T>(), errs, 2.0);
+        check_band("from_rotvec (relative)", band, type_name::<T>(), errs, 2.0);
+        check_band("from_rotvec |norm - 1|", band, type_name::<T>(), norms, 2.0);
     }
 }
 
@@ -88,7 +92,7 @@ fn rotate_band<T: Real>() {
     let mut rng = Rng::new(14);
     let mut errs = vec![];
     for _ in 0..2000 {
-        let q: Quat<T> = quat_t::<T>(rng.uniform_quat()).normalize();
+        let q: Quat<T> = quat_t::<T>(rng.uniform_quat());
         let v0 = rng.unit_vec3();
         let v = [T::from_f64(v0[0]), T::from_f64(v0[1]), T::from_f64(v0[2])];
         let h = hq(q);
@@ -124,27 +128,21 @@ fn angle_between_band<T: Real>() {
             let d: Quat<T> = quat_t(rng.quat_with_angle(a));
             let q = (p * d).normalize();
             let q = if rng.sign() < 0.0 { -q } else { q };
-            let d = hmul(&hconj(&hq(p.normalize())), &hq(q));
+            let d = hmul(&hconj(&hq(p)), &hq(q));
             let vn = (&(&(&d[1] * &d[1]) + &(&d[2] * &d[2])) + &(&d[3] * &d[3])).sqrt();
             let reference = &hp(2.0) * &vn.atan2(&d[0].abs());
             let got = p.angle_between(q);
-            // Relative where the inputs resolve the angle (above a few eps), absolute below.
-            let floor = hp(8.0 * eps::<T>());
-            let scale = if (&reference - &floor).is_neg() {
-                floor
-            } else {
-                reference.clone()
-            };
-            errs.push(
-                (&hp(got.to_f64()) - &reference).abs().to_f64() / scale.to_f64() / eps::<T>(),
-            );
+            // Relative above 1 rad, absolute below: normalising the inputs in working precision
+            // leaves an absolute error of about 1 eps, whatever the angle.
+            let scale = reference.to_f64().max(1.0);
+            errs.push((&hp(got.to_f64()) - &reference).abs().to_f64() / scale / eps::<T>());
         }
         check_band(
-            "angle_between (relative)",
+            "angle_between (rel. to max(angle, 1))",
             band,
             type_name::<T>(),
             errs,
-            2.0,
+            2.5,
         );
     }
 }
