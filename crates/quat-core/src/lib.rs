@@ -45,6 +45,7 @@ mod quat;
 mod real;
 pub mod vec3;
 
+pub use convert::euler::{Axis, EulerSeq, EulerSeqError, Frame};
 pub use quat::Quat;
 pub use real::Real;
 pub use vec3::{Mat3, Vec3};
