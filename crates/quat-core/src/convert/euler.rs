@@ -394,12 +394,33 @@ fn wrap<T: Real>(x: T) -> T {
     }
 }
 
+/// The product of the three axis quaternions of `seq` (see [`Quat::from_euler`]).
+#[inline]
+fn euler_product<T: Real>(seq: EulerSeq, angles: [T; 3]) -> Quat<T> {
+    // Extrinsic (i, j, k) with [a, b, c] is intrinsic (k, j, i) with [c, b, a].
+    let (axes, angles) = match seq.frame {
+        Frame::Intrinsic => (seq.axes, angles),
+        Frame::Extrinsic => {
+            let [i, j, k] = seq.axes;
+            let [a, b, c] = angles;
+            ([k, j, i], [c, b, a])
+        }
+    };
+    let (s1, c1) = (angles[0] * T::HALF).sin_cos();
+    let (s2, c2) = (angles[1] * T::HALF).sin_cos();
+    let (s3, c3) = (angles[2] * T::HALF).sin_cos();
+    let q = mul_axis(Quat::IDENTITY, axes[0], c1, s1);
+    let q = mul_axis(q, axes[1], c2, s2);
+    mul_axis(q, axes[2], c3, s3)
+}
+
 impl<T: Real> Quat<T> {
     /// The rotation given by Euler angles `[a, b, c]` (radians, in the order of `seq`): extrinsic
     /// `(i, j, k)` is `q_k(c) q_j(b) q_i(a)`, intrinsic `(I, J, K)` is `q_I(a) q_J(b) q_K(c)`, with
     /// `q_x(t) = (cos(t/2), sin(t/2), 0, 0)` and so on, as scipy's `from_euler`. Closed form from
     /// the half angles: the first axis quaternion times the other two, written out (8 multiplies
-    /// each, exact zeros kept). Error within 2 eps (rotation angle), for any angles; NaN or
+    /// each, exact zeros kept), in f64 also for f32 input. Error (rotation angle): f32 within
+    /// 1 eps, f64 within 2 eps (see ACCURACY.md for the measured tail), for any angles; NaN or
     /// infinite angles give NaN.
     ///
     /// ```
@@ -411,21 +432,19 @@ impl<T: Real> Quat<T> {
     /// ```
     #[inline]
     pub fn from_euler(seq: EulerSeq, angles: [T; 3]) -> Self {
-        // Extrinsic (i, j, k) with [a, b, c] is intrinsic (k, j, i) with [c, b, a].
-        let (axes, angles) = match seq.frame {
-            Frame::Intrinsic => (seq.axes, angles),
-            Frame::Extrinsic => {
-                let [i, j, k] = seq.axes;
-                let [a, b, c] = angles;
-                ([k, j, i], [c, b, a])
-            }
-        };
-        let (s1, c1) = (angles[0] * T::HALF).sin_cos();
-        let (s2, c2) = (angles[1] * T::HALF).sin_cos();
-        let (s3, c3) = (angles[2] * T::HALF).sin_cos();
-        let q = mul_axis(Self::IDENTITY, axes[0], c1, s1);
-        let q = mul_axis(q, axes[1], c2, s2);
-        mul_axis(q, axes[2], c3, s3)
+        // In f32 the three sin/cos roundings and two product stages add up to just over 2 eps;
+        // in f64 (exact products of f32 inputs, sin/cos to 1/2 ulp of f64) one final rounding
+        // remains. For f64 the conversions are the identity.
+        let q = euler_product(
+            seq,
+            [angles[0].to_f64(), angles[1].to_f64(), angles[2].to_f64()],
+        );
+        Self::new(
+            T::from_f64(q.w),
+            T::from_f64(q.x),
+            T::from_f64(q.y),
+            T::from_f64(q.z),
+        )
     }
 
     /// Euler angles `[a, b, c]` of the rotation in convention `seq` (the inverse of

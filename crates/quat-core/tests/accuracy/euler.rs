@@ -157,7 +157,10 @@ fn round3<T: Real>(a: [f64; 3]) -> [T; 3] {
 fn from_euler_bands<T: Real>() {
     let mut rng = Rng::new(31);
     let pi = std::f64::consts::PI;
-    let n = 60;
+    let n: usize = std::env::var("EULER_N")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(60);
     let mut bands = vec![
         Band::new("from_euler", "uniform", 2.0),
         Band::new("from_euler", "near identity", 2.0),
@@ -230,7 +233,10 @@ fn assert_ranges<T: Real>(a: [T; 3], seq: EulerSeq) {
 fn to_euler_bands<T: Real>() {
     let mut rng = Rng::new(32);
     let pi = std::f64::consts::PI;
-    let n = 60;
+    let n: usize = std::env::var("EULER_N")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(60);
     let names = [
         "uniform",
         "near identity",
