@@ -419,9 +419,10 @@ impl<T: Real> Quat<T> {
     /// `(i, j, k)` is `q_k(c) q_j(b) q_i(a)`, intrinsic `(I, J, K)` is `q_I(a) q_J(b) q_K(c)`, with
     /// `q_x(t) = (cos(t/2), sin(t/2), 0, 0)` and so on, as scipy's `from_euler`. Closed form from
     /// the half angles: the first axis quaternion times the other two, written out (8 multiplies
-    /// each, exact zeros kept), in f64 also for f32 input. Error (rotation angle): f32 within
-    /// 1 eps, f64 within 2 eps (see ACCURACY.md for the measured tail), for any angles; NaN or
-    /// infinite angles give NaN.
+    /// each, exact zeros kept), in f64 also for f32 input. Error (rotation angle), for any
+    /// angles: f32 within 1 eps; f64 within 2 eps in the test bands, with a rare tail to 2.1 eps
+    /// (three sin/cos roundings and two product stages, without a wider type to absorb them).
+    /// NaN or infinite angles give NaN.
     ///
     /// ```
     /// use quat_core::{EulerSeq, Quat};
@@ -451,7 +452,8 @@ impl<T: Real> Quat<T> {
     /// [`Quat::from_euler`]), and a gimbal-lock flag. Bernardes & Viollet 2022 (PLOS ONE 17(11),
     /// e0276302), as in scipy's `as_euler`: the quaternion is permuted (and for Tait-Bryan
     /// sequences turned by 45 degrees) into `(a, b, c, d)`, the middle angle is
-    /// `2 atan2(hypot(c, d), hypot(a, b))` (minus `pi/2` for Tait-Bryan), and the outer angles are
+    /// `2 atan2(hypot(c, d), hypot(a, b))` (minus `pi/2` for Tait-Bryan, evaluated as
+    /// `2 atan2(hypot(c, d) - hypot(a, b), hypot(c, d) + hypot(a, b))`), and the outer angles are
     /// `atan2(b, a) -+ atan2(d, c)`, each evaluated as one `atan2` of the complex product
     /// `(a + ib)(c -+ id)`, so no wrapping of a sum is needed. Intrinsic sequences are the reversed
     /// extrinsic ones.

@@ -2,7 +2,8 @@
 //! rotations, to_euler's middle angle against the exact Bernardes-Viollet value, and the round
 //! trip q -> angles -> q (the honest metric near gimbal lock, where the outer angles alone are
 //! ill-conditioned). One row per (operation, band, type), aggregated over the 24 conventions; the
-//! assertion names the worst convention.
+//! assertion names the worst convention. `EULER_N` sets the cases per convention and band
+//! (default 60) for longer runs that look for the tail.
 
 use crate::common::*;
 use quat_core::{Axis, EulerSeq, Frame, Quat, Real};
