@@ -349,12 +349,44 @@ fn third_axis(i: Axis, j: Axis) -> Axis {
     }
 }
 
-/// `+1` when `(i, j, k)` is a cyclic permutation of `(x, y, z)`, `-1` otherwise.
+/// True when `(i, j, k)` is a cyclic permutation of `(x, y, z)` (parity `e = +1`).
 #[inline]
-fn parity<T: Real>(i: Axis, j: Axis) -> T {
-    match (i, j) {
-        (Axis::X, Axis::Y) | (Axis::Y, Axis::Z) | (Axis::Z, Axis::X) => T::ONE,
-        _ => -T::ONE,
+const fn cyclic(i: Axis, j: Axis) -> bool {
+    matches!(
+        (i, j),
+        (Axis::X, Axis::Y) | (Axis::Y, Axis::Z) | (Axis::Z, Axis::X)
+    )
+}
+
+/// How Bernardes & Viollet's method reads a quaternion for one convention: the extrinsic axes
+/// `(i, j, k)` (intrinsic sequences are the reversed extrinsic ones), with `k` the third axis
+/// for proper sequences, and the parity of `(i, j, k)`. Shared by the scalar and batch paths.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct EulerPlan {
+    pub(crate) i: Axis,
+    pub(crate) j: Axis,
+    pub(crate) k: Axis,
+    pub(crate) intrinsic: bool,
+    pub(crate) proper: bool,
+    pub(crate) positive: bool,
+}
+
+impl EulerPlan {
+    pub(crate) fn new(seq: EulerSeq) -> Self {
+        let (i, j, k, intrinsic) = match seq.frame {
+            Frame::Extrinsic => (seq.axes[0], seq.axes[1], seq.axes[2], false),
+            Frame::Intrinsic => (seq.axes[2], seq.axes[1], seq.axes[0], true),
+        };
+        let proper = same(i, k);
+        let k = if proper { third_axis(i, j) } else { k };
+        Self {
+            i,
+            j,
+            k,
+            intrinsic,
+            proper,
+            positive: cyclic(i, j),
+        }
     }
 }
 
@@ -522,14 +554,15 @@ impl<T: Real> Quat<T> {
         } else {
             self
         };
-        // Intrinsic (I, J, K) is extrinsic (K, J, I) with the angles reversed.
-        let (i, j, k, intrinsic) = match seq.frame {
-            Frame::Extrinsic => (seq.axes[0], seq.axes[1], seq.axes[2], false),
-            Frame::Intrinsic => (seq.axes[2], seq.axes[1], seq.axes[0], true),
-        };
-        let proper = same(i, k);
-        let k = if proper { third_axis(i, j) } else { k };
-        let e: T = parity(i, j);
+        let EulerPlan {
+            i,
+            j,
+            k,
+            intrinsic,
+            proper,
+            positive,
+        } = EulerPlan::new(seq);
+        let e = if positive { T::ONE } else { -T::ONE };
         let (qi, qj, qk) = (comp(q, i), comp(q, j), e * comp(q, k));
         let (a, b, c, d) = if proper {
             (q.w, qi, qj, qk)
