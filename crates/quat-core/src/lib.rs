@@ -41,10 +41,14 @@ compile_error!(
 );
 
 mod convert;
+mod eigen;
+pub mod ortho;
 mod quat;
 mod real;
+pub mod stats;
 pub mod vec3;
 
+pub use convert::matrix::{rotation_matrix_from_axis_angle, rotation_matrix_from_rotvec};
 pub use quat::Quat;
 pub use real::Real;
 pub use vec3::{Mat3, Vec3};

@@ -1,4 +1,5 @@
 //! Conversions between quaternions and the other representations of a rotation, one file each.
 
 mod axis_angle;
+pub(crate) mod matrix;
 mod rotvec;

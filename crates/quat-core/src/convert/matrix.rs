@@ -1,0 +1,247 @@
+//! Rotation matrices: quaternion to matrix, matrix to quaternion (exact rotations and the nearest
+//! rotation of a noisy, scaled or drifted matrix), and the Rodrigues formula.
+//!
+//! Matrices are row-major (`m[i][j]`, row `i`, column `j`) and act on column vectors: `v' = R v`.
+
+use crate::eigen::max_eigenvector;
+use crate::ortho::{determinant, is_rotation};
+use crate::vec3::{self, Mat3, Vec3};
+use crate::{Quat, Real};
+
+impl<T: Real> Quat<T> {
+    /// The rotation matrix `R` with `R v = q v q*`, in the non-reduced form
+    /// `R = [[w²+x²-y²-z², 2(xy-wz), 2(xz+wy)], [2(xy+wz), w²-x²+y²-z², 2(yz-wx)],
+    /// [2(xz-wy), 2(yz+wx), w²-x²-y²+z²]]`. Its diagonal has no `1 - 2(..)` cancellation, so every
+    /// element is within 2 eps of the exact value for unit `q`.
+    ///
+    /// For a non-unit `q` the result is `|q|² R(q/|q|)`: the rotation of `q/|q|` times the uniform
+    /// scale `|q|²` (no division is done; normalise first if `q` has drifted, or recover the rotation
+    /// with [`Quat::from_matrix_nearest`], which ignores the scale). NaN in gives NaN out.
+    ///
+    /// ```
+    /// use quat_core::Quat;
+    /// let q = Quat::from_axis_angle([0.0, 0.0, 1.0], core::f64::consts::FRAC_PI_2);
+    /// let m = q.to_matrix(); // 90 deg about z: x -> y
+    /// assert!((m[1][0] - 1.0).abs() < 1e-15 && m[0][0].abs() < 1e-15);
+    /// assert_eq!(Quat::new(2.0, 0.0, 0.0, 0.0).to_matrix()[2][2], 4.0); // scaled by |q|²
+    /// ```
+    #[inline]
+    pub fn to_matrix(self) -> Mat3<T> {
+        let Self { w, x, y, z } = self;
+        let (ww, xx, yy, zz) = (w * w, x * x, y * y, z * z);
+        let (xy, xz, yz) = (x * y, x * z, y * z);
+        let (wx, wy, wz) = (w * x, w * y, w * z);
+        let two = T::TWO;
+        [
+            [(ww + xx) - (yy + zz), two * (xy - wz), two * (xz + wy)],
+            [two * (xy + wz), (ww - xx) + (yy - zz), two * (yz - wx)],
+            [two * (xz - wy), two * (yz + wx), (ww - xx) - (yy - zz)],
+        ]
+    }
+
+    /// The unit quaternion of a rotation matrix (orthonormal, det +1). Shepperd's choice (1978, JGC
+    /// 1(3):223) of the largest of `tr, m00, m11, m22` picks the largest `|q_i|`; Markley's
+    /// unnormalised column `4 q_i q` (2008, JGCD 31(2):440) is built from the diagonal and
+    /// off-diagonal identities, e.g. for `w`: `(1 + tr, m21 - m12, m02 - m20, m10 - m01)`, then
+    /// normalised. Within 2 eps (rotation angle) of the exact answer everywhere, 180 degrees
+    /// included.
+    ///
+    /// Sign: as computed, i.e. the chosen largest component is positive; not canonicalised.
+    /// The input is not checked: a finite non-rotation gives some unit quaternion (use
+    /// [`Quat::try_from_matrix`] to validate, or [`Quat::from_matrix_nearest`] for noisy, scaled or
+    /// drifted matrices). NaN or infinity in any entry gives NaN.
+    ///
+    /// ```
+    /// use quat_core::Quat;
+    /// let m = [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]; // 180 deg about x
+    /// assert_eq!(Quat::from_matrix(&m), Quat::new(0.0, 1.0, 0.0, 0.0));
+    /// ```
+    #[inline]
+    pub fn from_matrix(m: &Mat3<T>) -> Self {
+        let (m00, m11, m22) = (m[0][0], m[1][1], m[2][2]);
+        let tr = m00 + m11 + m22;
+        let (a01, a02, a12) = (m[1][0] - m[0][1], m[0][2] - m[2][0], m[2][1] - m[1][2]);
+        let (s01, s02, s12) = (m[1][0] + m[0][1], m[0][2] + m[2][0], m[2][1] + m[1][2]);
+        let one = T::ONE;
+        let col = if tr >= m00 && tr >= m11 && tr >= m22 {
+            Self::new(one + tr, a12, a02, a01)
+        } else if m00 >= m11 && m00 >= m22 {
+            Self::new(a12, (one + m00) - (m11 + m22), s01, s02)
+        } else if m11 >= m22 {
+            Self::new(a02, s01, (one + m11) - (m00 + m22), s12)
+        } else {
+            Self::new(a01, s02, s12, (one + m22) - (m00 + m11))
+        };
+        col.normalize()
+    }
+
+    /// As [`Quat::from_matrix`], but `None` unless `m` is a rotation within `tol`: every entry
+    /// finite, `|M^T M - I|_F <= tol` and `det M > 0` (see [`crate::ortho::is_rotation`]). A
+    /// rounded rotation has `|M^T M - I|_F` of a few eps; `tol = 1e-5` (f32) or `1e-12` (f64)
+    /// accepts stored rotations and rejects reflections, scales and noise.
+    ///
+    /// ```
+    /// use quat_core::Quat;
+    /// let r = Quat::from_axis_angle([1.0, 2.0, 3.0], 0.5f64).to_matrix();
+    /// assert!(Quat::try_from_matrix(&r, 1e-12).is_some());
+    /// let flip = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]];
+    /// assert!(Quat::try_from_matrix(&flip, 1e-12).is_none());
+    /// ```
+    #[inline]
+    pub fn try_from_matrix(m: &Mat3<T>, tol: T) -> Option<Self> {
+        if is_rotation(m, tol) {
+            Some(Self::from_matrix(m))
+        } else {
+            None
+        }
+    }
+
+    /// The unit quaternion of the rotation nearest to `m` in the Frobenius norm, i.e. of the polar
+    /// factor `U V^T` of its SVD: Bar-Itzhack's method (2000, JGCD 23(6):1085), the eigenvector of
+    /// the largest eigenvalue of the symmetric 4x4 matrix
+    /// `K = [[tr, m21-m12, m02-m20, m10-m01], [., m00-m11-m22, m01+m10, m02+m20],
+    /// [., ., m11-m00-m22, m12+m21], [., ., ., m22-m00-m11]]` (order w, x, y, z), found by cyclic
+    /// Jacobi rotations with a fixed cap on the sweeps (it never hangs). Any noise, drift or uniform
+    /// scale (`2 R` gives `R`) is absorbed; within 10 eps of the exact polar factor of the input as
+    /// given. Costs about 20 times [`Quat::from_matrix`].
+    ///
+    /// Sign: `w >= 0`. Entries outside `[eps, 1/eps]` in magnitude are first divided by the largest
+    /// one, so nothing overflows. NaN when an entry is not finite or when `det M <= 0` (a reflection
+    /// or a singular matrix has no nearest rotation worth returning); see
+    /// [`Quat::try_from_matrix_nearest`].
+    ///
+    /// ```
+    /// use quat_core::Quat;
+    /// let q = Quat::from_axis_angle([0.0, 1.0, 0.0], 1.0f64);
+    /// let mut m = q.to_matrix();
+    /// m[0][1] += 1e-3; // noise
+    /// for row in m.iter_mut() { for v in row.iter_mut() { *v *= 3.0; } } // and scale
+    /// let p = Quat::from_matrix_nearest(&m);
+    /// assert!(p.angle_between(q) < 1e-3);
+    /// ```
+    #[inline]
+    pub fn from_matrix_nearest(m: &Mat3<T>) -> Self {
+        Self::try_from_matrix_nearest(m).unwrap_or(Self::nan())
+    }
+
+    /// As [`Quat::from_matrix_nearest`], but `None` for a non-finite entry or `det M <= 0`.
+    ///
+    /// ```
+    /// use quat_core::Quat;
+    /// assert!(Quat::try_from_matrix_nearest(&[[2.0f32, 0.0, 0.0], [0.0, 2.0, 0.0], [0.0, 0.0, 2.0]])
+    ///     .is_some_and(|q| q == Quat::identity()));
+    /// assert!(Quat::try_from_matrix_nearest(&[[0.0f32; 3]; 3]).is_none());
+    /// ```
+    pub fn try_from_matrix_nearest(m: &Mat3<T>) -> Option<Self> {
+        let mut big = T::ZERO;
+        for row in m {
+            for &v in row {
+                if !v.is_finite() {
+                    return None;
+                }
+                big = big.max(v.abs());
+            }
+        }
+        let mut m = *m;
+        if big < T::EPSILON || big > T::ONE / T::EPSILON {
+            if big == T::ZERO {
+                return None;
+            }
+            let r = T::ONE / big;
+            for row in m.iter_mut() {
+                for v in row.iter_mut() {
+                    *v *= r;
+                }
+            }
+        }
+        // Finite after the scaling, so no NaN can slip past this test.
+        if determinant(&m) <= T::ZERO {
+            return None;
+        }
+        let (m00, m11, m22) = (m[0][0], m[1][1], m[2][2]);
+        let k = [
+            [
+                m00 + m11 + m22,
+                m[2][1] - m[1][2],
+                m[0][2] - m[2][0],
+                m[1][0] - m[0][1],
+            ],
+            [
+                T::ZERO,
+                m00 - m11 - m22,
+                m[0][1] + m[1][0],
+                m[0][2] + m[2][0],
+            ],
+            [T::ZERO, T::ZERO, m11 - m00 - m22, m[1][2] + m[2][1]],
+            [T::ZERO, T::ZERO, T::ZERO, m22 - m00 - m11],
+        ];
+        let q = Self::from_wxyz(max_eigenvector(k));
+        Some(if q.w.is_sign_negative() { -q } else { q })
+    }
+}
+
+/// The Rodrigues formula `R = c I + (1 - c) u u^T + s [u]x` for the rotation by `angle` radians
+/// about `axis` (right-hand rule), with `u = axis/|axis|`, `c = cos(angle)`, `s = sin(angle)` and
+/// `[u]x` the cross-product matrix (`[u]x v = u x v`). `1 - c` is computed as `2 sin²(angle/2)`,
+/// `s` as `2 sin(angle/2) cos(angle/2)` and `c` as `1 - 2 sin²(angle/2)`: no cancellation near 0,
+/// each element within 3 eps of the exact matrix. Equals `Quat::from_axis_angle(axis, angle)
+/// .to_matrix()` to that accuracy. A zero or non-finite axis gives NaN.
+///
+/// ```
+/// use quat_core::rotation_matrix_from_axis_angle;
+/// let m = rotation_matrix_from_axis_angle([0.0, 0.0, 2.0], core::f64::consts::FRAC_PI_2);
+/// assert!((m[1][0] - 1.0).abs() < 1e-15 && (m[0][1] + 1.0).abs() < 1e-15);
+/// ```
+#[inline]
+pub fn rotation_matrix_from_axis_angle<T: Real>(axis: Vec3<T>, angle: T) -> Mat3<T> {
+    let n = vec3::norm(axis);
+    if !(n > T::ZERO && n.is_finite()) {
+        return [[T::NAN; 3]; 3];
+    }
+    let (sh, ch) = (angle * T::HALF).sin_cos();
+    let a = T::TWO * sh * sh;
+    rodrigues(
+        vec3::scale(axis, T::ONE / n),
+        a,
+        T::TWO * sh * ch,
+        T::ONE - a,
+    )
+}
+
+/// The Rodrigues formula for a rotation vector `r = angle * axis`:
+/// `R = c I + ((1 - c)/t²) r r^T + (s/t) [r]x` with `t = |r|`, `c = cos t`, `s = sin t`, the
+/// coefficients from `k = sin(t/2)/t` (`1/2` at `t = 0`) as `(1 - c)/t² = 2k²` and
+/// `s/t = 2k cos(t/2)`, so tiny vectors need no series and `r = 0` gives the identity. Each
+/// element within 3 eps; equals `Quat::from_rotvec(r).to_matrix()` to that accuracy. NaN in gives
+/// NaN out.
+///
+/// ```
+/// use quat_core::rotation_matrix_from_rotvec;
+/// let m = rotation_matrix_from_rotvec([core::f64::consts::PI, 0.0, 0.0]); // 180 deg about x
+/// assert!((m[1][1] + 1.0).abs() < 1e-15 && (m[0][0] - 1.0).abs() < 1e-15);
+/// ```
+#[inline]
+pub fn rotation_matrix_from_rotvec<T: Real>(r: Vec3<T>) -> Mat3<T> {
+    let t = vec3::norm(r);
+    let (sh, ch) = (t * T::HALF).sin_cos();
+    let k = if t == T::ZERO { T::HALF } else { sh / t };
+    rodrigues(
+        r,
+        T::TWO * k * k,
+        T::TWO * k * ch,
+        T::ONE - T::TWO * sh * sh,
+    )
+}
+
+/// `c I + a u u^T + b [u]x`.
+#[inline]
+fn rodrigues<T: Real>(u: Vec3<T>, a: T, b: T, c: T) -> Mat3<T> {
+    let [x, y, z] = u;
+    let (ax, ay, az) = (a * x, a * y, a * z);
+    let (bx, by, bz) = (b * x, b * y, b * z);
+    [
+        [c + ax * x, ax * y - bz, ax * z + by],
+        [ax * y + bz, c + ay * y, ay * z - bx],
+        [ax * z - by, ay * z + bx, c + az * z],
+    ]
+}

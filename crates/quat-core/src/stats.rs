@@ -1,0 +1,82 @@
+//! Statistics of rotations: the weighted mean.
+
+use crate::eigen::max_eigenvector;
+use crate::{Quat, Real};
+
+/// The weighted chordal L2 mean of rotations (Markley, Cheng, Crassidis & Oshman 2007, "Averaging
+/// Quaternions", JGCD 30(4):1193): the unit eigenvector of the largest eigenvalue of
+/// `M = (sum w_i q_i q_i^T) / sum w_i`, which minimises `sum w_i |R_i - R|²_F` over rotations `R`.
+/// `q q^T` does not change under `q -> -q`, so the input signs do not matter and no alignment is
+/// done. Each `q_i` is normalised first; `weights = None` weighs all equally.
+///
+/// The sums and the eigen solve (fixed-sweep 4x4 Jacobi) run in `f64` even for `f32` input, so an
+/// `f32` mean is within 1e-6 rad of the `f64` mean of the same inputs. Sign: `w >= 0`. When the
+/// largest eigenvalue is repeated (e.g. two rotations 180 degrees apart) the mean is not unique and
+/// one of the minimisers is returned.
+///
+/// NaN when the slice is empty, the lengths differ, a quaternion is zero or not finite, a weight is
+/// negative or not finite, or the weights sum to zero; see [`try_mean`].
+///
+/// ```
+/// use quat_core::{stats::mean, Quat};
+/// let a = Quat::from_axis_angle([0.0, 0.0, 1.0], 0.2f64);
+/// let b = Quat::from_axis_angle([0.0, 0.0, 1.0], 0.4f64);
+/// let m = mean(&[a, -b], None); // signs do not matter
+/// assert!(m.angle_between(Quat::from_axis_angle([0.0, 0.0, 1.0], 0.3)) < 1e-15);
+/// ```
+pub fn mean<T: Real>(quats: &[Quat<T>], weights: Option<&[T]>) -> Quat<T> {
+    try_mean(quats, weights).unwrap_or(Quat::nan())
+}
+
+/// As [`mean`], but `None` for an empty slice, a length mismatch, a zero or non-finite
+/// quaternion, a negative or non-finite weight, or a zero total weight.
+///
+/// ```
+/// use quat_core::{stats::try_mean, Quat};
+/// assert!(try_mean::<f32>(&[], None).is_none());
+/// assert!(try_mean(&[Quat::<f32>::identity()], Some(&[0.0])).is_none());
+/// ```
+pub fn try_mean<T: Real>(quats: &[Quat<T>], weights: Option<&[T]>) -> Option<Quat<T>> {
+    if quats.is_empty() || weights.is_some_and(|w| w.len() != quats.len()) {
+        return None;
+    }
+    let mut m = [[0.0f64; 4]; 4];
+    let mut total = 0.0f64;
+    for (i, q) in quats.iter().enumerate() {
+        let w = match weights {
+            Some(ws) => ws.get(i)?.to_f64(),
+            None => 1.0,
+        };
+        if !(w >= 0.0 && w.is_finite()) {
+            return None;
+        }
+        let u = Quat::new(q.w.to_f64(), q.x.to_f64(), q.y.to_f64(), q.z.to_f64())
+            .try_normalize()?
+            .to_wxyz();
+        for r in 0..4 {
+            let wu = w * u[r];
+            for c in r..4 {
+                m[r][c] += wu * u[c];
+            }
+        }
+        total += w;
+    }
+    if !(total > 0.0 && total.is_finite()) {
+        return None;
+    }
+    // Dividing by the total before the solve keeps the eigenvalues in [0, 1] (scipy's remark:
+    // leaving the scale to the solver is numerically worse).
+    for row in m.iter_mut() {
+        for v in row.iter_mut() {
+            *v /= total;
+        }
+    }
+    let e = max_eigenvector(m);
+    let q = Quat::new(
+        T::from_f64(e[0]),
+        T::from_f64(e[1]),
+        T::from_f64(e[2]),
+        T::from_f64(e[3]),
+    );
+    Some(if q.w.is_sign_negative() { -q } else { q })
+}
