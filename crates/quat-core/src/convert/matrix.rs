@@ -182,9 +182,10 @@ impl<T: Real> Quat<T> {
 
 /// The Rodrigues formula `R = c I + (1 - c) u u^T + s [u]x` for the rotation by `angle` radians
 /// about `axis` (right-hand rule), with `u = axis/|axis|`, `c = cos(angle)`, `s = sin(angle)` and
-/// `[u]x` the cross-product matrix (`[u]x v = u x v`). `1 - c` is computed as `2 sin²(angle/2)`,
-/// `s` as `2 sin(angle/2) cos(angle/2)` and `c` as `1 - 2 sin²(angle/2)`: no cancellation near 0,
-/// each element within 3 eps of the exact matrix. Equals `Quat::from_axis_angle(axis, angle)
+/// `[u]x` the cross-product matrix (`[u]x v = u x v`). `1 - c` is computed as `2 sin²(angle/2)`
+/// and `s` as `2 sin(angle/2) cos(angle/2)`, and the diagonal as `1 - (1 - c)(u_j² + u_k²)`: no
+/// cancellation near 0 or near 180 degrees; each element within 5 eps of the exact matrix of the
+/// given axis and angle. Equals `Quat::from_axis_angle(axis, angle)
 /// .to_matrix()` to that accuracy. A zero or non-finite axis gives NaN.
 ///
 /// ```
@@ -200,20 +201,14 @@ pub fn rotation_matrix_from_axis_angle<T: Real>(axis: Vec3<T>, angle: T) -> Mat3
     }
     let (sh, ch) = (angle * T::HALF).sin_cos();
     let a = T::TWO * sh * sh;
-    rodrigues(
-        vec3::scale(axis, T::ONE / n),
-        a,
-        T::TWO * sh * ch,
-        T::ONE - a,
-    )
+    rodrigues([axis[0] / n, axis[1] / n, axis[2] / n], a, T::TWO * sh * ch)
 }
 
-/// The Rodrigues formula for a rotation vector `r = angle * axis`:
-/// `R = c I + ((1 - c)/t²) r r^T + (s/t) [r]x` with `t = |r|`, `c = cos t`, `s = sin t`, the
-/// coefficients from `k = sin(t/2)/t` (`1/2` at `t = 0`) as `(1 - c)/t² = 2k²` and
-/// `s/t = 2k cos(t/2)`, so tiny vectors need no series and `r = 0` gives the identity. Each
-/// element within 3 eps; equals `Quat::from_rotvec(r).to_matrix()` to that accuracy. NaN in gives
-/// NaN out.
+/// The Rodrigues formula for a rotation vector `r = angle * axis`: as
+/// [`rotation_matrix_from_axis_angle`] with `angle = |r|` and `u = r/|r|`, i.e.
+/// `R = c I + (1 - c) u u^T + s [u]x`; `r = 0` gives the identity exactly and tiny vectors need no
+/// series (`1 - c = 2 sin²(t/2)`). Each element within 5 eps of the exact matrix of `r`; equals
+/// `Quat::from_rotvec(r).to_matrix()` to that accuracy. NaN in gives NaN out.
 ///
 /// ```
 /// use quat_core::rotation_matrix_from_rotvec;
@@ -224,24 +219,29 @@ pub fn rotation_matrix_from_axis_angle<T: Real>(axis: Vec3<T>, angle: T) -> Mat3
 pub fn rotation_matrix_from_rotvec<T: Real>(r: Vec3<T>) -> Mat3<T> {
     let t = vec3::norm(r);
     let (sh, ch) = (t * T::HALF).sin_cos();
-    let k = if t == T::ZERO { T::HALF } else { sh / t };
+    if t == T::ZERO {
+        return vec3::identity();
+    }
     rodrigues(
-        r,
-        T::TWO * k * k,
-        T::TWO * k * ch,
-        T::ONE - T::TWO * sh * sh,
+        [r[0] / t, r[1] / t, r[2] / t],
+        T::TWO * sh * sh,
+        T::TWO * sh * ch,
     )
 }
 
-/// `c I + a u u^T + b [u]x`.
+/// `I + a [u]x² + b [u]x`, which is `c I + (1 - c) u u^T + s [u]x` for a unit `u` with
+/// `a = 1 - c`, `b = s`. The diagonal `1 - a (u_j² + u_k²)` avoids the cancellation of
+/// `c + a u_i²` near 180 degrees (where `c` and `a u_i²` are both near one in magnitude).
 #[inline]
-fn rodrigues<T: Real>(u: Vec3<T>, a: T, b: T, c: T) -> Mat3<T> {
+fn rodrigues<T: Real>(u: Vec3<T>, a: T, b: T) -> Mat3<T> {
     let [x, y, z] = u;
-    let (ax, ay, az) = (a * x, a * y, a * z);
+    let (xx, yy, zz) = (x * x, y * y, z * z);
+    let (ax, ay) = (a * x, a * y);
     let (bx, by, bz) = (b * x, b * y, b * z);
+    let one = T::ONE;
     [
-        [c + ax * x, ax * y - bz, ax * z + by],
-        [ax * y + bz, c + ay * y, ay * z - bx],
-        [ax * z - by, ay * z + bx, c + az * z],
+        [one - a * (yy + zz), ax * y - bz, ax * z + by],
+        [ax * y + bz, one - a * (xx + zz), ay * z - bx],
+        [ax * z - by, ay * z + bx, one - a * (xx + yy)],
     ]
 }

@@ -1,0 +1,344 @@
+//! Quaternion to matrix, matrix to quaternion (exact and nearest rotation), Rodrigues.
+//!
+//! References, computed in Hp on the exact values of the rounded inputs:
+//! - `to_matrix`: the non-reduced polynomial of the rounded `q` (what the function documents:
+//!   `|q|^2 R(q/|q|)`), and separately `R(q/|q|)`, the rotation itself.
+//! - `from_matrix`: a rounded rotation matrix is not exactly orthogonal, so "the" exact quaternion
+//!   is that of its nearest rotation: the polar factor, by Newton's iteration `(X + X^-T)/2` in Hp
+//!   to convergence, then its quaternion (Shepperd/Markley in Hp, exact for an exact rotation).
+//! - `from_matrix_nearest`: the same Hp polar factor of the noisy or scaled rounded matrix.
+
+use crate::common::*;
+use quat_core::{rotation_matrix_from_axis_angle, rotation_matrix_from_rotvec, Mat3, Quat, Real};
+
+type HM = [[Hp; 3]; 3];
+
+fn zero3() -> HM {
+    std::array::from_fn(|_| std::array::from_fn(|_| hp(0.0)))
+}
+
+fn hm<T: Real>(m: &Mat3<T>) -> HM {
+    std::array::from_fn(|i| std::array::from_fn(|j| hp(m[i][j].to_f64())))
+}
+
+fn round_m<T: Real>(m: &HM) -> Mat3<T> {
+    std::array::from_fn(|i| std::array::from_fn(|j| T::from_f64(m[i][j].to_f64())))
+}
+
+/// The non-reduced polynomial `|q|^2 R(q/|q|)`.
+fn h_poly(q: &HQ) -> HM {
+    let [w, x, y, z] = q;
+    let two = hp(2.0);
+    let (ww, xx, yy, zz) = (w * w, x * x, y * y, z * z);
+    [
+        [
+            &(&ww + &xx) - &(&yy + &zz),
+            &two * &(&(x * y) - &(w * z)),
+            &two * &(&(x * z) + &(w * y)),
+        ],
+        [
+            &two * &(&(x * y) + &(w * z)),
+            &(&ww - &xx) + &(&yy - &zz),
+            &two * &(&(y * z) - &(w * x)),
+        ],
+        [
+            &two * &(&(x * z) - &(w * y)),
+            &two * &(&(y * z) + &(w * x)),
+            &(&ww - &xx) - &(&yy - &zz),
+        ],
+    ]
+}
+
+/// The exact rotation `R(q/|q|)`.
+fn h_rot(q: &HQ) -> HM {
+    let n = hnorm(q);
+    let u: HQ = std::array::from_fn(|i| &q[i] / &n);
+    h_poly(&u)
+}
+
+fn h_det(m: &HM) -> Hp {
+    let c0 = &(&m[1][1] * &m[2][2]) - &(&m[1][2] * &m[2][1]);
+    let c1 = &(&m[1][0] * &m[2][2]) - &(&m[1][2] * &m[2][0]);
+    let c2 = &(&m[1][0] * &m[2][1]) - &(&m[1][1] * &m[2][0]);
+    &(&(&m[0][0] * &c0) - &(&m[0][1] * &c1)) + &(&m[0][2] * &c2)
+}
+
+/// `X^-T` = cofactor matrix / det.
+fn h_inv_t(m: &HM) -> HM {
+    let d = h_det(m);
+    let mut r = zero3();
+    for (i, row) in r.iter_mut().enumerate() {
+        for (j, v) in row.iter_mut().enumerate() {
+            let (i1, i2) = ((i + 1) % 3, (i + 2) % 3);
+            let (j1, j2) = ((j + 1) % 3, (j + 2) % 3);
+            let c = &(&m[i1][j1] * &m[i2][j2]) - &(&m[i1][j2] * &m[i2][j1]);
+            *v = &c / &d;
+        }
+    }
+    r
+}
+
+/// The polar factor by Newton's iteration `X <- (X + X^-T)/2` (quadratic convergence), run until
+/// an iteration changes no entry by more than 1e-45.
+fn h_polar(m: &HM) -> HM {
+    let mut x = m.clone();
+    for _ in 0..100 {
+        let y = h_inv_t(&x);
+        let mut change = 0.0f64;
+        let mut nx = zero3();
+        for i in 0..3 {
+            for j in 0..3 {
+                nx[i][j] = &(&x[i][j] + &y[i][j]) * &hp(0.5);
+                change = change.max((&nx[i][j] - &x[i][j]).abs().to_f64());
+            }
+        }
+        x = nx;
+        if change < 1e-45 {
+            return x;
+        }
+    }
+    panic!("Hp Newton polar iteration did not converge");
+}
+
+/// Markley's column of the largest of `tr, m00, m11, m22`, normalised: exact for an exact rotation.
+fn h_quat_of(m: &HM) -> HQ {
+    let one = hp(1.0);
+    let tr = &(&m[0][0] + &m[1][1]) + &m[2][2];
+    let a12 = &m[2][1] - &m[1][2];
+    let a02 = &m[0][2] - &m[2][0];
+    let a01 = &m[1][0] - &m[0][1];
+    let s01 = &m[1][0] + &m[0][1];
+    let s02 = &m[0][2] + &m[2][0];
+    let s12 = &m[2][1] + &m[1][2];
+    let d = [
+        tr.to_f64(),
+        m[0][0].to_f64(),
+        m[1][1].to_f64(),
+        m[2][2].to_f64(),
+    ];
+    let k = (0..4).fold(0, |k, i| if d[i] > d[k] { i } else { k });
+    let col: HQ = match k {
+        0 => [&one + &tr, a12, a02, a01],
+        1 => [a12, &(&one + &m[0][0]) - &(&m[1][1] + &m[2][2]), s01, s02],
+        2 => [a02, s01, &(&one + &m[1][1]) - &(&m[0][0] + &m[2][2]), s12],
+        _ => [a01, s02, s12, &(&one + &m[2][2]) - &(&m[0][0] + &m[1][1])],
+    };
+    let n = hnorm(&col);
+    std::array::from_fn(|i| &col[i] / &n)
+}
+
+fn h_quat(q: [f64; 4]) -> HQ {
+    let h = [hp(q[0]), hp(q[1]), hp(q[2]), hp(q[3])];
+    let n = hnorm(&h);
+    std::array::from_fn(|i| &h[i] / &n)
+}
+
+/// The rotation bands of DESIGN.md section 3 as f64 quaternions: uniform, near identity, near pi,
+/// exactly pi (random axes), axis-aligned and diagonal pi (with `w = 0` exactly and `w =
+/// cos(pi/2)` rounded).
+fn rotation_bands(rng: &mut Rng, n: usize) -> Vec<(&'static str, Vec<[f64; 4]>)> {
+    let mut bands: Vec<(&'static str, Vec<[f64; 4]>)> = angle_bands(rng, n)
+        .into_iter()
+        .map(|(name, angles)| {
+            let qs = angles.iter().map(|&a| rng.quat_with_angle(a)).collect();
+            (name, qs)
+        })
+        .collect();
+    bands[0].1 = (0..n).map(|_| rng.uniform_quat()).collect();
+    let c = (std::f64::consts::PI / 2.0).cos();
+    let mut axis_pi = vec![];
+    for a in special_axes() {
+        axis_pi.push([0.0, a[0], a[1], a[2]]);
+        axis_pi.push([c, a[0], a[1], a[2]]);
+    }
+    bands.push(("axis-aligned pi", axis_pi));
+    bands
+}
+
+fn to_matrix_band<T: Real>() {
+    let mut rng = Rng::new(21);
+    for (band, qs) in rotation_bands(&mut rng, 300) {
+        let (mut errs, mut rot_errs) = (vec![], vec![]);
+        for &q0 in &qs {
+            let q: Quat<T> = quat_t(q0);
+            let m = q.to_matrix();
+            let (poly, rot) = (h_poly(&hq(q)), h_rot(&hq(q)));
+            for i in 0..3 {
+                for j in 0..3 {
+                    errs.push(abs_err(m[i][j], &poly[i][j]));
+                    rot_errs.push(abs_err(m[i][j], &rot[i][j]));
+                }
+            }
+        }
+        let ty = type_name::<T>();
+        check_band("to_matrix (per element)", band, ty, errs, 2.0);
+        check_band(
+            "to_matrix vs R(q/|q|) (per element)",
+            band,
+            ty,
+            rot_errs,
+            2.0,
+        );
+    }
+}
+
+fn from_matrix_band<T: Real>() {
+    let mut rng = Rng::new(22);
+    for (band, qs) in rotation_bands(&mut rng, 300) {
+        let (mut errs, mut norms, mut nearest) = (vec![], vec![], vec![]);
+        for &q0 in &qs {
+            let m: Mat3<T> = round_m(&h_rot(&h_quat(q0)));
+            let reference = h_quat_of(&h_polar(&hm(&m)));
+            let q = Quat::from_matrix(&m);
+            errs.push(rot_err(q, &reference));
+            norms.push(norm_err(q));
+            nearest.push(rot_err(Quat::from_matrix_nearest(&m), &reference));
+        }
+        let ty = type_name::<T>();
+        check_band("from_matrix", band, ty, errs, 2.0);
+        check_band("from_matrix |norm - 1|", band, ty, norms, 2.0);
+        check_band("from_matrix_nearest (orthonormal)", band, ty, nearest, 10.0);
+    }
+}
+
+/// A standard normal deviate (Box-Muller).
+fn normal(rng: &mut Rng) -> f64 {
+    let u = 1.0 - rng.uniform();
+    (-2.0 * u.ln()).sqrt() * (std::f64::consts::TAU * rng.uniform()).cos()
+}
+
+fn nearest_noise_band<T: Real>() {
+    let mut rng = Rng::new(23);
+    let ty = type_name::<T>();
+    for (band, lo, hi) in [
+        ("noise 1e-9..1e-7", 1e-9, 1e-7),
+        ("noise 1e-7..1e-5", 1e-7, 1e-5),
+        ("noise 1e-5..1e-3", 1e-5, 1e-3),
+        ("noise 1e-3..1e-1", 1e-3, 1e-1),
+        ("noise 1e-1", 1e-1, 1e-1),
+    ] {
+        let mut errs = vec![];
+        for _ in 0..300 {
+            let sigma = rng.log_uniform(lo, hi);
+            let r = h_rot(&h_quat(rng.uniform_quat()));
+            let noisy: HM = std::array::from_fn(|i| {
+                std::array::from_fn(|j| &r[i][j] + &hp(sigma * normal(&mut rng)))
+            });
+            let m: Mat3<T> = round_m(&noisy);
+            if !(h_det(&hm(&m)).to_f64() > 0.0) {
+                continue;
+            }
+            let reference = h_quat_of(&h_polar(&hm(&m)));
+            errs.push(rot_err(Quat::from_matrix_nearest(&m), &reference));
+        }
+        check_band("from_matrix_nearest", band, ty, errs, 10.0);
+    }
+    // Uniform scales, including nalgebra's hang case (#1529) and scales that need the prescaling.
+    let big = 1.0 / eps::<T>();
+    for (band, s) in [
+        ("scale 2", 2.0),
+        ("scale 0.11823407", 0.11823407),
+        ("scale 1e-3 eps", 1e-3 * eps::<T>()),
+        ("scale 1e3/eps", 1e3 * big),
+    ] {
+        let mut errs = vec![];
+        for _ in 0..300 {
+            let r = h_rot(&h_quat(rng.uniform_quat()));
+            let scaled: HM = std::array::from_fn(|i| std::array::from_fn(|j| &r[i][j] * &hp(s)));
+            let m: Mat3<T> = round_m(&scaled);
+            let reference = h_quat_of(&h_polar(&hm(&m)));
+            errs.push(rot_err(Quat::from_matrix_nearest(&m), &reference));
+        }
+        check_band("from_matrix_nearest", band, ty, errs, 10.0);
+    }
+}
+
+/// Rodrigues against the exact formula on the rounded axis and angle (and rotation vector).
+fn rodrigues_band<T: Real>() {
+    let mut rng = Rng::new(24);
+    for (band, angles) in angle_bands(&mut rng, 300) {
+        let (mut errs, mut rv_errs) = (vec![], vec![]);
+        for &a in &angles {
+            let u = rng.unit_vec3();
+            let axis: [T; 3] = [T::from_f64(u[0]), T::from_f64(u[1]), T::from_f64(u[2])];
+            let angle = T::from_f64(a);
+            let ha = hv(axis);
+            let n = (&(&(&ha[0] * &ha[0]) + &(&ha[1] * &ha[1])) + &(&ha[2] * &ha[2])).sqrt();
+            let half = &hp(angle.to_f64()) * &hp(0.5);
+            let hq0 = [
+                half.cos(),
+                &(&ha[0] / &n) * &half.sin(),
+                &(&ha[1] / &n) * &half.sin(),
+                &(&ha[2] / &n) * &half.sin(),
+            ];
+            let exact = h_rot(&hq0);
+            let m = rotation_matrix_from_axis_angle(axis, angle);
+            let r: [T; 3] = [
+                T::from_f64(u[0] * a),
+                T::from_f64(u[1] * a),
+                T::from_f64(u[2] * a),
+            ];
+            let hr = hv(r);
+            let t = (&(&(&hr[0] * &hr[0]) + &(&hr[1] * &hr[1])) + &(&hr[2] * &hr[2])).sqrt();
+            let exact_rv = if t.is_zero() {
+                h_rot(&[hp(1.0), hp(0.0), hp(0.0), hp(0.0)])
+            } else {
+                let h2 = &t * &hp(0.5);
+                let k = &h2.sin() / &t;
+                h_rot(&[h2.cos(), &hr[0] * &k, &hr[1] * &k, &hr[2] * &k])
+            };
+            let mr = rotation_matrix_from_rotvec(r);
+            for i in 0..3 {
+                for j in 0..3 {
+                    errs.push(abs_err(m[i][j], &exact[i][j]));
+                    rv_errs.push(abs_err(mr[i][j], &exact_rv[i][j]));
+                }
+            }
+        }
+        let ty = type_name::<T>();
+        check_band(
+            "rotation_matrix_from_axis_angle (per element)",
+            band,
+            ty,
+            errs,
+            5.0,
+        );
+        check_band(
+            "rotation_matrix_from_rotvec (per element)",
+            band,
+            ty,
+            rv_errs,
+            5.0,
+        );
+    }
+}
+
+#[test]
+fn to_matrix_f32() {
+    to_matrix_band::<f32>();
+}
+#[test]
+fn to_matrix_f64() {
+    to_matrix_band::<f64>();
+}
+#[test]
+fn from_matrix_f32() {
+    from_matrix_band::<f32>();
+}
+#[test]
+fn from_matrix_f64() {
+    from_matrix_band::<f64>();
+}
+#[test]
+fn from_matrix_nearest_f32() {
+    nearest_noise_band::<f32>();
+}
+#[test]
+fn from_matrix_nearest_f64() {
+    nearest_noise_band::<f64>();
+}
+#[test]
+fn rodrigues() {
+    rodrigues_band::<f32>();
+    rodrigues_band::<f64>();
+}
