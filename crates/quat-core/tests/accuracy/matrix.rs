@@ -225,7 +225,7 @@ fn nearest_noise_band<T: Real>() {
                 std::array::from_fn(|j| &r[i][j] + &hp(sigma * normal(&mut rng)))
             });
             let m: Mat3<T> = round_m(&noisy);
-            if !(h_det(&hm(&m)).to_f64() > 0.0) {
+            if h_det(&hm(&m)).to_f64() <= 0.0 {
                 continue;
             }
             let reference = h_quat_of(&h_polar(&hm(&m)));
