@@ -8,3 +8,5 @@ mod common;
 mod algebra;
 #[path = "accuracy/matrix.rs"]
 mod matrix;
+#[path = "accuracy/mean.rs"]
+mod mean;
