@@ -2,6 +2,8 @@
 //! against nalgebra 0.35 (q and -q accepted). nalgebra has no known faults on these operations
 //! for valid input (its iterative `from_matrix` can hang, so the polar factor is taken from its SVD
 //! instead).
+// Matrix entries read best as m[i][j].
+#![allow(clippy::needless_range_loop)]
 
 use nalgebra::{Matrix3, Quaternion, Rotation3, UnitQuaternion};
 use proptest::prelude::*;
