@@ -65,8 +65,9 @@ pub fn is_rotation<T: Real>(m: &Mat3<T>, tol: T) -> bool {
 /// `e2 = e0 x e1`. The first column's direction is kept exactly, so the result is biased (about
 /// 3.4 sigma from the nearest rotation for noise sigma): use it when one axis must be kept (look-at
 /// frames), and [`nearest_rotation`] otherwise. Always a rotation (det +1), orthonormal within a
-/// few eps; the third input column is ignored. NaN when `c0` is zero, `c1` is parallel to `c0`, or
-/// an entry is not finite.
+/// few eps; the third input column only takes part in the NaN check. NaN when `c0` is zero, `c1`
+/// is parallel to `c0` (what is left after the projection is below `4 eps |c1|`), or any entry is
+/// not finite.
 ///
 /// ```
 /// use quat_core::ortho::{gram_schmidt, orthogonality_error};
@@ -76,11 +77,21 @@ pub fn is_rotation<T: Real>(m: &Mat3<T>, tol: T) -> bool {
 /// ```
 #[inline]
 pub fn gram_schmidt<T: Real>(m: &Mat3<T>) -> Mat3<T> {
+    if !m.iter().flatten().all(|v| v.is_finite()) {
+        return [[T::NAN; 3]; 3];
+    }
     let [c0, c1, _] = columns(m);
     let e0 = unit(c0);
+    if e0[0].is_nan() {
+        return [[T::NAN; 3]; 3];
+    }
     let mut u = c1;
     for _ in 0..2 {
         u = vec3::sub(u, vec3::scale(e0, vec3::dot(e0, u)));
+    }
+    // What is left of a c1 parallel to c0 is rounding noise with no direction to keep.
+    if vec3::norm(u) <= T::TWO * T::TWO * T::EPSILON * vec3::norm(c1) {
+        return [[T::NAN; 3]; 3];
     }
     let e1 = unit(u);
     let e2 = vec3::cross(e0, e1);
@@ -125,13 +136,15 @@ fn columns<T: Real>(m: &Mat3<T>) -> [Vec3<T>; 3] {
     vec3::transpose(m)
 }
 
-/// `v / |v|`; NaN for a zero or non-finite `v`.
+/// `v / |v|`; NaN for a zero or non-finite `v`. Divided by its largest component first, so that
+/// subnormal vectors (whose norm would round to a few bits) normalise as accurately as others.
 #[inline]
 fn unit<T: Real>(v: Vec3<T>) -> Vec3<T> {
-    let n = vec3::norm(v);
-    if n > T::ZERO && n.is_finite() {
-        vec3::scale(v, T::ONE / n)
-    } else {
-        [T::NAN; 3]
+    let m = v[0].abs().max(v[1].abs()).max(v[2].abs());
+    if !(m > T::ZERO && m.is_finite()) {
+        return [T::NAN; 3];
     }
+    let w = [v[0] / m, v[1] / m, v[2] / m];
+    let n = vec3::norm(w);
+    [w[0] / n, w[1] / n, w[2] / n]
 }

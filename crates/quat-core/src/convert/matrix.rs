@@ -147,10 +147,10 @@ impl<T: Real> Quat<T> {
             if big == T::ZERO {
                 return None;
             }
-            let r = T::ONE / big;
+            // A division, not a reciprocal: 1/big overflows for subnormal big.
             for row in m.iter_mut() {
                 for v in row.iter_mut() {
-                    *v *= r;
+                    *v /= big;
                 }
             }
         }
