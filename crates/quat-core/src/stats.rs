@@ -71,12 +71,21 @@ pub fn try_mean<T: Real>(quats: &[Quat<T>], weights: Option<&[T]>) -> Option<Qua
             *v /= total;
         }
     }
-    let e = max_eigenvector(m);
+    let v = max_eigenvector(m);
+    // One power step: M is positive semi-definite, so it shrinks every other eigenvector's share
+    // by l_i / l_1 < 1 and wipes out most of the rounding left by the Jacobi rotations.
+    for (i, j) in [(0, 1), (0, 2), (0, 3), (1, 2), (1, 3), (2, 3)] {
+        m[j][i] = m[i][j];
+    }
+    let e = Quat::from_wxyz(core::array::from_fn(|i| {
+        m[i][0] * v[0] + m[i][1] * v[1] + m[i][2] * v[2] + m[i][3] * v[3]
+    }))
+    .normalize();
     let q = Quat::new(
-        T::from_f64(e[0]),
-        T::from_f64(e[1]),
-        T::from_f64(e[2]),
-        T::from_f64(e[3]),
+        T::from_f64(e.w),
+        T::from_f64(e.x),
+        T::from_f64(e.y),
+        T::from_f64(e.z),
     );
     Some(if q.w.is_sign_negative() { -q } else { q })
 }
