@@ -3,8 +3,8 @@
 //!
 //! Shared by [`crate::Quat::from_matrix_nearest`] (Bar-Itzhack's K matrix) and
 //! [`crate::stats::mean`] (Markley's sum of outer products). Jacobi is used rather than power
-//! steps because it needs no eigenvalue gap to converge: a 4x4 matrix reaches full precision in
-//! 4 to 6 sweeps, and the cap keeps the cost bounded for any input.
+//! steps because its convergence does not hang on the eigenvalue gap (it is quadratic once the
+//! off-diagonal part is small), and the cap keeps the cost bounded for any input.
 
 use crate::Real;
 

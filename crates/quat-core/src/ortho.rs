@@ -85,6 +85,13 @@ pub fn gram_schmidt<T: Real>(m: &Mat3<T>) -> Mat3<T> {
     if e0[0].is_nan() {
         return [[T::NAN; 3]; 3];
     }
+    // Only c1's direction matters: bring it to unit size so that tiny (subnormal) columns are
+    // projected with full precision.
+    let big = c1[0].abs().max(c1[1].abs()).max(c1[2].abs());
+    if big == T::ZERO {
+        return [[T::NAN; 3]; 3];
+    }
+    let c1 = [c1[0] / big, c1[1] / big, c1[2] / big];
     let mut u = c1;
     for _ in 0..2 {
         u = vec3::sub(u, vec3::scale(e0, vec3::dot(e0, u)));

@@ -104,7 +104,8 @@ impl<T: Real> Quat<T> {
     /// Jacobi rotations with a fixed cap on the sweeps (it never hangs), then polished by one power
     /// step on `K + (l/3) I` (`l` its Rayleigh quotient). Any noise, drift or uniform scale (`2 R`
     /// gives `R`) is absorbed; within 10 eps of the exact polar factor of the input as given (2 eps
-    /// measured, for noise up to 0.1 and any scale). Costs about 20 times [`Quat::from_matrix`].
+    /// measured, for noise up to 0.1 and any scale). Costs a 4x4 eigen solve (at most 10 Jacobi
+    /// sweeps) where [`Quat::from_matrix`] costs one square root: use that one for exact rotations.
     ///
     /// Sign: `w >= 0`. Entries outside `[eps, 1/eps]` in magnitude are first divided by the largest
     /// one, so nothing overflows. NaN when an entry is not finite or when `det M <= 0` (a reflection
@@ -192,8 +193,8 @@ impl<T: Real> Quat<T> {
 /// `[u]x` the cross-product matrix (`[u]x v = u x v`). `1 - c` is computed as `2 sin²(angle/2)`
 /// and `s` as `2 sin(angle/2) cos(angle/2)`, and the diagonal as `1 - (1 - c)(u_j² + u_k²)`: no
 /// cancellation near 0 or near 180 degrees; each element within 5 eps of the exact matrix of the
-/// given axis and angle. Equals `Quat::from_axis_angle(axis, angle)
-/// .to_matrix()` to that accuracy. A zero or non-finite axis gives NaN.
+/// given axis and angle. Equals `Quat::from_axis_angle(axis, angle).to_matrix()` to that
+/// accuracy. A zero or non-finite axis gives NaN.
 ///
 /// ```
 /// use quat_core::rotation_matrix_from_axis_angle;
