@@ -8,3 +8,7 @@ mod common;
 mod algebra;
 #[path = "accuracy/euler.rs"]
 mod euler;
+#[path = "accuracy/matrix.rs"]
+mod matrix;
+#[path = "accuracy/mean.rs"]
+mod mean;

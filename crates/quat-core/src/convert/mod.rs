@@ -2,4 +2,5 @@
 
 mod axis_angle;
 pub(crate) mod euler;
+pub(crate) mod matrix;
 mod rotvec;
