@@ -33,6 +33,8 @@
 //! ```
 #![cfg_attr(not(feature = "std"), no_std)]
 #![deny(missing_docs)]
+// The only unsafe code is the bytemuck `Pod` impl in `interop::bytemuck`, allowed there alone.
+#![deny(unsafe_code)]
 #![forbid(unsafe_op_in_unsafe_fn)]
 
 #[cfg(not(any(feature = "std", feature = "libm")))]
@@ -41,6 +43,7 @@ compile_error!(
 );
 
 mod convert;
+pub mod interop;
 mod quat;
 mod real;
 pub mod vec3;
