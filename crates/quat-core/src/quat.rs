@@ -443,6 +443,8 @@ impl<T: Real> Div for Quat<T> {
     type Output = Self;
     /// Right division `p q^-1` (for rotations: `p` after undoing `q`). NaN when `q` is zero.
     #[inline]
+    // Division is multiplication by the inverse: the `*` is intended.
+    #[allow(clippy::suspicious_arithmetic_impl)]
     fn div(self, q: Self) -> Self {
         self * q.inverse()
     }
