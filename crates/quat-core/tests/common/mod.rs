@@ -22,6 +22,12 @@ pub struct Hp(BigFloat);
 
 /// `Hp` from an `f64` (exact).
 pub fn hp(x: f64) -> Hp {
+    if x != 0.0 && x.abs() < f64::MIN_POSITIVE {
+        // astro-float 0.9 reads subnormal f64 wrongly (1e-310 became 5e-311): scale by an exact
+        // power of two into the normal range and back.
+        let k = 2f64.powi(64);
+        return Hp(BigFloat::from_f64(x * k, P).div(&BigFloat::from_f64(k, P), P, RM));
+    }
     Hp(BigFloat::from_f64(x, P))
 }
 
