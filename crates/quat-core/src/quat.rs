@@ -146,12 +146,14 @@ impl<T: Real> Quat<T> {
         }
     }
 
-    /// `q / |q|`: within 1 ulp of unit norm per component. A zero or non-finite quaternion gives
-    /// NaN in every component (never a panic); use [`Quat::try_normalize`] to get `None` instead.
+    /// `q / |q|`: within 1 ulp of unit norm per component, for every finite non-zero `q`, subnormal
+    /// or near `MAX` included. A zero or non-finite quaternion gives NaN in every component (never
+    /// a panic); use [`Quat::try_normalize`] to get `None` instead.
     ///
     /// ```
     /// use quat_core::Quat;
     /// assert_eq!(Quat::new(0.0, 0.0, 0.0, 2.0).normalize(), Quat::new(0.0, 0.0, 0.0, 1.0));
+    /// assert_eq!(Quat::new(0.0, 0.0, 0.0, 1e-310f64).normalize(), Quat::new(0.0, 0.0, 0.0, 1.0));
     /// assert!(Quat::<f32>::new(0.0, 0.0, 0.0, 0.0).normalize().w.is_nan());
     /// ```
     #[inline]
@@ -159,14 +161,45 @@ impl<T: Real> Quat<T> {
         self.try_normalize().unwrap_or(Self::nan())
     }
 
-    /// `Some(q / |q|)`, or `None` when `|q|` is zero, infinite or NaN.
+    /// `Some(q / |q|)`, or `None` when `q` is zero or has an infinite or NaN component.
     #[inline]
     pub fn try_normalize(self) -> Option<Self> {
-        let n = self.norm();
-        if n > T::ZERO && n.is_finite() {
-            Some(self.scale(T::ONE / n))
+        let q = self.direction()?;
+        // |q|^2 is a normal float now, so 1/|q| is finite.
+        Some(q.scale(T::ONE / q.norm_squared().sqrt()))
+    }
+
+    /// `Some(c q)` for a positive `c` that makes `|q|^2` a normal float (`c = 1` when it already
+    /// is), for the functions that depend only on the direction of `q`; `None` when `q` is zero or
+    /// not finite.
+    #[inline]
+    pub(crate) fn direction(self) -> Option<Self> {
+        let s = self.norm_squared();
+        if s >= T::MIN_POSITIVE && s <= T::MAX {
+            Some(self)
         } else {
+            self.rescaled()
+        }
+    }
+
+    /// The slow path of [`Quat::direction`]: `|q|^2` under- or overflowed (or `q` is zero, NaN or
+    /// infinite). Dividing by the largest component puts `|q|` in `[1, 2]`, each component
+    /// correctly rounded.
+    #[inline(never)]
+    fn rescaled(self) -> Option<Self> {
+        if !self.is_finite() {
+            return None;
+        }
+        let m = self
+            .w
+            .abs()
+            .max(self.x.abs())
+            .max(self.y.abs())
+            .max(self.z.abs());
+        if m == T::ZERO {
             None
+        } else {
+            Some(self / m)
         }
     }
 
@@ -253,10 +286,12 @@ impl<T: Real> Quat<T> {
     /// ```
     #[inline]
     pub fn ln(self) -> Self {
-        let v = self.vector();
-        let vn = vec3::norm(v);
         let n = self.norm();
-        let phi = vn.atan2(self.w);
+        // The vector part depends on the direction of q only: rescale subnormal or huge input.
+        let q = self.direction().unwrap_or(self);
+        let v = q.vector();
+        let vn = vec3::norm(v);
+        let phi = vn.atan2(q.w);
         if vn == T::ZERO {
             // Real quaternion: atan2(0, w) is 0 or pi; the limit of phi/|v| is 1/w for w > 0.
             return if self.w.is_sign_negative() {
@@ -265,7 +300,12 @@ impl<T: Real> Quat<T> {
                 Self::new(n.ln(), T::ZERO, T::ZERO, T::ZERO)
             };
         }
-        Self::from_parts(n.ln(), vec3::scale(v, phi / vn))
+        // The axis from v rescaled on its own: |v| may be subnormal beside a normal w, and then
+        // phi / |v| overflows and v / |v| loses digits.
+        let a = Self::from_parts(T::ZERO, v)
+            .direction()
+            .map_or(v, |u| u.vector());
+        Self::from_parts(n.ln(), vec3::scale(a, phi / vec3::norm(a)))
     }
 
     /// The power `q^s = e^(s ln q)`. For a unit quaternion it rotates by `s` times its angle about
@@ -314,17 +354,22 @@ impl<T: Real> Quat<T> {
         self.conjugate().rotate(v)
     }
 
-    /// The rotation angle of a unit quaternion, in `[0, pi]`: `2 atan2(|v|, |w|)`. Relative error
-    /// within 2 eps for every angle (no `acos`).
+    /// The rotation angle, in `[0, pi]`: `2 atan2(|v|, |w|)`. Relative error within 2 eps for every
+    /// angle (no `acos`). The input need not be unit length; a zero or non-finite quaternion gives
+    /// NaN.
     ///
     /// ```
     /// use quat_core::Quat;
     /// let q = Quat::from_axis_angle([1.0, 0.0, 0.0], 1e-9f64);
     /// assert!((q.angle() - 1e-9).abs() < 1e-24);
+    /// assert!(Quat::new(0.0f32, 0.0, 0.0, 0.0).angle().is_nan());
     /// ```
     #[inline]
     pub fn angle(self) -> T {
-        T::TWO * vec3::norm(self.vector()).atan2(self.w.abs())
+        match self.direction() {
+            Some(q) => T::TWO * vec3::norm(q.vector()).atan2(q.w.abs()),
+            None => T::NAN,
+        }
     }
 
     /// The angle of the rotation that takes `self` to `other`, in `[0, pi]`, treating `q` and `-q`
@@ -361,7 +406,8 @@ impl<T: Real> Quat<T> {
     }
 
     /// The canonical sign: `w > 0`, or if `w = 0` the first non-zero of `x, y, z` positive (scipy's
-    /// rule). Exact (a sign flip at most). NaN input is returned as it is.
+    /// rule). Exact (a sign flip at most). A NaN component stays NaN (the sign may still flip on
+    /// the other components' account).
     ///
     /// ```
     /// use quat_core::Quat;
