@@ -25,7 +25,7 @@ impl<T: Real> Quat<T> {
     /// The rotation vector `angle * axis` with the angle in `[0, pi]`: after choosing `w >= 0`,
     /// `r = v (2 atan2(|v|, w) / |v|)` (the limit `2/w` at `v = 0`). No `acos` and no small-angle
     /// cut-off, so the relative error stays within 2 eps for every angle down to the smallest. The
-    /// input need not be unit length; a zero quaternion gives NaN.
+    /// input need not be unit length; a zero or non-finite quaternion gives NaN.
     ///
     /// ```
     /// use quat_core::Quat;
@@ -34,11 +34,12 @@ impl<T: Real> Quat<T> {
     /// ```
     #[inline]
     pub fn to_rotvec(self) -> Vec3<T> {
-        let q = if self.w.is_sign_negative() {
-            -self
-        } else {
-            self
+        // Rescaled when |q|^2 under- or overflows, which keeps 2/w and atan2(|v|, w)/|v| finite;
+        // None for zero, NaN or infinite input.
+        let Some(q) = self.direction() else {
+            return [T::NAN; 3];
         };
+        let q = if q.w.is_sign_negative() { -q } else { q };
         let v = q.vector();
         let n = vec3::norm(v);
         let k = if n == T::ZERO {
