@@ -2,11 +2,14 @@
 //!
 //! | feature | what you get |
 //! |---|---|
-//! | `nalgebra` | `From` both ways for `Quaternion<T>` and `UnitQuaternion<T>`; [`nalgebra::to_matrix3`] and back |
-//! | `glam` | `From` both ways for `glam::Quat` (`f32`) and `glam::DQuat` (`f64`); [`glam::to_mat3`], [`glam::to_dmat3`] and back |
+//! | `nalgebra` | `From` both ways for `Quaternion<T>` and `UnitQuaternion<T>`; `nalgebra::to_matrix3` and back |
+//! | `glam` | `From` both ways for `glam::Quat` (`f32`) and `glam::DQuat` (`f64`); `glam::to_mat3`, `glam::to_dmat3` and back |
 //! | `mint` | `From` both ways for `mint::Quaternion<T>`, `IntoMint`; row- and column-major matrix functions |
 //! | `serde` | `Serialize` and `Deserialize` for [`Quat`](crate::Quat), as a struct `{w, x, y, z}` (for bit-exact JSON, turn on serde_json's `float_roundtrip`) |
 //! | `bytemuck` | `Pod` and `Zeroable` for `Quat<f32>` and `Quat<f64>` (memory order `[w, x, y, z]`) |
+//!
+//! The functions live in the submodules of the same names (`quat_core::interop::nalgebra` and so
+//! on), present when their feature is on.
 //!
 //! Every conversion only moves components: it is exact (0 eps), keeps the sign of the quaternion and
 //! does not normalise. The other crates store `[x, y, z, w]` or `(s, v)` and some store matrices
