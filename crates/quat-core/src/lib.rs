@@ -33,6 +33,9 @@
 //! ```
 #![cfg_attr(not(feature = "std"), no_std)]
 #![deny(missing_docs)]
+// Unsafe code is allowed in two places only: the bytemuck `Pod` impls (`interop::bytemuck`) and
+// the calls into the kernels compiled for the detected instruction set (`batch::dispatch`).
+#![deny(unsafe_code)]
 #![forbid(unsafe_op_in_unsafe_fn)]
 
 #[cfg(not(any(feature = "std", feature = "libm")))]
@@ -42,6 +45,7 @@ compile_error!(
 
 mod convert;
 mod eigen;
+pub mod interop;
 pub mod ortho;
 mod quat;
 mod real;
