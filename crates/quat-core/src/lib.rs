@@ -41,10 +41,13 @@ compile_error!(
 );
 
 mod convert;
+mod interp;
 mod quat;
 mod real;
+mod rigid;
 pub mod vec3;
 
 pub use quat::Quat;
 pub use real::Real;
+pub use rigid::Rigid;
 pub use vec3::{Mat3, Vec3};
