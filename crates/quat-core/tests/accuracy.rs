@@ -6,3 +6,5 @@ mod common;
 
 #[path = "accuracy/algebra.rs"]
 mod algebra;
+#[path = "accuracy/interp.rs"]
+mod interp;

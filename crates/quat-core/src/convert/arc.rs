@@ -7,16 +7,20 @@ impl<T: Real> Quat<T> {
     /// The rotation by the smallest angle that turns the direction of `from` onto the direction of
     /// `to` (neither need be unit length), about the axis `from x to`.
     ///
-    /// Half-way vector form: with `a = from/|from|`, `b = to/|to|` and `h = a + b`,
-    /// `q = normalize(a.h, a x h)`; this is `(cos(t/2), sin(t/2) n)` scaled by `2 cos(t/2)`, with no
-    /// `1 + a.b` cancellation. For exactly opposite directions (`h = 0`) the result is the half turn
-    /// about an axis perpendicular to `from`: `a` crossed with the coordinate axis of its smallest
-    /// component, which keeps that cross product at least `0.8 |a|` long.
+    /// `q = normalize(|a||b| + a.b, a x b)`, which is `(cos(t/2), sin(t/2) n)` scaled by
+    /// `2 |a||b| cos(t/2)`, evaluated without the two cancellations that make the textbook form
+    /// inaccurate near 180 degrees:
+    /// - the cross product is computed with exact products (Dekker's two-product), so the tiny
+    ///   axis of nearly opposite vectors keeps full relative precision (the inputs are first scaled
+    ///   by a power of two, exactly);
+    /// - for `a.b < 0` the scalar part is `|a x b|^2 / (|a||b| - a.b)`, the same value without
+    ///   cancellation.
     ///
-    /// Rotation error within 2 eps, `|q|` within 1 ulp of 1, except close to opposite directions:
-    /// there the axis is set by the tiny part of `to` perpendicular to `from`, and the problem is
-    /// ill-conditioned, error about `eps / (pi - t)` for an angle `t`, for any formula that rounds
-    /// the inputs. Zero or non-finite vectors give NaN; see [`Quat::try_from_rotation_arc`].
+    /// For exactly opposite directions the result is the half turn about an axis perpendicular to
+    /// `from`: `from` crossed with the coordinate axis of its smallest component (that cross product
+    /// is at least `0.8 |from|` long). Rotation error within 2 eps of the exact shortest arc of the
+    /// given (rounded) vectors for every angle, 180 degrees included; `|q|` within 1 ulp of 1. Zero
+    /// or non-finite vectors give NaN; see [`Quat::try_from_rotation_arc`].
     ///
     /// ```
     /// use quat_core::Quat;
@@ -44,20 +48,75 @@ impl<T: Real> Quat<T> {
         if !(na > T::ZERO && na.is_finite() && nb > T::ZERO && nb.is_finite()) {
             return None;
         }
-        let a = vec3::scale(from, T::ONE / na);
-        let b = vec3::scale(to, T::ONE / nb);
-        let h = vec3::add(a, b);
-        let q = Self::from_parts(vec3::dot(a, h), vec3::cross(a, h));
-        let q = match q.try_normalize() {
+        let a = pow2_normalize(from, na);
+        let b = pow2_normalize(to, nb);
+        let n = exact_cross(a, b);
+        let d = vec3::dot(a, b);
+        let ab = vec3::norm(a) * vec3::norm(b);
+        let w = if d >= T::ZERO {
+            ab + d
+        } else {
+            vec3::dot(n, n) / (ab - d)
+        };
+        Some(match Self::from_parts(w, n).try_normalize() {
             Some(q) => q,
             None => Self::from_parts(T::ZERO, perpendicular(a)),
-        };
-        Some(q)
+        })
     }
 }
 
-/// A unit vector perpendicular to the unit vector `a`: `a` crossed with the coordinate axis of its
-/// smallest component (that cross product has length `sqrt(1 - a_min^2) >= sqrt(2/3)`).
+/// `v` scaled by the power of two nearest `1/|v|` from below, exactly: `|result|` in `[1, 2)`, so
+/// that the products of [`exact_cross`] neither overflow nor underflow. Two factors, because
+/// `2^-e` alone may be out of range for `f32`.
+#[inline]
+fn pow2_normalize<T: Real>(v: Vec3<T>, n: T) -> Vec3<T> {
+    let e = ((n.to_f64().to_bits() >> 52) & 0x7ff) as i64 - 1023;
+    let h = -e / 2;
+    let pow2 = |k: i64| T::from_f64(f64::from_bits(((k + 1023) as u64) << 52));
+    vec3::scale(vec3::scale(v, pow2(h)), pow2(-e - h))
+}
+
+/// Dekker's splitting constant `2^ceil(p/2) + 1` for a `p`-bit significand.
+#[inline]
+fn splitter<T: Real>() -> T {
+    T::from_f64(if T::EPSILON.to_f64() < 1e-10 {
+        134_217_729.0
+    } else {
+        4_097.0
+    })
+}
+
+/// `(p, e)` with `p = fl(x y)` and `p + e = x y` exactly (Dekker 1971, "A floating-point technique
+/// for extending the available precision", Numer. Math. 18), for `|x|, |y| < 2`.
+#[inline]
+fn two_product<T: Real>(x: T, y: T) -> (T, T) {
+    let split = |v: T| {
+        let c = splitter::<T>() * v;
+        let hi = c - (c - v);
+        (hi, v - hi)
+    };
+    let p = x * y;
+    let (xh, xl) = split(x);
+    let (yh, yl) = split(y);
+    (p, ((xh * yh - p) + xh * yl + xl * yh) + xl * yl)
+}
+
+/// `a x b` with each component within about 1 ulp of its exact value, however much it cancels.
+#[inline]
+fn exact_cross<T: Real>(a: Vec3<T>, b: Vec3<T>) -> Vec3<T> {
+    let det = |p: T, q: T, r: T, s: T| {
+        let (ph, pl) = two_product(p, q);
+        let (rh, rl) = two_product(r, s);
+        (ph - rh) + (pl - rl)
+    };
+    [
+        det(a[1], b[2], a[2], b[1]),
+        det(a[2], b[0], a[0], b[2]),
+        det(a[0], b[1], a[1], b[0]),
+    ]
+}
+/// A unit vector perpendicular to `a`: `a` crossed with the coordinate axis of its
+/// smallest component (that cross product is at least `sqrt(2/3) |a|` long).
 #[inline]
 fn perpendicular<T: Real>(a: Vec3<T>) -> Vec3<T> {
     let (x, y, z) = (a[0].abs(), a[1].abs(), a[2].abs());

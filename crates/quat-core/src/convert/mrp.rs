@@ -69,12 +69,12 @@ impl<T: Real> Quat<T> {
             let k = T::ONE / (T::ONE + s);
             return Self::from_parts((T::ONE - s) * k, vec3::scale(p, T::TWO * k));
         }
-        let m = vec3::norm(p);
-        if !m.is_finite() {
+        if !(p[0].is_finite() && p[1].is_finite() && p[2].is_finite()) {
             return Self::nan();
         }
         // |p| > 1e19 (f32) or 1e154 (f64): with r = 1/|p|, q = (r^2 - 1, 2 r p/|p|) / (1 + r^2).
-        let r = T::ONE / m;
+        // (|p| itself may overflow: r = 0 then gives the limit (-1, 0).)
+        let r = T::ONE / vec3::norm(p);
         let k = T::ONE / (T::ONE + r * r);
         Self::from_parts(
             (r * r - T::ONE) * k,

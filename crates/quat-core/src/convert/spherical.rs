@@ -47,7 +47,7 @@ impl<T: Real> Quat<T> {
     /// The rotation by `angle` about the axis of azimuth `azimuth` and elevation `elevation`:
     /// `q = (cos(angle/2), sin(angle/2) (cos(el) cos(az), cos(el) sin(az), sin(el)))`. Any real
     /// angles are accepted (the conventions of [`Quat::to_spherical`] are its output ranges).
-    /// Rotation error within 3 eps, `|q|` within 2 eps of 1. NaN or infinite input gives NaN.
+    /// Rotation error within 2 eps, `|q|` within 2 eps of 1. NaN or infinite input gives NaN.
     ///
     /// ```
     /// use quat_core::Quat;
