@@ -155,9 +155,9 @@ impl<T: Real> Quat<T> {
     /// `squad = slerp(slerp(q0, q1, t), slerp(s0, s1, t), 2 t (1 - t))`.
     ///
     /// Every slerp takes the shortest path, so the signs of the keys do not matter. Equal to `q0`
-    /// exactly at `t = 0` and to `q1` (up to sign) exactly at `t = 1`; each slerp is within 2 eps,
-    /// so the result is within about 6 eps of the exact curve, `|r|` within 2 eps of 1. NaN for
-    /// zero or non-finite input.
+    /// exactly at `t = 0` and to `q1` (up to sign) exactly at `t = 1`. Three slerps of 2 eps each
+    /// bound the error by 6 eps against the exact curve through the same control points (measured
+    /// 1.6 eps), `|r|` within 3 eps of 1. NaN for zero or non-finite input.
     ///
     /// ```
     /// use quat_core::Quat;
@@ -180,8 +180,8 @@ impl<T: Real> Quat<T> {
     /// Each relative rotation `q^-1 q_next`, `q^-1 q_prev` is taken with `w >= 0` (the shorter way,
     /// the same choice [`Quat::slerp`] makes), so the signs of the neighbours do not matter and `s`
     /// lies in `q`'s hemisphere. For the first and last keys pass the key itself as the missing
-    /// neighbour. The logarithm uses `atan2` (accurate for every angle); the result is within a
-    /// few eps, `|s|` within 2 eps of 1. NaN for zero or non-finite input.
+    /// neighbour. The logarithm uses `atan2` (accurate for every angle); the result is within
+    /// 4 eps (measured 1.6 eps), `|s|` within 2 eps of 1. NaN for zero or non-finite input.
     ///
     /// ```
     /// use quat_core::Quat;

@@ -19,7 +19,7 @@ impl<T: Real> Quat<T> {
     /// For exactly opposite directions the result is the half turn about an axis perpendicular to
     /// `from`: `from` crossed with the coordinate axis of its smallest component (that cross product
     /// is at least `0.8 |from|` long). Rotation error within 2 eps of the exact shortest arc of the
-    /// given (rounded) vectors for every angle, 180 degrees included; `|q|` within 1 ulp of 1. Zero
+    /// given (rounded) vectors for every angle, 180 degrees included; `|q|` within 2 eps of 1. Zero
     /// or non-finite vectors give NaN; see [`Quat::try_from_rotation_arc`].
     ///
     /// ```
@@ -65,9 +65,9 @@ impl<T: Real> Quat<T> {
     }
 }
 
-/// `v` scaled by the power of two nearest `1/|v|` from below, exactly: `|result|` in `[1, 2)`, so
-/// that the products of [`exact_cross`] neither overflow nor underflow. Two factors, because
-/// `2^-e` alone may be out of range for `f32`.
+/// `v 2^-e` with `2^e <= n = |v| < 2^(e+1)`, exact: `|result|` in `[1, 2)` (below 1 only for a
+/// subnormal `f64` norm), so that the products of [`exact_cross`] neither overflow nor lose
+/// bits to underflow. Two factors, because `2^-e` alone may be out of range for `f32`.
 #[inline]
 fn pow2_normalize<T: Real>(v: Vec3<T>, n: T) -> Vec3<T> {
     let e = ((n.to_f64().to_bits() >> 52) & 0x7ff) as i64 - 1023;

@@ -143,6 +143,73 @@ fn slerp_long_band<T: Real>() {
     }
 }
 
+/// Squad against nested high-precision slerps of the same (rounded) keys and control points; the
+/// control points against the f64 computation on the same f32 inputs (f32 only: its own error,
+/// ~1e-16, is negligible there).
+fn squad_band<T: Real>() {
+    let mut rng = Rng::new(26);
+    let ty = type_name::<T>();
+    let (mut errs, mut norms, mut ctrl) = (vec![], vec![], vec![]);
+    for _ in 0..300 {
+        let q0 = Quat::from_wxyz(rng.uniform_quat());
+        let mut keys = vec![q0];
+        for _ in 0..3 {
+            let step = rng.range(0.05, 1.5);
+            let d = Quat::from_wxyz(rng.quat_with_angle(step));
+            let last = keys[keys.len() - 1];
+            keys.push(last * d);
+        }
+        let k: Vec<Quat<T>> = keys.iter().map(|q| quat_t(q.to_wxyz())).collect();
+        let s1 = Quat::squad_control(k[0], k[1], k[2]);
+        let s2 = Quat::squad_control(k[1], k[2], k[3]);
+        if type_name::<T>() == "f32" {
+            let wide =
+                |q: Quat<T>| Quat::new(q.w.to_f64(), q.x.to_f64(), q.y.to_f64(), q.z.to_f64());
+            let r1 = Quat::squad_control(wide(k[0]), wide(k[1]), wide(k[2]));
+            ctrl.push(rot_err(s1, &hq(r1)).max(norm_err(s1)));
+        }
+        for t in [0.0, 0.5, 1.0, rng.uniform()] {
+            let t = T::from_f64(t);
+            let r = k[1].squad(k[2], s1, s2, t);
+            let tf = t.to_f64();
+            let hk = &(&hp(2.0) * &hp(tf)) * &(&hp(1.0) - &hp(tf));
+            let p = hslerp(&hq(k[1]), &hq(k[2]), tf);
+            let c = hslerp(&hq(s1), &hq(s2), tf);
+            let reference = hslerp_h(&p, &c, &hk);
+            errs.push(rot_err(r, &reference));
+            norms.push(norm_err(r));
+        }
+    }
+    check_band("squad", "keys 0.05..1.5 apart", ty, errs, 6.0);
+    check_band("squad |norm - 1|", "keys 0.05..1.5 apart", ty, norms, 3.0);
+    if !ctrl.is_empty() {
+        check_band(
+            "squad_control (vs f64)",
+            "keys 0.05..1.5 apart",
+            ty,
+            ctrl,
+            4.0,
+        );
+    }
+}
+
+/// [`hslerp`] with a high-precision `t`.
+fn hslerp_h(a: &HQ, b: &HQ, t: &Hp) -> HQ {
+    let a = hunit(a);
+    let mut b = hunit(b);
+    if hdot(&a, &b).is_neg() {
+        b = hscale(&b, &hp(-1.0));
+    }
+    let alpha = &hp(2.0) * &hnorm(&hsub(&b, &a)).atan2(&hnorm(&hadd(&b, &a)));
+    if alpha.is_zero() {
+        return a;
+    }
+    let s = alpha.sin();
+    let wa = &(&(&hp(1.0) - t) * &alpha).sin() / &s;
+    let wb = &(t * &alpha).sin() / &s;
+    hadd(&hscale(&a, &wa), &hscale(&b, &wb))
+}
+
 fn hmrp(q: &HQ) -> [Hp; 3] {
     let q = if q[0].is_neg() {
         hscale(q, &hp(-1.0))
@@ -169,7 +236,7 @@ fn mrp_bands<T: Real>() {
                 .map(|v| quat_t([0.0, v[0], v[1], v[2]]))
                 .collect();
         }
-        let (mut to_errs, mut from_errs) = (vec![], vec![]);
+        let (mut to_errs, mut from_errs, mut shadow_errs) = (vec![], vec![], vec![]);
         for q in qs {
             let q = if rng.sign() < 0.0 { -q } else { q };
             let p = q.to_mrp();
@@ -187,6 +254,16 @@ fn mrp_bands<T: Real>() {
                     (&e / &rn).abs().to_f64() / eps::<T>()
                 });
             }
+            // The shadow set -p/|p|^2, relative to its length.
+            if !rn.is_zero() {
+                let ps = q.to_mrp_shadow();
+                let rn2 = &rn * &rn;
+                for i in 0..3 {
+                    let reference = -(&r[i] / &rn2);
+                    let e = &(&hp(ps[i].to_f64()) - &reference) * &rn;
+                    shadow_errs.push(e.abs().to_f64() / eps::<T>());
+                }
+            }
             // from_mrp on the rounded p.
             let hpv = hv(p);
             let s = &(&(&hpv[0] * &hpv[0]) + &(&hpv[1] * &hpv[1])) + &(&hpv[2] * &hpv[2]);
@@ -203,6 +280,7 @@ fn mrp_bands<T: Real>() {
         }
         check_band("to_mrp (relative to |p|)", band, ty, to_errs, 2.0);
         check_band("from_mrp", band, ty, from_errs, 2.0);
+        check_band("to_mrp_shadow (relative)", band, ty, shadow_errs, 3.0);
     }
 }
 
@@ -324,6 +402,11 @@ fn slerp_f32() {
 fn slerp_f64() {
     slerp_bands::<f64>();
     slerp_long_band::<f64>();
+}
+#[test]
+fn squad() {
+    squad_band::<f32>();
+    squad_band::<f64>();
 }
 #[test]
 fn mrp() {
