@@ -18,7 +18,7 @@ use crate::{Quat, Real};
 /// let p = t.transform_point([1.0, 0.0, 0.0]);
 /// assert!((p[0] - 1.0).abs() < 1e-15 && (p[1] - 1.0).abs() < 1e-15);
 /// ```
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Rigid<T> {
     /// The rotation, a unit quaternion, applied first.
@@ -86,6 +86,14 @@ impl<T: Real> Rigid<T> {
     #[inline]
     pub fn transform_vector(self, v: Vec3<T>) -> Vec3<T> {
         self.rotation.rotate(v)
+    }
+}
+
+impl<T: Real> Default for Rigid<T> {
+    /// The identity transform (as nalgebra's `Isometry3`), not the zero quaternion.
+    #[inline]
+    fn default() -> Self {
+        Self::IDENTITY
     }
 }
 

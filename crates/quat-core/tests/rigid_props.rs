@@ -73,8 +73,5 @@ fn identity_is_neutral() {
     let t = Rigid::new(Quat::from_axis_angle([1.0, 1.0, 0.0], 0.3), [1.0, 2.0, 3.0]);
     assert_eq!(Rigid::identity() * t, t);
     assert_eq!(t * Rigid::IDENTITY, t);
-    assert_eq!(
-        Rigid::<f32>::default().rotation,
-        Quat::new(0.0, 0.0, 0.0, 0.0)
-    );
+    assert_eq!(Rigid::<f32>::default(), Rigid::IDENTITY);
 }
