@@ -46,9 +46,11 @@ compile_error!(
 mod convert;
 mod eigen;
 pub mod interop;
+mod interp;
 pub mod ortho;
 mod quat;
 mod real;
+mod rigid;
 pub mod stats;
 pub mod vec3;
 
@@ -56,4 +58,5 @@ pub use convert::euler::{Axis, EulerSeq, EulerSeqError, Frame};
 pub use convert::matrix::{rotation_matrix_from_axis_angle, rotation_matrix_from_rotvec};
 pub use quat::Quat;
 pub use real::Real;
+pub use rigid::Rigid;
 pub use vec3::{Mat3, Vec3};

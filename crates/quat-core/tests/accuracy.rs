@@ -8,6 +8,8 @@ mod common;
 mod algebra;
 #[path = "accuracy/euler.rs"]
 mod euler;
+#[path = "accuracy/interp.rs"]
+mod interp;
 #[path = "accuracy/matrix.rs"]
 mod matrix;
 #[path = "accuracy/mean.rs"]

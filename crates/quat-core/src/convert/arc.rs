@@ -1,0 +1,132 @@
+//! The shortest-arc rotation taking one direction onto another.
+
+use crate::vec3::{self, Vec3};
+use crate::{Quat, Real};
+
+impl<T: Real> Quat<T> {
+    /// The rotation by the smallest angle that turns the direction of `from` onto the direction of
+    /// `to` (neither need be unit length), about the axis `from x to`.
+    ///
+    /// `q = normalize(|a||b| + a.b, a x b)`, which is `(cos(t/2), sin(t/2) n)` scaled by
+    /// `2 |a||b| cos(t/2)`, evaluated without the two cancellations that make the textbook form
+    /// inaccurate near 180 degrees:
+    /// - the cross product is computed with exact products (Dekker's two-product), so the tiny
+    ///   axis of nearly opposite vectors keeps full relative precision (the inputs are first scaled
+    ///   by a power of two, exactly);
+    /// - for `a.b < 0` the scalar part is `|a x b|^2 / (|a||b| - a.b)`, the same value without
+    ///   cancellation.
+    ///
+    /// For exactly opposite directions the result is the half turn about an axis perpendicular to
+    /// `from`: `from` crossed with the coordinate axis of its smallest component (that cross product
+    /// is at least `0.8 |from|` long). Rotation error within 2 eps of the exact shortest arc of the
+    /// given (rounded) vectors for every angle, 180 degrees included; `|q|` within 2 eps of 1. Zero
+    /// or non-finite vectors give NaN; see [`Quat::try_from_rotation_arc`].
+    ///
+    /// ```
+    /// use quat_core::Quat;
+    /// let q = Quat::from_rotation_arc([2.0, 0.0, 0.0], [0.0, 3.0, 0.0]);
+    /// let v = q.rotate([1.0f64, 0.0, 0.0]);
+    /// assert!(v[0].abs() < 1e-15 && (v[1] - 1.0).abs() < 1e-15);
+    /// let h = Quat::from_rotation_arc([0.0, 0.0, 1.0], [0.0, 0.0, -1.0f64]); // half turn
+    /// assert!(h.w.abs() < 1e-16 && (h.rotate([0.0, 0.0, 1.0])[2] + 1.0).abs() < 1e-15);
+    /// ```
+    #[inline]
+    pub fn from_rotation_arc(from: Vec3<T>, to: Vec3<T>) -> Self {
+        Self::try_from_rotation_arc(from, to).unwrap_or(Self::nan())
+    }
+
+    /// As [`Quat::from_rotation_arc`], but `None` when either vector is zero or not finite.
+    ///
+    /// ```
+    /// use quat_core::Quat;
+    /// assert!(Quat::try_from_rotation_arc([0.0f32; 3], [1.0, 0.0, 0.0]).is_none());
+    /// ```
+    #[inline]
+    pub fn try_from_rotation_arc(from: Vec3<T>, to: Vec3<T>) -> Option<Self> {
+        let na = vec3::norm(from);
+        let nb = vec3::norm(to);
+        if !(na > T::ZERO && na.is_finite() && nb > T::ZERO && nb.is_finite()) {
+            return None;
+        }
+        let a = pow2_normalize(from, na);
+        let b = pow2_normalize(to, nb);
+        let n = exact_cross(a, b);
+        let d = vec3::dot(a, b);
+        let ab = vec3::norm(a) * vec3::norm(b);
+        let w = if d >= T::ZERO {
+            ab + d
+        } else {
+            vec3::dot(n, n) / (ab - d)
+        };
+        Some(match Self::from_parts(w, n).try_normalize() {
+            Some(q) => q,
+            None => Self::from_parts(T::ZERO, perpendicular(a)),
+        })
+    }
+}
+
+/// `v 2^-e` with `2^e <= n = |v| < 2^(e+1)`, exact: `|result|` in `[1, 2)` (below 1 only for a
+/// subnormal `f64` norm), so that the products of [`exact_cross`] neither overflow nor lose
+/// bits to underflow. Two factors, because `2^-e` alone may be out of range for `f32`.
+#[inline]
+fn pow2_normalize<T: Real>(v: Vec3<T>, n: T) -> Vec3<T> {
+    let e = ((n.to_f64().to_bits() >> 52) & 0x7ff) as i64 - 1023;
+    let h = -e / 2;
+    let pow2 = |k: i64| T::from_f64(f64::from_bits(((k + 1023) as u64) << 52));
+    vec3::scale(vec3::scale(v, pow2(h)), pow2(-e - h))
+}
+
+/// Dekker's splitting constant `2^ceil(p/2) + 1` for a `p`-bit significand.
+#[inline]
+fn splitter<T: Real>() -> T {
+    T::from_f64(if T::EPSILON.to_f64() < 1e-10 {
+        134_217_729.0
+    } else {
+        4_097.0
+    })
+}
+
+/// `(p, e)` with `p = fl(x y)` and `p + e = x y` exactly (Dekker 1971, "A floating-point technique
+/// for extending the available precision", Numer. Math. 18), for `|x|, |y| < 2`.
+#[inline]
+fn two_product<T: Real>(x: T, y: T) -> (T, T) {
+    let split = |v: T| {
+        let c = splitter::<T>() * v;
+        let hi = c - (c - v);
+        (hi, v - hi)
+    };
+    let p = x * y;
+    let (xh, xl) = split(x);
+    let (yh, yl) = split(y);
+    (p, ((xh * yh - p) + xh * yl + xl * yh) + xl * yl)
+}
+
+/// `a x b` with each component within about 1 ulp of its exact value, however much it cancels.
+#[inline]
+fn exact_cross<T: Real>(a: Vec3<T>, b: Vec3<T>) -> Vec3<T> {
+    let det = |p: T, q: T, r: T, s: T| {
+        let (ph, pl) = two_product(p, q);
+        let (rh, rl) = two_product(r, s);
+        (ph - rh) + (pl - rl)
+    };
+    [
+        det(a[1], b[2], a[2], b[1]),
+        det(a[2], b[0], a[0], b[2]),
+        det(a[0], b[1], a[1], b[0]),
+    ]
+}
+/// A unit vector perpendicular to `a`: `a` crossed with the coordinate axis of its
+/// smallest component (that cross product is at least `sqrt(2/3) |a|` long).
+#[inline]
+fn perpendicular<T: Real>(a: Vec3<T>) -> Vec3<T> {
+    let (x, y, z) = (a[0].abs(), a[1].abs(), a[2].abs());
+    let e = if x <= y && x <= z {
+        [T::ONE, T::ZERO, T::ZERO]
+    } else if y <= z {
+        [T::ZERO, T::ONE, T::ZERO]
+    } else {
+        [T::ZERO, T::ZERO, T::ONE]
+    };
+    let c = vec3::cross(a, e);
+    vec3::scale(c, T::ONE / vec3::norm(c))
+}
