@@ -43,6 +43,7 @@ compile_error!(
     "quat-core needs its math functions from `std` or `libm`: enable one of those features"
 );
 
+pub mod batch;
 mod convert;
 mod eigen;
 pub mod interop;

@@ -23,6 +23,7 @@ mod sealed {
 /// ```
 pub trait Real:
     sealed::Sealed
+    + crate::batch::vmath::VMath
     + Copy
     + Default
     + Debug

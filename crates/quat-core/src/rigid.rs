@@ -89,6 +89,74 @@ impl<T: Real> Rigid<T> {
     }
 }
 
+impl<T: Real> Rigid<T> {
+    /// The homogeneous 4x4 matrix `[[R, d], [0, 1]]`, row-major, acting on column vectors
+    /// `(x, 1)`: `R = rotation.to_matrix()` (2 eps per element for a unit rotation), `d` exact.
+    ///
+    /// ```
+    /// use quat_core::{Quat, Rigid};
+    /// let t = Rigid::new(Quat::<f64>::identity(), [1.0, 2.0, 3.0]);
+    /// let h = t.to_homogeneous();
+    /// assert_eq!(h[0], [1.0, 0.0, 0.0, 1.0]);
+    /// assert_eq!(h[3], [0.0, 0.0, 0.0, 1.0]);
+    /// ```
+    #[inline]
+    pub fn to_homogeneous(self) -> [[T; 4]; 4] {
+        let r = self.rotation.to_matrix();
+        let d = self.translation;
+        [
+            [r[0][0], r[0][1], r[0][2], d[0]],
+            [r[1][0], r[1][1], r[1][2], d[1]],
+            [r[2][0], r[2][1], r[2][2], d[2]],
+            [T::ZERO, T::ZERO, T::ZERO, T::ONE],
+        ]
+    }
+
+    /// The rigid displacement of a homogeneous 4x4 matrix `[[R, d], [0, 1]]` (row-major): the
+    /// rotation by [`Quat::from_matrix`] (2 eps for an orthonormal `R`), the translation exact. The
+    /// bottom row is not read; see [`Rigid::try_from_homogeneous`] for a checked form.
+    ///
+    /// ```
+    /// use quat_core::{Quat, Rigid};
+    /// let t = Rigid::new(Quat::from_axis_angle([0.0, 0.0, 1.0], 0.5f64), [1.0, 2.0, 3.0]);
+    /// let back = Rigid::from_homogeneous(&t.to_homogeneous());
+    /// assert!(back.rotation.angle_between(t.rotation) < 1e-15 && back.translation == t.translation);
+    /// ```
+    #[inline]
+    pub fn from_homogeneous(h: &[[T; 4]; 4]) -> Self {
+        let r = [
+            [h[0][0], h[0][1], h[0][2]],
+            [h[1][0], h[1][1], h[1][2]],
+            [h[2][0], h[2][1], h[2][2]],
+        ];
+        Self::new(Quat::from_matrix(&r), [h[0][3], h[1][3], h[2][3]])
+    }
+
+    /// As [`Rigid::from_homogeneous`], but `None` unless the bottom row is exactly `[0, 0, 0, 1]`,
+    /// the translation is finite and `R` is a rotation within `tol` ([`crate::ortho::is_rotation`]).
+    ///
+    /// ```
+    /// use quat_core::Rigid;
+    /// let mut h = Rigid::<f64>::identity().to_homogeneous();
+    /// h[3][0] = 0.5; // a projective row
+    /// assert!(Rigid::try_from_homogeneous(&h, 1e-9).is_none());
+    /// ```
+    #[inline]
+    pub fn try_from_homogeneous(h: &[[T; 4]; 4], tol: T) -> Option<Self> {
+        let bottom = h[3] == [T::ZERO, T::ZERO, T::ZERO, T::ONE];
+        let d = [h[0][3], h[1][3], h[2][3]];
+        if !bottom || !d.iter().all(|v| v.is_finite()) {
+            return None;
+        }
+        let r = [
+            [h[0][0], h[0][1], h[0][2]],
+            [h[1][0], h[1][1], h[1][2]],
+            [h[2][0], h[2][1], h[2][2]],
+        ];
+        Quat::try_from_matrix(&r, tol).map(|q| Self::new(q, d))
+    }
+}
+
 impl<T: Real> Default for Rigid<T> {
     /// The identity transform (as nalgebra's `Isometry3`), not the zero quaternion.
     #[inline]

@@ -66,6 +66,21 @@ proptest! {
         prop_assert!(id.rotation.angle_between(Quat::identity()) < 1e-15);
         prop_assert!(close(id.translation, &[0.0; 3], 1e-12));
     }
+
+    #[test]
+    fn homogeneous_matches_nalgebra(t in rigid()) {
+        let h = t.to_homogeneous();
+        let theirs = to_na(t).to_homogeneous();
+        for i in 0..4 {
+            for j in 0..4 {
+                // nalgebra stores column-major; (i, j) indexes row i, column j in both.
+                prop_assert!((h[i][j] - theirs[(i, j)]).abs() <= 4.0 * f64::EPSILON * (1.0 + h[i][j].abs()));
+            }
+        }
+        let back = Rigid::try_from_homogeneous(&h, 1e-12).unwrap();
+        prop_assert!(back.rotation.angle_between(t.rotation) < 8.0 * f64::EPSILON);
+        prop_assert_eq!(back.translation, t.translation);
+    }
 }
 
 #[test]

@@ -1,0 +1,145 @@
+//! Batch algebra: compose, rotate, inverse, normalise, canonical sign, angle.
+//!
+//! These are short, branch-free loops over rows; LLVM vectorises them across rows, and at large
+//! sizes they run at the memory bandwidth.
+
+use super::{kernel, same_len, BatchError, Order};
+use crate::{Quat, Real};
+
+kernel! {
+    /// `out[i] = a[i] * b[i]` (Hamilton product; rotation `b[i]` first, then `a[i]`), each slice in
+    /// its own [`Order`]. Bound as [`Quat`]'s `*`: 2 eps.
+    pub fn compose<T: Real>(
+        a: &[[T; 4]],
+        a_order: Order,
+        b: &[[T; 4]],
+        b_order: Order,
+        out: &mut [[T; 4]],
+        out_order: Order,
+    ) -> Result<(), BatchError> {
+        same_len("b", a.len(), b.len())?;
+        same_len("out", a.len(), out.len())?;
+        for ((o, p), q) in out.iter_mut().zip(a).zip(b) {
+            *o = out_order.store(a_order.load(p) * b_order.load(q));
+        }
+        Ok(())
+    }
+}
+
+kernel! {
+    /// `out[i] = p * b[i]` for one rotation `p` (`p_first = false`) or `out[i] = b[i] * p`
+    /// (`p_first = true`: `p` applied first). 2 eps.
+    pub fn compose_one<T: Real>(
+        p: Quat<T>,
+        p_first: bool,
+        b: &[[T; 4]],
+        b_order: Order,
+        out: &mut [[T; 4]],
+        out_order: Order,
+    ) -> Result<(), BatchError> {
+        same_len("out", b.len(), out.len())?;
+        if p_first {
+            for (o, q) in out.iter_mut().zip(b) {
+                *o = out_order.store(b_order.load(q) * p);
+            }
+        } else {
+            for (o, q) in out.iter_mut().zip(b) {
+                *o = out_order.store(p * b_order.load(q));
+            }
+        }
+        Ok(())
+    }
+}
+
+kernel! {
+    /// `out[i] = q[i] v[i] q[i]*` for unit quaternions ([`Quat::rotate`]; 3 eps of `|v|`).
+    pub fn rotate<T: Real>(
+        q: &[[T; 4]],
+        order: Order,
+        v: &[[T; 3]],
+        out: &mut [[T; 3]],
+    ) -> Result<(), BatchError> {
+        same_len("v", q.len(), v.len())?;
+        same_len("out", q.len(), out.len())?;
+        for ((o, q), v) in out.iter_mut().zip(q).zip(v) {
+            *o = order.load(q).rotate(*v);
+        }
+        Ok(())
+    }
+}
+
+kernel! {
+    /// `out[i] = R v[i]` for one rotation: the quaternion becomes a matrix once (fewer operations
+    /// per vector than the quaternion form from two vectors on). 3 eps of `|v|`.
+    pub fn rotate_by_one<T: Real>(
+        q: Quat<T>,
+        v: &[[T; 3]],
+        out: &mut [[T; 3]],
+    ) -> Result<(), BatchError> {
+        same_len("out", v.len(), out.len())?;
+        let m = q.to_matrix();
+        for (o, v) in out.iter_mut().zip(v) {
+            *o = crate::vec3::mat_vec(&m, *v);
+        }
+        Ok(())
+    }
+}
+
+kernel! {
+    /// `out[i] = q[i]^-1 = q[i]* / |q[i]|^2` (NaN rows for zero quaternions).
+    pub fn inverse<T: Real>(
+        q: &[[T; 4]],
+        order: Order,
+        out: &mut [[T; 4]],
+    ) -> Result<(), BatchError> {
+        same_len("out", q.len(), out.len())?;
+        for (o, q) in out.iter_mut().zip(q) {
+            let q = order.load(q);
+            let r = T::ONE / q.norm_squared();
+            *o = order.store(q.conjugate().scale(r));
+        }
+        Ok(())
+    }
+}
+
+kernel! {
+    /// `out[i] = q[i] / |q[i]|` (NaN rows for zero or non-finite quaternions).
+    pub fn normalize<T: Real>(
+        q: &[[T; 4]],
+        order: Order,
+        out: &mut [[T; 4]],
+    ) -> Result<(), BatchError> {
+        same_len("out", q.len(), out.len())?;
+        for (o, q) in out.iter_mut().zip(q) {
+            *o = order.store(order.load(q).normalize());
+        }
+        Ok(())
+    }
+}
+
+kernel! {
+    /// `out[i]` = the canonical sign of `q[i]` ([`Quat::canonical`]: `w > 0`, or the first non-zero
+    /// of `x, y, z` positive). Exact.
+    pub fn canonical<T: Real>(
+        q: &[[T; 4]],
+        order: Order,
+        out: &mut [[T; 4]],
+    ) -> Result<(), BatchError> {
+        same_len("out", q.len(), out.len())?;
+        for (o, q) in out.iter_mut().zip(q) {
+            *o = order.store(order.load(q).canonical());
+        }
+        Ok(())
+    }
+}
+
+kernel! {
+    /// `out[i]` = the rotation angle of `q[i]` in `[0, pi]` ([`Quat::angle`]; relative 2 eps).
+    pub fn angle<T: Real>(q: &[[T; 4]], order: Order, out: &mut [T]) -> Result<(), BatchError> {
+        same_len("out", q.len(), out.len())?;
+        for (o, q) in out.iter_mut().zip(q) {
+            *o = order.load(q).angle();
+        }
+        Ok(())
+    }
+}

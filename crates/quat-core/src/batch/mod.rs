@@ -1,0 +1,113 @@
+//! Slice kernels: the scalar operations applied to whole arrays, laid out as numpy's C order.
+//!
+//! Quaternions are `&[[T; 4]]` in the [`Order`] the caller names (so Python never copies to
+//! reorder), vectors `&[[T; 3]]`, matrices `&[[T; 9]]` (row-major). The caller gives the output
+//! slices: nothing allocates. A length mismatch is a [`BatchError`], never a panic. Each kernel meets
+//! the error bound of its scalar twin (the tests compare them element by element on every
+//! [`SimdPath`] this CPU supports) and runs on the best path detected at run time.
+//!
+//! ```
+//! use quat_core::batch::{self, Order};
+//! let q = [[1.0f64, 0.0, 0.0, 0.0], [0.0, 0.0, 0.0, 1.0]];
+//! let mut out = [[0.0; 4]; 2];
+//! batch::compose(&q, Order::Wxyz, &q, Order::Wxyz, &mut out, Order::Wxyz).unwrap();
+//! assert_eq!(out[1], [-1.0, 0.0, 0.0, 0.0]); // k * k = -1
+//! ```
+
+mod algebra;
+mod dispatch;
+mod euler;
+pub(crate) mod vmath;
+
+pub use algebra::{
+    angle, canonical, compose, compose_one, inverse, normalize, rotate, rotate_by_one,
+};
+#[cfg(feature = "std")]
+pub use dispatch::force_path;
+pub(crate) use dispatch::kernel;
+pub use dispatch::{active_path, best_path, SimdPath, UnsupportedPath};
+pub use euler::quat_to_euler;
+
+use crate::{Quat, Real};
+use core::fmt;
+
+/// Rows per lane group: kernels with a fallback decide per group of this many rows whether the
+/// branch-free path applies.
+pub(crate) const LANES: usize = 8;
+
+/// The storage order of the four components of a quaternion row.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
+pub enum Order {
+    /// `[w, x, y, z]`: scalar first (the default; the maths, Eigen's constructor, numpy-quaternion).
+    #[default]
+    Wxyz,
+    /// `[x, y, z, w]`: scalar last (ROS, scipy, Eigen storage).
+    Xyzw,
+}
+
+impl Order {
+    /// Reads a row as a quaternion.
+    #[inline(always)]
+    pub fn load<T: Real>(self, a: &[T; 4]) -> Quat<T> {
+        match self {
+            Order::Wxyz => Quat::from_wxyz(*a),
+            Order::Xyzw => Quat::from_xyzw(*a),
+        }
+    }
+
+    /// Writes a quaternion as a row.
+    #[inline(always)]
+    pub fn store<T: Real>(self, q: Quat<T>) -> [T; 4] {
+        match self {
+            Order::Wxyz => q.to_wxyz(),
+            Order::Xyzw => q.to_xyzw(),
+        }
+    }
+}
+
+/// Why a batch kernel refused its arguments. Nothing was written.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum BatchError {
+    /// Two slices that must have the same number of rows do not.
+    LengthMismatch {
+        /// Which argument (for example `"out"`).
+        argument: &'static str,
+        /// The number of rows expected (that of the first input).
+        expected: usize,
+        /// The number of rows given.
+        found: usize,
+    },
+}
+
+impl fmt::Display for BatchError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            BatchError::LengthMismatch {
+                argument,
+                expected,
+                found,
+            } => write!(f, "`{argument}` has {found} rows, expected {expected}"),
+        }
+    }
+}
+
+#[cfg(feature = "std")]
+impl std::error::Error for BatchError {}
+
+/// `Ok` when `found == expected`, else the error naming `argument`.
+#[inline]
+pub(crate) fn same_len(
+    argument: &'static str,
+    expected: usize,
+    found: usize,
+) -> Result<(), BatchError> {
+    if expected == found {
+        Ok(())
+    } else {
+        Err(BatchError::LengthMismatch {
+            argument,
+            expected,
+            found,
+        })
+    }
+}
