@@ -341,7 +341,7 @@ fn canonical<T: Real + RealField>(q: [f64; 4], zero_mask: u8) -> R {
     let c = q.canonical();
     prop_assert!(c == q || c == -q);
     let lead = c.to_wxyz().into_iter().find(|x| *x != T::ZERO);
-    prop_assert!(lead.map_or(true, |x| x > T::ZERO), "{:?}", c);
+    prop_assert!(lead.is_none_or(|x| x > T::ZERO), "{:?}", c);
     // The same rotation in nalgebra's eyes.
     if q.norm() > T::ZERO {
         let (u, cu) = (q.normalize(), c.normalize());

@@ -176,7 +176,7 @@ proptest! {
         let dup: Vec<Quat<f64>> = qs
             .iter()
             .enumerate()
-            .flat_map(|(i, &q)| std::iter::repeat(q).take(i + 1))
+            .flat_map(|(i, &q)| std::iter::repeat_n(q, i + 1))
             .collect();
         prop_assert!(mw.angle_between(mean(&dup, None)) < 1e-14);
     }

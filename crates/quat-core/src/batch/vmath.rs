@@ -4,7 +4,10 @@
 //! to libm stops vectorisation). Coefficients are our own Chebyshev fits (mpmath `chebyfit`) of
 //! `(atan(t) - t)/t^3` on `t^2 in [0, tan^2(pi/8)]` and of `(sin r - r)/r^3`, `(cos r - 1 + r^2/2)/r^4`
 //! on `r^2 in [0, (pi/4)^2]`; their truncation error is below 0.05 ulp. Measured error: within 1.5
-//! ulp for `atan2` and 1 ulp for `sin_cos` (tests in `tests/batch_vmath.rs`).
+//! ulp for `atan2` and 1 ulp for `sin_cos` (the unit tests below).
+
+// The coefficients keep the digits of the fit; rounding them to the type is the compiler's job.
+#![allow(clippy::excessive_precision)]
 
 use crate::Real;
 
@@ -125,9 +128,9 @@ vmath!(
         2.0222662487959506e-21
     ),
     0.41421356237309503,
-    (0.7853981633974483, 3.061616997868383e-17),
-    (1.5707963267948966, 6.123233995736766e-17),
-    (3.141592653589793, 1.2246467991473532e-16)
+    (core::f64::consts::FRAC_PI_4, 3.061616997868383e-17),
+    (core::f64::consts::FRAC_PI_2, 6.123233995736766e-17),
+    (core::f64::consts::PI, 1.2246467991473532e-16)
 );
 
 vmath!(
@@ -161,9 +164,9 @@ vmath!(
         -8.705515752716053e-10
     ),
     0.41421356,
-    (0.7853982, -2.1855694e-8),
-    (1.5707964, -4.371139e-8),
-    (3.1415927, -8.742278e-8)
+    (core::f32::consts::FRAC_PI_4, -2.1855694e-8),
+    (core::f32::consts::FRAC_PI_2, -4.371139e-8),
+    (core::f32::consts::PI, -8.742278e-8)
 );
 
 #[cfg(all(test, feature = "std"))]

@@ -257,7 +257,7 @@ fn to_euler_bands<T: Real>() {
     for seq in EulerSeq::ALL {
         for _ in 0..n {
             let s = singular(seq)[(rng.next_u64() & 1) as usize];
-            let delta = if rng.next_u64() % 8 == 0 {
+            let delta = if rng.next_u64().is_multiple_of(8) {
                 0.0
             } else {
                 rng.sign() * rng.log_uniform(1e-9, 1e-1)
