@@ -1,6 +1,6 @@
 //! The accuracy contract of DESIGN.md section 3, enforced per operation and band in f32 and f64.
-//! `cargo test -p quat-core --test accuracy -- --nocapture --test-threads 1` prints the table of
-//! measured maxima (in eps of the type) that ACCURACY.md records.
+//! `cargo test -p quat-core --test accuracy -- --nocapture --test-threads 1` prints one row per
+//! operation, band and type; `python3 scripts/accuracy_table.py` runs it and writes ACCURACY.md.
 
 mod common;
 

@@ -323,7 +323,8 @@ pub fn check_band(
         max = max.max(e);
         count += 1;
     }
-    println!("| {op} | {band} | {ty} | {count} | {max:.2} | {bound} |");
+    // Tab-separated so that scripts/accuracy_table.py can read names that contain `|`.
+    println!("ACCURACY\t{op}\t{band}\t{ty}\t{count}\t{max:.2}\t{bound}");
     assert!(
         max <= bound,
         "{op} [{band}, {ty}]: max error {max:.3} eps exceeds the bound {bound} eps"
