@@ -46,6 +46,7 @@ compile_error!(
 pub mod batch;
 mod convert;
 mod eigen;
+mod exact;
 pub mod interop;
 mod interp;
 pub mod ortho;

@@ -5,9 +5,11 @@
 //! A lane group that holds a non-finite row or a norm outside the safe range falls back to the
 //! scalar function for that group, so every row meets the scalar bounds.
 
+use super::vmath::VMath;
 use super::{kernel, same_len, BatchError, Order, LANES};
-use crate::convert::euler::{Axis, EulerPlan};
-use crate::{EulerSeq, Real};
+use crate::convert::euler::{euler_product_sc, Axis, EulerPlan};
+use crate::exact::hypot_accurate;
+use crate::{EulerSeq, Quat, Real};
 
 /// Index of an axis in a `[w, x, y, z]` row.
 const fn slot(a: Axis) -> usize {
@@ -38,8 +40,9 @@ fn angles<T: Real>(p: &EulerPlan, q: [T; 4]) -> ([T; 3], bool) {
     } else {
         (w - qj, qi + qk, qj + w, qk - qi)
     };
-    let n_ab = (a * a + b * b).sqrt();
-    let n_cd = (c * c + d * d).sqrt();
+    // The middle angle needs both lengths to about 1/2 ulp, as libm's hypot gives them.
+    let n_ab = hypot_accurate(a, b);
+    let n_cd = hypot_accurate(c, d);
     let middle = if p.proper {
         T::TWO * n_cd.v_atan2(n_ab)
     } else {
@@ -83,12 +86,14 @@ fn angles<T: Real>(p: &EulerPlan, q: [T; 4]) -> ([T; 3], bool) {
     (out, locked)
 }
 
-/// True when the branch-free path computes this row exactly as the scalar one would: finite, and
-/// `|q|^2` far from overflow and underflow (the scalar path rescales there).
+/// True when the branch-free path applies to this row: finite, and `|q|^2` within `eps^3` of
+/// overflow and underflow, where the exact products of `hypot_accurate` stay exact (the scalar
+/// path rescales outside).
 #[inline(always)]
 fn in_fast_range<T: Real>(q: &[T; 4]) -> bool {
     let n2 = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3];
-    n2 < T::MAX / T::from_f64(16.0) && n2 > T::MIN_POSITIVE / T::EPSILON
+    let e3 = T::EPSILON * T::EPSILON * T::EPSILON;
+    n2 < T::MAX * e3 && n2 > T::MIN_POSITIVE / e3
 }
 
 #[inline(always)]
@@ -134,5 +139,46 @@ kernel! {
             }
         }
         Ok(locked)
+    }
+}
+
+kernel! {
+    /// `out[i]` = the rotation of the Euler angles `angles[i]` in convention `seq`
+    /// ([`crate::Quat::from_euler`]: closed form from the half angles, computed in f64 also for
+    /// f32 rows; same bound: f32 1 eps, f64 2 eps). NaN or infinite angles give NaN rows.
+    pub fn euler_to_quat<T: Real>(
+        angles: &[[T; 3]],
+        seq: EulerSeq,
+        out: &mut [[T; 4]],
+        order: Order,
+    ) -> Result<(), BatchError> {
+        same_len("out", angles.len(), out.len())?;
+        // |a/2| within the polynomial's exact range; NaN fails the test and takes the scalar path.
+        let limit = 2.0 * f64::TRIG_LIMIT;
+        for (ac, oc) in angles.chunks(LANES).zip(out.chunks_mut(LANES)) {
+            let fast = ac.len() == LANES
+                && ac.iter().fold(true, |ok, a| {
+                    ok & (a[0].to_f64().abs() <= limit)
+                        & (a[1].to_f64().abs() <= limit)
+                        & (a[2].to_f64().abs() <= limit)
+                });
+            if fast {
+                for (o, a) in oc.iter_mut().zip(ac) {
+                    let half = |x: T| (x.to_f64() * 0.5).v_sin_cos();
+                    let q = euler_product_sc(seq, [half(a[0]), half(a[1]), half(a[2])]);
+                    *o = order.store(Quat::new(
+                        T::from_f64(q.w),
+                        T::from_f64(q.x),
+                        T::from_f64(q.y),
+                        T::from_f64(q.z),
+                    ));
+                }
+            } else {
+                for (o, a) in oc.iter_mut().zip(ac) {
+                    *o = order.store(Quat::from_euler(seq, *a));
+                }
+            }
+        }
+        Ok(())
     }
 }

@@ -26,7 +26,7 @@ pub use algebra::{
 pub use dispatch::force_path;
 pub(crate) use dispatch::kernel;
 pub use dispatch::{active_path, best_path, SimdPath, UnsupportedPath};
-pub use euler::quat_to_euler;
+pub use euler::{euler_to_quat, quat_to_euler};
 
 use crate::{Quat, Real};
 use core::fmt;

@@ -2,13 +2,14 @@
 //!
 //! Written with selects instead of branches so that LLVM vectorises the loops that call them (a call
 //! to libm stops vectorisation). Coefficients are our own Chebyshev fits (mpmath `chebyfit`) of
-//! `(atan(t) - t)/t^3` on `t^2 in [0, tan^2(pi/8)]` and of `(sin r - r)/r^3`, `(cos r - 1 + r^2/2)/r^4`
+//! `(atan(t) - t)/t^3` on `t^2 in [0, 1/4]` and of `(sin r - r)/r^3`, `(cos r - 1 + r^2/2)/r^4`
 //! on `r^2 in [0, (pi/4)^2]`; their truncation error is below 0.05 ulp. Measured error: within 1.5
 //! ulp for `atan2` and 1 ulp for `sin_cos` (the unit tests below).
 
 // The coefficients keep the digits of the fit; rounding them to the type is the compiler's job.
 #![allow(clippy::excessive_precision)]
 
+use crate::exact::{two_product, two_sum};
 use crate::Real;
 
 /// Polynomial elementary functions for one type: a supertrait of [`Real`], sealed (this module is
@@ -32,8 +33,8 @@ fn horner<T: Real>(s: T, c: &[T]) -> T {
 }
 
 macro_rules! vmath {
-    ($t:ident, $bits:ident, $magic:expr, $limit:expr, $atan:expr, $sin:expr, $cos:expr,
-     $pio2:expr, $tan_pi_8:expr, $pi_4:expr, $pi_2:expr, $pi:expr) => {
+    ($t:ident, $magic:expr, $limit:expr, $atan:expr, $sin:expr, $cos:expr,
+     $pio2:expr, $pi_4:expr) => {
         impl VMath for $t {
             const TRIG_LIMIT: Self = $limit;
 
@@ -41,26 +42,34 @@ macro_rules! vmath {
             fn v_atan2(self, x: Self) -> Self {
                 let y = self;
                 let (ax, ay) = (x.abs(), y.abs());
+                // Selects, not min/max, so that a NaN on either side reaches the result.
                 let swap = ay > ax;
-                let (num, den) = if swap { (ay.min(ax), ay) } else { (ay, ax) };
-                // Second reduction atan(a) = pi/4 + atan((a - 1)/(a + 1)) for a > tan(pi/8), with a
-                // single division either way.
-                let big = num > $tan_pi_8 * den;
-                let t = if big {
-                    (num - den) / (num + den)
-                } else {
-                    num / den
+                let (num, den) = if swap { (ax, ay) } else { (ay, ax) };
+                // atan(num/den) in [0, pi/4]; above num/den = 1/2 reduce by
+                // atan(t) = pi/4 + atan((t - 1)/(t + 1)), where `num - den` is exact (Sterbenz).
+                let big = num >= 0.5 * den && den != 0.0;
+                let n = if big { num - den } else { num };
+                let (dh, dl) = if big { two_sum(num, den) } else { (den, 0.0) };
+                let u = n / dh;
+                // The division's rounding error, recovered exactly and carried as a correction
+                // d/(1 + u^2) (to first order), so that the one final rounding dominates.
+                let (ph, pl) = two_product(u, dh);
+                let d = (((n - ph) - pl) - u * dl) / dh;
+                let u = if den == 0.0 { 0.0 } else { u };
+                let d = if den == 0.0 { 0.0 } else { d };
+                let s = u * u;
+                let p = u * s * horner(s, &$atan) + d * (1.0 - s);
+                // All quadrants at once: result = k pi/4 + sign (u + p), k in 0..=4, one rounding
+                // at the end (k * PI_4_HI is exact).
+                let negx = x.is_sign_negative();
+                let sign: $t = if swap == negx { 1.0 } else { -1.0 };
+                let base: $t = match (swap, negx) {
+                    (false, false) => 0.0,
+                    (true, _) => 2.0,
+                    (false, true) => 4.0,
                 };
-                let t = if den == 0.0 { 0.0 } else { t };
-                let s = t * t;
-                let r = t + t * s * horner(s, &$atan);
-                let r = if big { $pi_4.0 + (r + $pi_4.1) } else { r };
-                let r = if swap { $pi_2.0 - (r - $pi_2.1) } else { r };
-                let r = if x.is_sign_negative() {
-                    $pi.0 - (r - $pi.1)
-                } else {
-                    r
-                };
+                let k = base + if big { sign } else { 0.0 };
+                let r = k * $pi_4.0 + ((sign * p + k * $pi_4.1) + sign * u);
                 r.copysign(y)
             }
 
@@ -71,10 +80,23 @@ macro_rules! vmath {
                 let m = x * core::$t::consts::FRAC_2_PI + $magic;
                 let quadrant = m.to_bits();
                 let k = m - $magic;
-                let r = ((x - k * $pio2.0) - k * $pio2.1) - k * $pio2.2;
+                // Cody-Waite: x - k P1 and k P2 are exact; the rounding of the next subtraction
+                // is kept in `rl`, so that r = rh + rl carries about twice the precision.
+                let (rh, e) = two_sum(x - k * $pio2.0, -(k * $pio2.1));
+                let rl = e - k * $pio2.2;
+                let r = rh;
                 let s = r * r;
-                let sin_r = r + r * s * horner(s, &$sin);
-                let cos_r = (1.0 - 0.5 * s) + s * s * horner(s, &$cos);
+                let hz = 0.5 * s;
+                let w = 1.0 - hz;
+                // 1 - s/2 with its rounding error recovered (Sterbenz, s <= 1).
+                let sin_tail = r * s * horner(s, &$sin);
+                let cos_tail = ((1.0 - w) - hz) + s * s * horner(s, &$cos);
+                // sin(rh + rl) = sin rh + rl cos rh, cos(rh + rl) = cos rh - rl sin rh: rl can
+                // reach a few ulp of 1 for large k, so the corrections use full values, and they
+                // join the small terms so that each result is rounded once.
+                let (sin0, cos0) = (r + sin_tail, w + cos_tail);
+                let sin_r = r + (sin_tail + rl * cos0);
+                let cos_r = w + (cos_tail - rl * sin0);
                 let odd = quadrant & 1 != 0;
                 let (sn, cs) = if odd { (cos_r, -sin_r) } else { (sin_r, cos_r) };
                 let neg = quadrant & 2 != 0;
@@ -90,21 +112,23 @@ macro_rules! vmath {
 
 vmath!(
     f64,
-    u64,
     6755399441055744.0, // 1.5 * 2^52
     1.0e6,
     [
-        -0.019176887119062258989,
-        0.039231658295587191303,
-        -0.050854497379402598613,
-        0.058581489128022098816,
-        -0.066645114473819480001,
-        0.076921831908260865637,
-        -0.090909045781239018905,
-        0.11111111015256361727,
-        -0.14285714284666542922,
-        0.19999999999995520678,
-        -0.33333333333333330160
+        0.0076562953621769764974,
+        -0.021682234961125823571,
+        0.033986343440473413313,
+        -0.041833386159884720870,
+        0.047299538343325618839,
+        -0.052587189042770277741,
+        0.058819133285179959272,
+        -0.066666360878248678006,
+        0.076923062405622835246,
+        -0.090909090460735788208,
+        0.11111111110278944061,
+        -0.14285714285706203860,
+        0.19999999999999969009,
+        -0.33333333333333333314
     ],
     [
         1.5918129294866608667e-10,
@@ -127,24 +151,22 @@ vmath!(
         6.077100506303966e-11,
         2.0222662487959506e-21
     ),
-    0.41421356237309503,
-    (core::f64::consts::FRAC_PI_4, 3.061616997868383e-17),
-    (core::f64::consts::FRAC_PI_2, 6.123233995736766e-17),
-    (core::f64::consts::PI, 1.2246467991473532e-16)
+    // pi/4 = hi + lo; hi has three trailing zero bits, so k * hi is exact for k <= 4.
+    (core::f64::consts::FRAC_PI_4, 3.061616997868383e-17)
 );
 
 vmath!(
     f32,
-    u32,
     12582912.0, // 1.5 * 2^23
     6000.0,
     [
-        0.05048138512,
-        -0.08624676145,
-        0.1107136502,
-        -0.1428415119,
-        0.1999997726,
-        -0.3333333328
+        -0.03274046897,
+        0.06691303999,
+        -0.08932458295,
+        0.1109779975,
+        -0.1428517226,
+        0.1999999163,
+        -0.3333333331
     ],
     [
         2.724992580e-6,
@@ -163,10 +185,8 @@ vmath!(
         -4.453584551811218e-06,
         -8.705515752716053e-10
     ),
-    0.41421356,
-    (core::f32::consts::FRAC_PI_4, -2.1855694e-8),
-    (core::f32::consts::FRAC_PI_2, -4.371139e-8),
-    (core::f32::consts::PI, -8.742278e-8)
+    // pi/4 = hi + lo with a 21-bit hi, so k * hi is exact for k <= 4.
+    (0.785398006439209, 1.5695823663008923e-07)
 );
 
 #[cfg(all(test, feature = "std"))]
@@ -185,11 +205,13 @@ mod tests {
         })
     }
 
+    /// `|got - want|` in units of the last place of `want`.
     fn ulps64(got: f64, want: f64) -> f64 {
         if got == want {
             return 0.0;
         }
-        (got - want).abs() / (f64::EPSILON * want.abs().max(f64::MIN_POSITIVE))
+        let w = want.abs();
+        (got - want).abs() / (f64::from_bits(w.to_bits() + 1) - w)
     }
 
     #[test]
@@ -201,6 +223,18 @@ mod tests {
             worst = worst.max(ulps64(y.v_atan2(x), y.atan2(x)));
         }
         assert!(worst <= 1.5, "atan2 f64: {worst} ulp");
+    }
+
+    #[test]
+    fn atan_ranges_report() {
+        for (lo, hi) in [(0.0, 0.5), (0.5, 1.0), (1.0, 2.0), (2.0, 100.0)] {
+            let mut worst = 0.0f64;
+            for u in points(100_000, 9) {
+                let y = lo + (hi - lo) * u;
+                worst = worst.max(ulps64(y.v_atan2(1.0), y.atan2(1.0)));
+            }
+            println!("atan on [{lo}, {hi}]: {worst:.3} ulp vs libm");
+        }
     }
 
     #[test]
@@ -251,8 +285,8 @@ mod tests {
             let x = ((u - 0.5) * 2.0 * f32::TRIG_LIMIT as f64) as f32;
             let (s, c) = x.v_sin_cos();
             let (ws, wc) = (x as f64).sin_cos();
-            worst =
-                worst.max((s as f64 - ws).abs().max((c as f64 - wc).abs()) / f32::EPSILON as f64);
+            let e = (s as f64 - ws).abs().max((c as f64 - wc).abs()) / f32::EPSILON as f64;
+            worst = worst.max(e);
         }
         assert!(worst <= 1.0, "sin_cos f32: {worst} eps");
         assert!(f64::NAN.v_sin_cos().0.is_nan() && f64::INFINITY.v_sin_cos().1.is_nan());

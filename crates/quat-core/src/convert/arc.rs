@@ -1,5 +1,6 @@
 //! The shortest-arc rotation taking one direction onto another.
 
+use crate::exact::two_product;
 use crate::vec3::{self, Vec3};
 use crate::{Quat, Real};
 
@@ -74,31 +75,6 @@ fn pow2_normalize<T: Real>(v: Vec3<T>, n: T) -> Vec3<T> {
     let h = -e / 2;
     let pow2 = |k: i64| T::from_f64(f64::from_bits(((k + 1023) as u64) << 52));
     vec3::scale(vec3::scale(v, pow2(h)), pow2(-e - h))
-}
-
-/// Dekker's splitting constant `2^ceil(p/2) + 1` for a `p`-bit significand.
-#[inline]
-fn splitter<T: Real>() -> T {
-    T::from_f64(if T::EPSILON.to_f64() < 1e-10 {
-        134_217_729.0
-    } else {
-        4_097.0
-    })
-}
-
-/// `(p, e)` with `p = fl(x y)` and `p + e = x y` exactly (Dekker 1971, "A floating-point technique
-/// for extending the available precision", Numer. Math. 18), for `|x|, |y| < 2`.
-#[inline]
-fn two_product<T: Real>(x: T, y: T) -> (T, T) {
-    let split = |v: T| {
-        let c = splitter::<T>() * v;
-        let hi = c - (c - v);
-        (hi, v - hi)
-    };
-    let p = x * y;
-    let (xh, xl) = split(x);
-    let (yh, yl) = split(y);
-    (p, ((xh * yh - p) + xh * yl + xl * yh) + xl * yl)
 }
 
 /// `a x b` with each component within about 1 ulp of its exact value, however much it cancels.
