@@ -17,6 +17,9 @@
 mod algebra;
 mod dispatch;
 mod euler;
+mod interp;
+mod series;
+mod valid;
 pub(crate) mod vmath;
 
 pub use algebra::{
@@ -27,6 +30,9 @@ pub use dispatch::force_path;
 pub(crate) use dispatch::kernel;
 pub use dispatch::{active_path, best_path, SimdPath, UnsupportedPath};
 pub use euler::quat_to_euler;
+pub use interp::{slerp, slerp_scalar_t};
+pub use series::{resample, unflip, ResampleMethod, UnflipState};
+pub use valid::{matrix_validity, validity};
 
 use crate::{Quat, Real};
 use core::fmt;
@@ -77,6 +83,13 @@ pub enum BatchError {
         /// The number of rows given.
         found: usize,
     },
+    /// A slice that must be sorted (non-decreasing) is not.
+    Unsorted {
+        /// Which argument (for example `"times"`).
+        argument: &'static str,
+        /// The first index whose value is smaller than the one before it.
+        index: usize,
+    },
 }
 
 impl fmt::Display for BatchError {
@@ -87,6 +100,10 @@ impl fmt::Display for BatchError {
                 expected,
                 found,
             } => write!(f, "`{argument}` has {found} rows, expected {expected}"),
+            BatchError::Unsorted { argument, index } => write!(
+                f,
+                "`{argument}` is not sorted: element {index} is smaller than the one before it"
+            ),
         }
     }
 }

@@ -1,0 +1,210 @@
+//! Batch slerp: `Quat::slerp` over rows, with a `t` per row or one `t` for all.
+//!
+//! The rows of a lane group are transposed into component arrays (`[[T; LANES]; 4]`, `w x y z`) so
+//! that LLVM vectorises the branch-free body across rows: shortest-path flip by a select, the half
+//! angle `alpha = 2 atan2(|b - a|, |b + a|)` with the polynomial `v_atan2`, three sines with
+//! `v_sin_cos`, two divisions (not a reciprocal: the weights must be exactly 1 and 0 at `t = 0`
+//! and `t = 1`). A group that holds a row the fast body cannot take (non-finite or zero or
+//! huge/tiny input, `|t|` so large that `t alpha` leaves the range of `v_sin_cos`) falls back to
+//! the scalar [`crate::Quat::slerp`] for that group.
+
+use super::{kernel, same_len, BatchError, Order, LANES};
+use crate::Real;
+
+/// Component arrays of one lane group: `c[k][l]` is component `k` (`w x y z`) of row `l`.
+pub(super) type Lanes<T> = [[T; LANES]; 4];
+
+/// Transposes `LANES` rows (`rows.len() == LANES`) into component arrays.
+#[inline(always)]
+pub(super) fn to_lanes<T: Real>(rows: &[[T; 4]], order: Order) -> Lanes<T> {
+    let mut c = [[T::ZERO; LANES]; 4];
+    match order {
+        Order::Wxyz => {
+            for (l, r) in rows.iter().enumerate().take(LANES) {
+                for k in 0..4 {
+                    c[k][l] = r[k];
+                }
+            }
+        }
+        Order::Xyzw => {
+            for (l, r) in rows.iter().enumerate().take(LANES) {
+                c[0][l] = r[3];
+                for k in 1..4 {
+                    c[k][l] = r[k - 1];
+                }
+            }
+        }
+    }
+    c
+}
+
+/// Writes component arrays back as rows (`rows.len() == LANES`).
+#[inline(always)]
+pub(super) fn from_lanes<T: Real>(c: &Lanes<T>, rows: &mut [[T; 4]], order: Order) {
+    match order {
+        Order::Wxyz => {
+            for (l, r) in rows.iter_mut().enumerate().take(LANES) {
+                *r = [c[0][l], c[1][l], c[2][l], c[3][l]];
+            }
+        }
+        Order::Xyzw => {
+            for (l, r) in rows.iter_mut().enumerate().take(LANES) {
+                *r = [c[1][l], c[2][l], c[3][l], c[0][l]];
+            }
+        }
+    }
+}
+
+/// True when the fast body computes slerp of these inputs as the scalar path does: `|a|^2` and
+/// `|b|^2` normal and far from overflow (so that no norm needs the scalar rescaling; zero and
+/// non-finite rows fail), and `(|t| + 1) pi/2 <= TRIG_LIMIT`.
+#[inline(always)]
+pub(super) fn fast_ok<T: Real>(a: [T; 4], b: [T; 4], t: T) -> bool {
+    let lo = T::MIN_POSITIVE / T::EPSILON;
+    let hi = T::MAX / T::from_f64(16.0);
+    let na = a[0] * a[0] + a[1] * a[1] + a[2] * a[2] + a[3] * a[3];
+    let nb = b[0] * b[0] + b[1] * b[1] + b[2] * b[2] + b[3] * b[3];
+    (na > lo) & (na < hi) & (nb > lo) & (nb < hi) & (t.abs() <= T::TRIG_LIMIT * T::HALF - T::ONE)
+}
+
+/// The branch-free slerp of one row (components in any one order shared by `a`, `b` and the
+/// result): the formula of [`crate::Quat::slerp`] with the polynomial `atan2` and `sin`.
+#[inline(always)]
+pub(super) fn slerp_lane<T: Real>(a: [T; 4], b: [T; 4], t: T) -> [T; 4] {
+    let d = a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3];
+    let b = if d < T::ZERO {
+        [-b[0], -b[1], -b[2], -b[3]]
+    } else {
+        b
+    };
+    let m = [b[0] - a[0], b[1] - a[1], b[2] - a[2], b[3] - a[3]];
+    let p = [b[0] + a[0], b[1] + a[1], b[2] + a[2], b[3] + a[3]];
+    let nm = (m[0] * m[0] + m[1] * m[1] + m[2] * m[2] + m[3] * m[3]).sqrt();
+    let np = (p[0] * p[0] + p[1] * p[1] + p[2] * p[2] + p[3] * p[3]).sqrt();
+    let alpha = T::TWO * nm.v_atan2(np);
+    let s = alpha.v_sin_cos().0;
+    let wa = ((T::ONE - t) * alpha).v_sin_cos().0 / s;
+    let wb = (t * alpha).v_sin_cos().0 / s;
+    let r = [
+        a[0] * wa + b[0] * wb,
+        a[1] * wa + b[1] * wb,
+        a[2] * wa + b[2] * wb,
+        a[3] * wa + b[3] * wb,
+    ];
+    if alpha == T::ZERO {
+        a
+    } else {
+        r
+    }
+}
+
+/// Slerp of a whole lane group in component arrays.
+#[inline(always)]
+pub(super) fn slerp_lanes<T: Real>(a: &Lanes<T>, b: &Lanes<T>, t: &[T; LANES]) -> Lanes<T> {
+    let mut o = [[T::ZERO; LANES]; 4];
+    for l in 0..LANES {
+        let r = slerp_lane(
+            [a[0][l], a[1][l], a[2][l], a[3][l]],
+            [b[0][l], b[1][l], b[2][l], b[3][l]],
+            t[l],
+        );
+        for k in 0..4 {
+            o[k][l] = r[k];
+        }
+    }
+    o
+}
+
+/// Whether every row of a full lane group can take the fast body.
+#[inline(always)]
+pub(super) fn lanes_ok<T: Real>(a: &Lanes<T>, b: &Lanes<T>, t: &[T; LANES]) -> bool {
+    let mut ok = true;
+    for l in 0..LANES {
+        ok &= fast_ok(
+            [a[0][l], a[1][l], a[2][l], a[3][l]],
+            [b[0][l], b[1][l], b[2][l], b[3][l]],
+            t[l],
+        );
+    }
+    ok
+}
+
+/// The shared loop of [`slerp`] and [`slerp_scalar_t`]: `t_at(i)` is the `t` of row `i`.
+#[inline(always)]
+fn slerp_rows<T: Real>(
+    a: &[[T; 4]],
+    a_order: Order,
+    b: &[[T; 4]],
+    b_order: Order,
+    t_at: impl Fn(usize) -> T,
+    out: &mut [[T; 4]],
+    out_order: Order,
+) {
+    for (n, ((ac, bc), oc)) in a
+        .chunks(LANES)
+        .zip(b.chunks(LANES))
+        .zip(out.chunks_mut(LANES))
+        .enumerate()
+    {
+        let base = n * LANES;
+        let mut t = [T::ZERO; LANES];
+        for (l, tl) in t.iter_mut().enumerate().take(ac.len()) {
+            *tl = t_at(base + l);
+        }
+        if ac.len() == LANES {
+            let (la, lb) = (to_lanes(ac, a_order), to_lanes(bc, b_order));
+            if lanes_ok(&la, &lb, &t) {
+                from_lanes(&slerp_lanes(&la, &lb, &t), oc, out_order);
+                continue;
+            }
+        }
+        for (((o, p), q), &tl) in oc.iter_mut().zip(ac).zip(bc).zip(&t) {
+            *o = out_order.store(a_order.load(p).slerp(b_order.load(q), tl));
+        }
+    }
+}
+
+kernel! {
+    /// `out[i] = slerp(a[i], b[i], t[i])`, as [`crate::Quat::slerp`]: shortest path (`b[i]` negated when
+    /// `a[i].b[i] < 0`), half angle `alpha = 2 atan2(|b - a|, |b + a|)`,
+    /// `(sin((1 - t) alpha) a + sin(t alpha) b) / sin(alpha)`, and `a` when `alpha = 0` (so
+    /// `b = +-a` gives `a`, never NaN). Same bounds as the scalar function: rotation error within
+    /// 2 eps (2.5 eps for rotations close to 180 degrees apart), `|r|` within 2 eps of 1, exactly
+    /// `a[i]` at `t = 0` and exactly `b[i]` (or `-b[i]` after the flip) at `t = 1`; `t` outside
+    /// `[0, 1]` extrapolates. Zero or non-finite rows, or a non-finite `t[i]`, give a NaN row.
+    /// Each slice has its own [`Order`].
+    pub fn slerp<T: Real>(
+        a: &[[T; 4]],
+        a_order: Order,
+        b: &[[T; 4]],
+        b_order: Order,
+        t: &[T],
+        out: &mut [[T; 4]],
+        out_order: Order,
+    ) -> Result<(), BatchError> {
+        same_len("b", a.len(), b.len())?;
+        same_len("t", a.len(), t.len())?;
+        same_len("out", a.len(), out.len())?;
+        slerp_rows(a, a_order, b, b_order, |i| t[i], out, out_order);
+        Ok(())
+    }
+}
+
+kernel! {
+    /// `out[i] = slerp(a[i], b[i], t)` with one `t` for every row: [`slerp`] (same conventions and
+    /// bounds) without the `t` slice.
+    pub fn slerp_scalar_t<T: Real>(
+        a: &[[T; 4]],
+        a_order: Order,
+        b: &[[T; 4]],
+        b_order: Order,
+        t: T,
+        out: &mut [[T; 4]],
+        out_order: Order,
+    ) -> Result<(), BatchError> {
+        same_len("b", a.len(), b.len())?;
+        same_len("out", a.len(), out.len())?;
+        slerp_rows(a, a_order, b, b_order, |_| t, out, out_order);
+        Ok(())
+    }
+}

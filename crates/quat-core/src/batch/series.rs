@@ -1,0 +1,293 @@
+//! Time series of rotations: resampling keyframes at new times, and hemisphere continuity.
+//!
+//! Times are `i64` counts of a fixed unit; nanoseconds (numpy's `datetime64[ns]` and
+//! `timedelta64[ns]`, ROS stamps) are the intended one, but only differences and order matter.
+
+use super::interp::{fast_ok, from_lanes, slerp_lanes, to_lanes, Lanes};
+use super::{kernel, same_len, BatchError, Order, LANES};
+use crate::{Quat, Real};
+
+/// How [`resample`] interpolates between the two keyframes around a query time.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
+pub enum ResampleMethod {
+    /// [`Quat::slerp`]: constant angular speed along the shortest arc (the default).
+    #[default]
+    Slerp,
+    /// [`Quat::nlerp`]: normalised linear interpolation along the shortest arc (faster; not at
+    /// constant speed, see its error figures).
+    Nlerp,
+    /// The nearer keyframe as stored (no flip); at the exact middle, the later one.
+    Nearest,
+}
+
+/// The index of the first element smaller than its predecessor, if any.
+#[inline]
+fn first_unsorted(x: &[i64]) -> Option<usize> {
+    x.windows(2).position(|w| w[1] < w[0]).map(|i| i + 1)
+}
+
+/// What a query time is, relative to the keyframes.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Query {
+    /// Strictly between key `j` and key `j + 1`.
+    Between,
+    /// Exactly at key `j` (the last of equal times).
+    AtKey,
+    /// Before the first or after the last keyframe.
+    Outside,
+}
+
+/// Normalised lerp of one row along the shortest arc, as [`Quat::nlerp`] for inputs whose lerp
+/// has a normal `|r|^2` (which [`fast_ok`] inputs have).
+#[inline(always)]
+fn nlerp_lane<T: Real>(a: [T; 4], b: [T; 4], t: T) -> [T; 4] {
+    let d = a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3];
+    let b = if d < T::ZERO {
+        [-b[0], -b[1], -b[2], -b[3]]
+    } else {
+        b
+    };
+    let s = T::ONE - t;
+    let r = [
+        a[0] * s + b[0] * t,
+        a[1] * s + b[1] * t,
+        a[2] * s + b[2] * t,
+        a[3] * s + b[3] * t,
+    ];
+    let k = T::ONE / (r[0] * r[0] + r[1] * r[1] + r[2] * r[2] + r[3] * r[3]).sqrt();
+    [r[0] * k, r[1] * k, r[2] * k, r[3] * k]
+}
+
+#[inline(always)]
+fn nlerp_lanes<T: Real>(a: &Lanes<T>, b: &Lanes<T>, t: &[T; LANES]) -> Lanes<T> {
+    let mut o = [[T::ZERO; LANES]; 4];
+    for l in 0..LANES {
+        let r = nlerp_lane(
+            [a[0][l], a[1][l], a[2][l], a[3][l]],
+            [b[0][l], b[1][l], b[2][l], b[3][l]],
+            t[l],
+        );
+        for k in 0..4 {
+            o[k][l] = r[k];
+        }
+    }
+    o
+}
+
+kernel! {
+    /// Resamples the keyframes `(times[k], q[k])` at the query times `new_times`: a merge walk
+    /// over both sorted arrays, O(N + M).
+    ///
+    /// Times are `i64` (nanoseconds, by convention; see the module). For a query `s` strictly
+    /// between keys `j` and `j + 1` the fraction is
+    /// `u = ((s - times[j]) as f64 / (times[j + 1] - times[j]) as f64)` rounded to `T` (the
+    /// differences are exact), and `out` is `method`'s interpolation of `q[j]`, `q[j + 1]` at `u`:
+    /// for `Slerp` and `Nlerp` along the shortest arc of that interval (`q[j + 1]` is flipped into
+    /// `q[j]`'s hemisphere, as [`Quat::slerp`] does, with its bounds). A query equal to a key time
+    /// gives that key exactly (in `out_order`); for repeated key times (a step in the data) the
+    /// later key is taken, and no interval of zero length is ever divided by. Queries before
+    /// `times[0]` or after the last key give NaN rows (no extrapolation; an empty `times` makes every
+    /// row NaN). Intervals touching a zero or non-finite key give NaN rows (`Slerp`, `Nlerp`).
+    ///
+    /// `times` must be non-decreasing (repeats allowed) and `new_times` too, else
+    /// [`BatchError::Unsorted`] names the first offending index; lengths: `q` as `times`, `out` as
+    /// `new_times`. Nothing is written on error. Returns the number of NaN rows from queries
+    /// outside the keyframe range.
+    pub fn resample<T: Real>(
+        times: &[i64],
+        q: &[[T; 4]],
+        order: Order,
+        new_times: &[i64],
+        out: &mut [[T; 4]],
+        out_order: Order,
+        method: ResampleMethod,
+    ) -> Result<usize, BatchError> {
+        same_len("q", times.len(), q.len())?;
+        same_len("out", new_times.len(), out.len())?;
+        if let Some(index) = first_unsorted(times) {
+            return Err(BatchError::Unsorted { argument: "times", index });
+        }
+        if let Some(index) = first_unsorted(new_times) {
+            return Err(BatchError::Unsorted { argument: "new_times", index });
+        }
+        let n = times.len();
+        let (first, last) = match (times.first(), times.last()) {
+            (Some(&f), Some(&l)) => (f, l),
+            _ => {
+                out.fill([T::NAN; 4]);
+                return Ok(out.len());
+            }
+        };
+        let nan = [T::NAN; 4];
+        let mut outside = 0usize;
+        let mut j = 0usize;
+        let mut idx = [0usize; LANES];
+        let mut u = [T::ZERO; LANES];
+        let mut kind = [Query::Outside; LANES];
+        for (sc, oc) in new_times.chunks(LANES).zip(out.chunks_mut(LANES)) {
+            // The walk: j only moves forward, by at most n - 1 steps over the whole call.
+            for (l, &s) in sc.iter().enumerate() {
+                if s < first || s > last {
+                    (kind[l], idx[l], u[l]) = (Query::Outside, 0, T::ZERO);
+                    continue;
+                }
+                while j + 1 < n && times[j + 1] <= s {
+                    j += 1;
+                }
+                if times[j] == s {
+                    (kind[l], idx[l], u[l]) = (Query::AtKey, j, T::ZERO);
+                } else {
+                    // times[j] < s < times[j + 1]: both differences positive and exact in u64.
+                    let num = s.wrapping_sub(times[j]) as u64 as f64;
+                    let den = times[j + 1].wrapping_sub(times[j]) as u64 as f64;
+                    (kind[l], idx[l], u[l]) = (Query::Between, j, T::from_f64(num / den));
+                }
+            }
+            let len = sc.len();
+            let key = |l: usize| order.load(&q[idx[l]]);
+            let next = |l: usize| {
+                if kind[l] == Query::Between {
+                    order.load(&q[idx[l] + 1])
+                } else {
+                    order.load(&q[idx[l]])
+                }
+            };
+            let mut done = false;
+            if len == LANES && method != ResampleMethod::Nearest {
+                let mut ra = [[T::ZERO; 4]; LANES];
+                let mut rb = [[T::ZERO; 4]; LANES];
+                let mut ok = true;
+                for l in 0..LANES {
+                    ra[l] = key(l).to_wxyz();
+                    rb[l] = next(l).to_wxyz();
+                    ok &= fast_ok(ra[l], rb[l], u[l]);
+                }
+                if ok {
+                    let (la, lb) = (to_lanes(&ra, Order::Wxyz), to_lanes(&rb, Order::Wxyz));
+                    let r = if method == ResampleMethod::Slerp {
+                        slerp_lanes(&la, &lb, &u)
+                    } else {
+                        nlerp_lanes(&la, &lb, &u)
+                    };
+                    from_lanes(&r, oc, out_order);
+                    done = true;
+                }
+            }
+            for (l, o) in oc.iter_mut().enumerate() {
+                *o = match kind[l] {
+                    Query::Outside => {
+                        outside += 1;
+                        nan
+                    }
+                    Query::AtKey => out_order.store(key(l)),
+                    Query::Between if done => *o,
+                    Query::Between => out_order.store(match method {
+                        ResampleMethod::Slerp => key(l).slerp(next(l), u[l]),
+                        ResampleMethod::Nlerp => key(l).nlerp(next(l), u[l]),
+                        ResampleMethod::Nearest => {
+                            if u[l] < T::HALF {
+                                key(l)
+                            } else {
+                                next(l)
+                            }
+                        }
+                    }),
+                };
+            }
+        }
+        Ok(outside)
+    }
+}
+
+/// The state [`unflip`] carries from one chunk of a series to the next: the last output row that
+/// can serve as the hemisphere reference (`None` before the first finite non-zero row).
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct UnflipState<T: Real> {
+    /// The last reference row (as a quaternion, so independent of the chunks' [`Order`]).
+    pub last: Option<Quat<T>>,
+}
+
+impl<T: Real> UnflipState<T> {
+    /// The state at the start of a series: no reference yet.
+    pub const fn new() -> Self {
+        UnflipState { last: None }
+    }
+}
+
+/// True for a row that can be a hemisphere reference: finite and not zero.
+#[inline(always)]
+fn reference<T: Real>(r: &[T; 4]) -> bool {
+    let n2 = r[0] * r[0] + r[1] * r[1] + r[2] * r[2] + r[3] * r[3];
+    (r[0].is_finite() & r[1].is_finite() & r[2].is_finite() & r[3].is_finite()) & (n2 != T::ZERO)
+}
+
+kernel! {
+    /// Hemisphere continuity of a series: `out[i] = -q[i]` when `dot(out[p], q[i]) < 0` for the
+    /// previous reference row `p`, else `q[i]` (same rotations, no sign jumps, as for plotting,
+    /// filtering or finite differences). Returns the number of rows flipped. Exact (only signs
+    /// change).
+    ///
+    /// Rows that are non-finite (NaN) or zero pass through unchanged and are not used as the
+    /// reference: the next row is compared with the last finite non-zero output. `state` carries
+    /// that reference between calls, so a long log processed in chunks (same `state`, any chunk
+    /// sizes) gives exactly the result of one call; start with [`UnflipState::new`] (the first
+    /// usable row is kept as it is). `out` is in the same `order` as `q`.
+    ///
+    /// The only serial dependency is a sign: the dot products are taken with the previous *input*
+    /// row, and the output sign is their running parity.
+    pub fn unflip<T: Real>(
+        q: &[[T; 4]],
+        order: Order,
+        out: &mut [[T; 4]],
+        state: &mut UnflipState<T>,
+    ) -> Result<usize, BatchError> {
+        same_len("out", q.len(), out.len())?;
+        // prev: the last reference input row (in `order`), sign: its output sign.
+        let (mut prev, mut have) = match state.last {
+            Some(p) => (order.store(p), true),
+            None => ([T::ZERO; 4], false),
+        };
+        let mut neg = false;
+        let mut flips = 0usize;
+        let mut d = [T::ZERO; LANES];
+        for (qc, oc) in q.chunks(LANES).zip(out.chunks_mut(LANES)) {
+            let all_ref = qc.iter().fold(true, |ok, r| ok & reference(r));
+            if have && all_ref && qc.len() == LANES {
+                // Dot products with the previous input row: independent of the signs.
+                let mut p = prev;
+                for (dl, r) in d.iter_mut().zip(qc) {
+                    *dl = p[0] * r[0] + p[1] * r[1] + p[2] * r[2] + p[3] * r[3];
+                    p = *r;
+                }
+                for ((o, r), &dl) in oc.iter_mut().zip(qc).zip(&d) {
+                    // dot(out[p], q[i]) = +-d < 0; d = 0 (or NaN) resets the sign.
+                    let flip = ((dl < T::ZERO) & !neg) | ((dl > T::ZERO) & neg);
+                    neg = flip;
+                    flips += flip as usize;
+                    let s = if flip { -T::ONE } else { T::ONE };
+                    *o = [r[0] * s, r[1] * s, r[2] * s, r[3] * s];
+                }
+                prev = p;
+                continue;
+            }
+            for (o, r) in oc.iter_mut().zip(qc) {
+                if !reference(r) {
+                    *o = *r;
+                    continue;
+                }
+                let dl = prev[0] * r[0] + prev[1] * r[1] + prev[2] * r[2] + prev[3] * r[3];
+                let flip = have & (((dl < T::ZERO) & !neg) | ((dl > T::ZERO) & neg));
+                neg = flip;
+                flips += flip as usize;
+                *o = if flip { [-r[0], -r[1], -r[2], -r[3]] } else { *r };
+                prev = *r;
+                have = true;
+            }
+        }
+        if have {
+            let p = order.load(&prev);
+            state.last = Some(if neg { -p } else { p });
+        }
+        Ok(flips)
+    }
+}
