@@ -1,7 +1,7 @@
 //! Batch slerp: `Quat::slerp` over rows, with a `t` per row or one `t` for all.
 //!
-//! The rows of a lane group are transposed into component arrays (`[[T; LANES]; 4]`, `w x y z`) so
-//! that LLVM vectorises the branch-free body across rows: shortest-path flip by a select, the half
+//! The rows of a group of `GROUP` rows go through a branch-free body that LLVM vectorises across
+//! rows (interleaved loads of the `[T; 4]` rows): shortest-path flip by a select, the half
 //! angle `alpha = 2 atan2(|b - a|, |b + a|)` with the polynomial `v_atan2`, three sines with
 //! `v_sin_cos`, two divisions (not a reciprocal: the weights must be exactly 1 and 0 at `t = 0`
 //! and `t = 1`). A group that holds a row the fast body cannot take (non-finite or zero or
@@ -10,50 +10,6 @@
 
 use super::{kernel, same_len, BatchError, Order, LANES};
 use crate::Real;
-
-/// Component arrays of one lane group: `c[k][l]` is component `k` (`w x y z`) of row `l`.
-pub(super) type Lanes<T> = [[T; LANES]; 4];
-
-/// Transposes `LANES` rows (`rows.len() == LANES`) into component arrays.
-#[inline(always)]
-pub(super) fn to_lanes<T: Real>(rows: &[[T; 4]], order: Order) -> Lanes<T> {
-    let mut c = [[T::ZERO; LANES]; 4];
-    match order {
-        Order::Wxyz => {
-            for (l, r) in rows.iter().enumerate().take(LANES) {
-                for k in 0..4 {
-                    c[k][l] = r[k];
-                }
-            }
-        }
-        Order::Xyzw => {
-            for (l, r) in rows.iter().enumerate().take(LANES) {
-                c[0][l] = r[3];
-                for k in 1..4 {
-                    c[k][l] = r[k - 1];
-                }
-            }
-        }
-    }
-    c
-}
-
-/// Writes component arrays back as rows (`rows.len() == LANES`).
-#[inline(always)]
-pub(super) fn from_lanes<T: Real>(c: &Lanes<T>, rows: &mut [[T; 4]], order: Order) {
-    match order {
-        Order::Wxyz => {
-            for (l, r) in rows.iter_mut().enumerate().take(LANES) {
-                *r = [c[0][l], c[1][l], c[2][l], c[3][l]];
-            }
-        }
-        Order::Xyzw => {
-            for (l, r) in rows.iter_mut().enumerate().take(LANES) {
-                *r = [c[1][l], c[2][l], c[3][l], c[0][l]];
-            }
-        }
-    }
-}
 
 /// True when the fast body computes slerp of these inputs as the scalar path does: `|a|^2` and
 /// `|b|^2` normal and far from overflow (so that no norm needs the scalar rescaling; zero and
@@ -98,36 +54,25 @@ pub(super) fn slerp_lane<T: Real>(a: [T; 4], b: [T; 4], t: T) -> [T; 4] {
     }
 }
 
-/// Slerp of a whole lane group in component arrays.
 #[inline(always)]
-pub(super) fn slerp_lanes<T: Real>(a: &Lanes<T>, b: &Lanes<T>, t: &[T; LANES]) -> Lanes<T> {
-    let mut o = [[T::ZERO; LANES]; 4];
-    for l in 0..LANES {
-        let r = slerp_lane(
-            [a[0][l], a[1][l], a[2][l], a[3][l]],
-            [b[0][l], b[1][l], b[2][l], b[3][l]],
-            t[l],
-        );
-        for k in 0..4 {
-            o[k][l] = r[k];
-        }
+pub(super) fn wxyz<T: Real>(order: Order, r: &[T; 4]) -> [T; 4] {
+    match order {
+        Order::Wxyz => *r,
+        Order::Xyzw => [r[3], r[0], r[1], r[2]],
     }
-    o
 }
 
-/// Whether every row of a full lane group can take the fast body.
 #[inline(always)]
-pub(super) fn lanes_ok<T: Real>(a: &Lanes<T>, b: &Lanes<T>, t: &[T; LANES]) -> bool {
-    let mut ok = true;
-    for l in 0..LANES {
-        ok &= fast_ok(
-            [a[0][l], a[1][l], a[2][l], a[3][l]],
-            [b[0][l], b[1][l], b[2][l], b[3][l]],
-            t[l],
-        );
+pub(super) fn from_wxyz<T: Real>(order: Order, r: [T; 4]) -> [T; 4] {
+    match order {
+        Order::Wxyz => r,
+        Order::Xyzw => [r[1], r[2], r[3], r[0]],
     }
-    ok
 }
+
+/// Rows per fallback group of the slerp loops: several vectors' worth, so that the long
+/// polynomial dependency chains of independent vectors overlap.
+pub(super) const GROUP: usize = 2 * LANES;
 
 /// The shared loop of [`slerp`] and [`slerp_scalar_t`]: `t_at(i)` is the `t` of row `i`.
 #[inline(always)]
@@ -141,20 +86,27 @@ fn slerp_rows<T: Real>(
     out_order: Order,
 ) {
     for (n, ((ac, bc), oc)) in a
-        .chunks(LANES)
-        .zip(b.chunks(LANES))
-        .zip(out.chunks_mut(LANES))
+        .chunks(GROUP)
+        .zip(b.chunks(GROUP))
+        .zip(out.chunks_mut(GROUP))
         .enumerate()
     {
-        let base = n * LANES;
-        let mut t = [T::ZERO; LANES];
+        let base = n * GROUP;
+        let mut t = [T::ZERO; GROUP];
         for (l, tl) in t.iter_mut().enumerate().take(ac.len()) {
             *tl = t_at(base + l);
         }
-        if ac.len() == LANES {
-            let (la, lb) = (to_lanes(ac, a_order), to_lanes(bc, b_order));
-            if lanes_ok(&la, &lb, &t) {
-                from_lanes(&slerp_lanes(&la, &lb, &t), oc, out_order);
+        if ac.len() == GROUP {
+            let ok = ac
+                .iter()
+                .zip(bc)
+                .zip(&t)
+                .fold(true, |ok, ((p, q), &tl)| ok & fast_ok(*p, *q, tl));
+            if ok {
+                for (((o, p), q), &tl) in oc.iter_mut().zip(ac).zip(bc).zip(&t) {
+                    let r = slerp_lane(wxyz(a_order, p), wxyz(b_order, q), tl);
+                    *o = from_wxyz(out_order, r);
+                }
                 continue;
             }
         }

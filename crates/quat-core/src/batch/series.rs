@@ -3,7 +3,7 @@
 //! Times are `i64` counts of a fixed unit; nanoseconds (numpy's `datetime64[ns]` and
 //! `timedelta64[ns]`, ROS stamps) are the intended one, but only differences and order matter.
 
-use super::interp::{fast_ok, from_lanes, slerp_lanes, to_lanes, Lanes};
+use super::interp::{fast_ok, from_wxyz, slerp_lane, GROUP};
 use super::{kernel, same_len, BatchError, Order, LANES};
 use crate::{Quat, Real};
 
@@ -58,22 +58,6 @@ fn nlerp_lane<T: Real>(a: [T; 4], b: [T; 4], t: T) -> [T; 4] {
     [r[0] * k, r[1] * k, r[2] * k, r[3] * k]
 }
 
-#[inline(always)]
-fn nlerp_lanes<T: Real>(a: &Lanes<T>, b: &Lanes<T>, t: &[T; LANES]) -> Lanes<T> {
-    let mut o = [[T::ZERO; LANES]; 4];
-    for l in 0..LANES {
-        let r = nlerp_lane(
-            [a[0][l], a[1][l], a[2][l], a[3][l]],
-            [b[0][l], b[1][l], b[2][l], b[3][l]],
-            t[l],
-        );
-        for k in 0..4 {
-            o[k][l] = r[k];
-        }
-    }
-    o
-}
-
 kernel! {
     /// Resamples the keyframes `(times[k], q[k])` at the query times `new_times`: a merge walk
     /// over both sorted arrays, O(N + M).
@@ -121,10 +105,12 @@ kernel! {
         let nan = [T::NAN; 4];
         let mut outside = 0usize;
         let mut j = 0usize;
-        let mut idx = [0usize; LANES];
-        let mut u = [T::ZERO; LANES];
-        let mut kind = [Query::Outside; LANES];
-        for (sc, oc) in new_times.chunks(LANES).zip(out.chunks_mut(LANES)) {
+        let mut idx = [0usize; GROUP];
+        let mut u = [T::ZERO; GROUP];
+        let mut kind = [Query::Outside; GROUP];
+        let mut ra = [[T::ZERO; 4]; GROUP];
+        let mut rb = [[T::ZERO; 4]; GROUP];
+        for (sc, oc) in new_times.chunks(GROUP).zip(out.chunks_mut(GROUP)) {
             // The walk: j only moves forward, by at most n - 1 steps over the whole call.
             for (l, &s) in sc.iter().enumerate() {
                 if s < first || s > last {
@@ -153,23 +139,23 @@ kernel! {
                 }
             };
             let mut done = false;
-            if len == LANES && method != ResampleMethod::Nearest {
-                let mut ra = [[T::ZERO; 4]; LANES];
-                let mut rb = [[T::ZERO; 4]; LANES];
+            if len == GROUP && method != ResampleMethod::Nearest {
                 let mut ok = true;
-                for l in 0..LANES {
+                for l in 0..GROUP {
                     ra[l] = key(l).to_wxyz();
                     rb[l] = next(l).to_wxyz();
                     ok &= fast_ok(ra[l], rb[l], u[l]);
                 }
                 if ok {
-                    let (la, lb) = (to_lanes(&ra, Order::Wxyz), to_lanes(&rb, Order::Wxyz));
-                    let r = if method == ResampleMethod::Slerp {
-                        slerp_lanes(&la, &lb, &u)
+                    if method == ResampleMethod::Slerp {
+                        for (((o, a), b), &ul) in oc.iter_mut().zip(&ra).zip(&rb).zip(&u) {
+                            *o = from_wxyz(out_order, slerp_lane(*a, *b, ul));
+                        }
                     } else {
-                        nlerp_lanes(&la, &lb, &u)
-                    };
-                    from_lanes(&r, oc, out_order);
+                        for (((o, a), b), &ul) in oc.iter_mut().zip(&ra).zip(&rb).zip(&u) {
+                            *o = from_wxyz(out_order, nlerp_lane(*a, *b, ul));
+                        }
+                    }
                     done = true;
                 }
             }
