@@ -178,7 +178,7 @@ impl Impl {
             Impl::Batch(p) => format!("batch {op} [{p}]"),
         }
     }
-    fn to_euler<T: Real>(self, seq: EulerSeq, qs: &[Quat<T>]) -> Vec<([T; 3], bool)> {
+    fn run_to_euler<T: Real>(self, seq: EulerSeq, qs: &[Quat<T>]) -> Vec<([T; 3], bool)> {
         match self {
             Impl::Scalar => qs.iter().map(|q| q.to_euler(seq)).collect(),
             Impl::Batch(p) => {
@@ -195,7 +195,7 @@ impl Impl {
             }
         }
     }
-    fn from_euler<T: Real>(self, seq: EulerSeq, angles: &[[T; 3]]) -> Vec<Quat<T>> {
+    fn run_from_euler<T: Real>(self, seq: EulerSeq, angles: &[[T; 3]]) -> Vec<Quat<T>> {
         match self {
             Impl::Scalar => angles.iter().map(|a| Quat::from_euler(seq, *a)).collect(),
             Impl::Batch(p) => {
@@ -267,7 +267,7 @@ fn from_euler_bands<T: Real>(imp: Impl) {
             }
         }
         for (band, column) in bands.iter_mut().zip(&columns) {
-            for (a, q) in column.iter().zip(imp.from_euler(seq, column)) {
+            for (a, q) in column.iter().zip(imp.run_from_euler(seq, column)) {
                 let reference = h_from_euler(seq, &hv(*a));
                 band.push(seq, rot_err(q, &reference), || format!("{a:?}"));
             }
@@ -354,9 +354,9 @@ fn to_euler_bands<T: Real>(imp: Impl) {
             }
         }
         for (b, column) in columns.iter().enumerate() {
-            let out = imp.to_euler(seq, column);
+            let out = imp.run_to_euler(seq, column);
             let angles: Vec<[T; 3]> = out.iter().map(|o| o.0).collect();
-            let back = imp.from_euler(seq, &angles);
+            let back = imp.run_from_euler(seq, &angles);
             for ((q, (a, locked)), r) in column.iter().zip(&out).zip(back) {
                 assert_ranges(*a, seq);
                 if b == 3 {
