@@ -17,6 +17,9 @@
 mod algebra;
 mod dispatch;
 mod euler;
+mod matrix;
+mod mrp;
+mod rotvec;
 pub(crate) mod vmath;
 
 pub use algebra::{
@@ -27,6 +30,9 @@ pub use dispatch::force_path;
 pub(crate) use dispatch::kernel;
 pub use dispatch::{active_path, best_path, SimdPath, UnsupportedPath};
 pub use euler::quat_to_euler;
+pub use matrix::{matrix_to_quat, matrix_to_quat_nearest, quat_to_matrix};
+pub use mrp::{mrp_to_quat, quat_to_mrp};
+pub use rotvec::{axis_angle_to_quat, quat_to_axis_angle, quat_to_rotvec, rotvec_to_quat};
 
 use crate::{Quat, Real};
 use core::fmt;

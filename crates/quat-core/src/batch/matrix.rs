@@ -1,0 +1,116 @@
+//! Batch rotation matrices: `Quat::to_matrix`, `Quat::from_matrix` and `Quat::from_matrix_nearest`
+//! over rows. Matrices are `[T; 9]` rows, row-major (`m[3 i + j]` is row `i`, column `j`), acting
+//! on column vectors.
+//!
+//! `quat_to_matrix` is a straight polynomial (no branch, no fallback). `matrix_to_quat` is the
+//! scalar Shepperd + Markley method written branch-free: the four candidate columns are computed
+//! and the one of the largest of `tr, m00, m11, m22` is selected, then normalised; a lane group
+//! whose chosen column has a squared norm outside the normal range (a non-finite or huge entry, a
+//! zero column) is redone by the scalar function, so each row equals the scalar result.
+
+use super::{kernel, same_len, BatchError, Order, LANES};
+use crate::vec3::Mat3;
+use crate::{Quat, Real};
+
+#[inline(always)]
+fn mat3<T: Real>(m: &[T; 9]) -> Mat3<T> {
+    [[m[0], m[1], m[2]], [m[3], m[4], m[5]], [m[6], m[7], m[8]]]
+}
+
+/// The branch-free `Quat::from_matrix`: the unit quaternion, and whether the scalar function
+/// would have taken the same arithmetic (the column's squared norm is a normal float).
+#[inline(always)]
+fn shepperd<T: Real>(m: &[T; 9]) -> (Quat<T>, bool) {
+    let (m00, m11, m22) = (m[0], m[4], m[8]);
+    let tr = m00 + m11 + m22;
+    let (a01, a02, a12) = (m[3] - m[1], m[2] - m[6], m[7] - m[5]);
+    let (s01, s02, s12) = (m[3] + m[1], m[2] + m[6], m[7] + m[5]);
+    let one = T::ONE;
+    let cw = Quat::new(one + tr, a12, a02, a01);
+    let cx = Quat::new(a12, (one + m00) - (m11 + m22), s01, s02);
+    let cy = Quat::new(a02, s01, (one + m11) - (m00 + m22), s12);
+    let cz = Quat::new(a01, s02, s12, (one + m22) - (m00 + m11));
+    // `&` (not `&&`): no short-circuit branches, so the choice becomes selects.
+    let pick_w = (tr >= m00) & (tr >= m11) & (tr >= m22);
+    let pick_x = (m00 >= m11) & (m00 >= m22);
+    let pick_y = m11 >= m22;
+    let col = if pick_w {
+        cw
+    } else if pick_x {
+        cx
+    } else if pick_y {
+        cy
+    } else {
+        cz
+    };
+    let s = col.norm_squared();
+    let ok = (s >= T::MIN_POSITIVE) & (s <= T::MAX);
+    (col.scale(T::ONE / s.sqrt()), ok)
+}
+
+kernel! {
+    /// `out[i]` = the rotation matrix of `q[i]`, row-major ([`Quat::to_matrix`]: the non-reduced
+    /// form, each element within 2 eps of the exact value for unit `q`; a non-unit `q` gives
+    /// `|q|² R(q/|q|)`). NaN rows give NaN matrices. Runs at the memory bandwidth at large sizes.
+    pub fn quat_to_matrix<T: Real>(
+        q: &[[T; 4]],
+        order: Order,
+        out: &mut [[T; 9]],
+    ) -> Result<(), BatchError> {
+        same_len("out", q.len(), out.len())?;
+        for (o, r) in out.iter_mut().zip(q) {
+            let [a, b, c] = order.load(r).to_matrix();
+            *o = [a[0], a[1], a[2], b[0], b[1], b[2], c[0], c[1], c[2]];
+        }
+        Ok(())
+    }
+}
+
+kernel! {
+    /// `out[i]` = the unit quaternion of the rotation matrix `m[i]` (row-major), as
+    /// [`Quat::from_matrix`]: Shepperd's choice of the largest of `tr, m00, m11, m22`, Markley's
+    /// column, normalised; within 2 eps of the exact rotation, 180 degrees included. Sign: the
+    /// chosen largest component is positive (not canonicalised). The input is not checked (use
+    /// [`matrix_to_quat_nearest`] for noisy or scaled matrices). NaN or infinite entries give a NaN
+    /// row. Each row equals the scalar result exactly.
+    pub fn matrix_to_quat<T: Real>(
+        m: &[[T; 9]],
+        out: &mut [[T; 4]],
+        order: Order,
+    ) -> Result<(), BatchError> {
+        same_len("out", m.len(), out.len())?;
+        for (mc, oc) in m.chunks(LANES).zip(out.chunks_mut(LANES)) {
+            let mut ok = true;
+            for (o, r) in oc.iter_mut().zip(mc) {
+                let (q, good) = shepperd(r);
+                *o = order.store(q);
+                ok &= good;
+            }
+            if !ok {
+                for (o, r) in oc.iter_mut().zip(mc) {
+                    *o = order.store(Quat::from_matrix(&mat3(r)));
+                }
+            }
+        }
+        Ok(())
+    }
+}
+
+kernel! {
+    /// `out[i]` = the unit quaternion of the rotation nearest to `m[i]` (row-major) in the
+    /// Frobenius norm, as [`Quat::from_matrix_nearest`]: any noise, drift or uniform scale is
+    /// absorbed; within 10 eps of the exact polar factor. Sign `w >= 0`. NaN rows for a non-finite
+    /// entry or `det <= 0`. Row by row (an iterative 4x4 eigen solve with a fixed sweep cap; no
+    /// allocation).
+    pub fn matrix_to_quat_nearest<T: Real>(
+        m: &[[T; 9]],
+        out: &mut [[T; 4]],
+        order: Order,
+    ) -> Result<(), BatchError> {
+        same_len("out", m.len(), out.len())?;
+        for (o, r) in out.iter_mut().zip(m) {
+            *o = order.store(Quat::from_matrix_nearest(&mat3(r)));
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,200 @@
+//! Batch rotation vectors and axis-angle: `Quat::to_rotvec`, `Quat::from_rotvec`,
+//! `Quat::to_axis_angle` and `Quat::from_axis_angle` over rows.
+//!
+//! The same formulas as the scalar functions, branch-free, with the polynomial `atan2` and
+//! `sin_cos` of `vmath` instead of libm calls. A lane group of `LANES` rows in which a row is not
+//! finite, has a norm whose square is not a normal float (the scalar path rescales those), or a
+//! half angle beyond `TRIG_LIMIT`, is redone by the scalar function.
+
+use super::{kernel, same_len, BatchError, Order, LANES};
+use crate::vec3::{self, Vec3};
+use crate::{Quat, Real};
+
+/// `|a|^2` is a normal float, or `a` is exactly zero (where the scalar norm is 0 as well).
+#[inline(always)]
+fn plain_norm<T: Real>(a: Vec3<T>, aa: T) -> bool {
+    let zero = (a[0] == T::ZERO) & (a[1] == T::ZERO) & (a[2] == T::ZERO);
+    ((aa >= T::MIN_POSITIVE) & (aa <= T::MAX)) | zero
+}
+
+/// `|q|^2` is a normal float (finite, not zero, no rescaling needed).
+#[inline(always)]
+fn normal_norm2<T: Real>(s: T) -> bool {
+    (s >= T::MIN_POSITIVE) & (s <= T::MAX)
+}
+
+/// Branch-free `Quat::to_rotvec` and whether the row is in its fast range.
+#[inline(always)]
+fn to_rotvec<T: Real>(q: Quat<T>) -> (Vec3<T>, bool) {
+    let s = q.norm_squared();
+    let q = if q.w.is_sign_negative() { -q } else { q };
+    let v = q.vector();
+    let vv = vec3::dot(v, v);
+    let n = vv.sqrt();
+    let k = if n == T::ZERO {
+        T::TWO / q.w
+    } else {
+        T::TWO * n.v_atan2(q.w) / n
+    };
+    (vec3::scale(v, k), normal_norm2(s) & plain_norm(v, vv))
+}
+
+/// Branch-free `Quat::from_rotvec` and whether the row is in its fast range.
+#[inline(always)]
+fn from_rotvec<T: Real>(r: Vec3<T>) -> (Quat<T>, bool) {
+    let rr = vec3::dot(r, r);
+    let t = rr.sqrt();
+    let h = t * T::HALF;
+    let (s, c) = h.v_sin_cos();
+    let k = if t == T::ZERO { T::HALF } else { s / t };
+    let ok = plain_norm(r, rr) & (h <= T::TRIG_LIMIT);
+    (Quat::from_parts(c, vec3::scale(r, k)), ok)
+}
+
+/// Branch-free `Quat::to_axis_angle` and whether the row is in its fast range.
+#[inline(always)]
+fn to_axis_angle<T: Real>(q: Quat<T>) -> (Vec3<T>, T, bool) {
+    let s = q.norm_squared();
+    let q = if q.w.is_sign_negative() { -q } else { q };
+    let v = q.vector();
+    let vv = vec3::dot(v, v);
+    let n = vv.sqrt();
+    let axis = vec3::scale(v, T::ONE / n);
+    let angle = T::TWO * n.v_atan2(q.w);
+    let zero = vv == T::ZERO;
+    let axis = if zero {
+        [T::ONE, T::ZERO, T::ZERO]
+    } else {
+        axis
+    };
+    let angle = if zero { T::ZERO } else { angle };
+    (axis, angle, normal_norm2(s) & plain_norm(v, vv))
+}
+
+/// Branch-free `Quat::from_axis_angle` and whether the row is in its fast range.
+#[inline(always)]
+fn from_axis_angle<T: Real>(axis: Vec3<T>, angle: T) -> (Quat<T>, bool) {
+    let aa = vec3::dot(axis, axis);
+    let n = aa.sqrt();
+    let h = angle * T::HALF;
+    let (s, c) = h.v_sin_cos();
+    let ok = normal_norm2(aa) & (h.abs() <= T::TRIG_LIMIT);
+    (Quat::from_parts(c, vec3::scale(axis, s / n)), ok)
+}
+
+kernel! {
+    /// `out[i]` = the rotation vector `angle * axis` of `q[i]`, angle in `[0, pi]`
+    /// ([`Quat::to_rotvec`]: `w >= 0` chosen, `r = v (2 atan2(|v|, w) / |v|)`, the limit `2/w` at
+    /// `v = 0`; relative error within 2 eps for every angle). The input need not be unit. Zero or
+    /// non-finite rows give NaN.
+    pub fn quat_to_rotvec<T: Real>(
+        q: &[[T; 4]],
+        order: Order,
+        out: &mut [[T; 3]],
+    ) -> Result<(), BatchError> {
+        same_len("out", q.len(), out.len())?;
+        for (qc, oc) in q.chunks(LANES).zip(out.chunks_mut(LANES)) {
+            let mut ok = true;
+            for (o, r) in oc.iter_mut().zip(qc) {
+                let (v, good) = to_rotvec(order.load(r));
+                *o = v;
+                ok &= good;
+            }
+            if !ok {
+                for (o, r) in oc.iter_mut().zip(qc) {
+                    *o = order.load(r).to_rotvec();
+                }
+            }
+        }
+        Ok(())
+    }
+}
+
+kernel! {
+    /// `out[i]` = the rotation by `|r[i]|` radians about `r[i]` ([`Quat::from_rotvec`]:
+    /// `q = (cos(t/2), r sin(t/2)/t)`, `t = |r|`, the identity at `r = 0`; relative error within
+    /// 2 eps). NaN rows give NaN.
+    pub fn rotvec_to_quat<T: Real>(
+        r: &[[T; 3]],
+        out: &mut [[T; 4]],
+        order: Order,
+    ) -> Result<(), BatchError> {
+        same_len("out", r.len(), out.len())?;
+        for (rc, oc) in r.chunks(LANES).zip(out.chunks_mut(LANES)) {
+            let mut ok = true;
+            for (o, v) in oc.iter_mut().zip(rc) {
+                let (q, good) = from_rotvec(*v);
+                *o = order.store(q);
+                ok &= good;
+            }
+            if !ok {
+                for (o, v) in oc.iter_mut().zip(rc) {
+                    *o = order.store(Quat::from_rotvec(*v));
+                }
+            }
+        }
+        Ok(())
+    }
+}
+
+kernel! {
+    /// `axis_out[i]`, `angle_out[i]` = the unit axis and the angle in `[0, pi]` of `q[i]`
+    /// ([`Quat::to_axis_angle`]: `w >= 0` chosen, `angle = 2 atan2(|v|, w)`, relative error within
+    /// 2 eps; the identity gives axis `[1, 0, 0]` and angle 0). Zero or non-finite rows give NaN.
+    pub fn quat_to_axis_angle<T: Real>(
+        q: &[[T; 4]],
+        order: Order,
+        axis_out: &mut [[T; 3]],
+        angle_out: &mut [T],
+    ) -> Result<(), BatchError> {
+        same_len("axis_out", q.len(), axis_out.len())?;
+        same_len("angle_out", q.len(), angle_out.len())?;
+        let outs = axis_out.chunks_mut(LANES).zip(angle_out.chunks_mut(LANES));
+        for (qc, (ac, tc)) in q.chunks(LANES).zip(outs) {
+            let mut ok = true;
+            for ((a, t), r) in ac.iter_mut().zip(tc.iter_mut()).zip(qc) {
+                let good;
+                (*a, *t, good) = to_axis_angle(order.load(r));
+                ok &= good;
+            }
+            if !ok {
+                for ((a, t), r) in ac.iter_mut().zip(tc.iter_mut()).zip(qc) {
+                    (*a, *t) = order.load(r).to_axis_angle();
+                }
+            }
+        }
+        Ok(())
+    }
+}
+
+kernel! {
+    /// `out[i]` = the rotation by `angle[i]` radians about `axis[i]` (right-hand rule; the axis
+    /// need not be unit), as [`Quat::from_axis_angle`]: `q = (cos(a/2), sin(a/2) axis/|axis|)`.
+    /// Rotation error relative to the angle within 2 eps (the bound of `exp`); in absolute terms
+    /// within 3 eps (the polynomial `sin_cos` costs up to 1.5 eps of it; the scalar function, with
+    /// libm, stays near 1.7). A zero or non-finite axis, or a NaN angle, gives a NaN row.
+    pub fn axis_angle_to_quat<T: Real>(
+        axis: &[[T; 3]],
+        angle: &[T],
+        out: &mut [[T; 4]],
+        order: Order,
+    ) -> Result<(), BatchError> {
+        same_len("angle", axis.len(), angle.len())?;
+        same_len("out", axis.len(), out.len())?;
+        let ins = axis.chunks(LANES).zip(angle.chunks(LANES));
+        for ((ac, tc), oc) in ins.zip(out.chunks_mut(LANES)) {
+            let mut ok = true;
+            for ((o, a), t) in oc.iter_mut().zip(ac).zip(tc) {
+                let (q, good) = from_axis_angle(*a, *t);
+                *o = order.store(q);
+                ok &= good;
+            }
+            if !ok {
+                for ((o, a), t) in oc.iter_mut().zip(ac).zip(tc) {
+                    *o = order.store(Quat::from_axis_angle(*a, *t));
+                }
+            }
+        }
+        Ok(())
+    }
+}
