@@ -114,13 +114,16 @@ def _float(x: ArrayLike, name: str) -> np.ndarray:
     )
 
 
+_F32 = np.dtype(np.float32)
+_F64 = np.dtype(np.float64)
+
+
 def _floats(*named: Tuple[ArrayLike, str]) -> Tuple[np.dtype, list]:
     """Several inputs in one common float dtype: float32 only when all are float32."""
     arrs = [_float(x, n) for x, n in named]
-    dt = np.dtype(np.float32)
-    if any(a.dtype != np.float32 for a in arrs):
-        dt = np.dtype(np.float64)
-    return dt, [a.astype(dt, copy=False) for a in arrs]
+    if all(a.dtype == _F32 for a in arrs):
+        return _F32, arrs
+    return _F64, [a if a.dtype == _F64 else a.astype(_F64) for a in arrs]
 
 
 def _trailing(a: np.ndarray, n: int, name: str) -> None:
@@ -141,6 +144,9 @@ def _broadcast(a: np.ndarray, lead: tuple) -> np.ndarray:
 
 
 def _lead(*arrs: np.ndarray, names: Sequence[str]) -> tuple:
+    first = arrs[0].shape[:-1]
+    if all(a.shape[:-1] == first for a in arrs[1:]):
+        return first
     try:
         return np.broadcast_shapes(*(a.shape[:-1] for a in arrs))
     except ValueError:

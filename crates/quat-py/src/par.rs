@@ -7,7 +7,7 @@
 //! groups as in a one-thread call and give identical bits whatever the thread count.
 
 use std::panic::{catch_unwind, AssertUnwindSafe};
-use std::sync::{Arc, Mutex};
+use std::sync::{Arc, Mutex, OnceLock};
 
 use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
@@ -128,9 +128,11 @@ fn lock() -> std::sync::MutexGuard<'static, Config> {
     CONFIG.lock().unwrap_or_else(|e| e.into_inner())
 }
 
-/// All cores of this machine.
+/// All cores this process may use (asked once: `available_parallelism` reads cgroup files, about
+/// 10 us a call).
 pub fn default_threads() -> usize {
-    std::thread::available_parallelism().map_or(1, |n| n.get())
+    static CORES: OnceLock<usize> = OnceLock::new();
+    *CORES.get_or_init(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
 }
 
 /// The thread count in force (0 in the configuration means "all cores").
@@ -165,6 +167,9 @@ pub fn set_min_parallel_rows(n: usize) {
 /// The pool and thread count for a call of `n` rows, or `None` to run on the calling thread.
 fn pool_for(n: usize) -> PyResult<Option<(Arc<rayon::ThreadPool>, usize)>> {
     let mut c = lock();
+    if n < c.min_rows {
+        return Ok(None);
+    }
     let threads = if c.threads == 0 {
         default_threads()
     } else {
