@@ -40,7 +40,7 @@ def near_gimbal(mid, seq, margin):
 
 @pytest.mark.parametrize("seq", SEQS)
 def test_as_euler_vs_scipy(seq, order, dtype):
-    q = random_quats(2000, hash(seq) % 1000, order, dtype)
+    q = random_quats(2000, SEQS.index(seq), order, dtype)
     got = qk.as_euler(q, seq, order=order)
     assert got.shape == (2000, 3) and got.dtype == dtype
     want = scipy_euler(q, order, seq)
