@@ -30,60 +30,100 @@ fn wrap<T: Real>(x: T) -> T {
     }
 }
 
-/// The decomposition of one row, without branches (see `Quat::try_to_euler` for the method).
+/// One lane group in component arrays (structure of arrays, so that the lane loop vectorises):
+/// the Bernardes & Viollet decomposition of `Quat::try_to_euler`, branch-free, from the permuted
+/// components `(a, b, c, d)`. Outputs the extrinsic `(first, middle, third)` and the lock flags.
 #[inline(always)]
-fn angles<T: Real>(p: &EulerPlan, q: [T; 4]) -> ([T; 3], bool) {
-    let e = if p.positive { T::ONE } else { -T::ONE };
-    let (w, qi, qj, qk) = (q[0], q[slot(p.i)], q[slot(p.j)], e * q[slot(p.k)]);
-    let (a, b, c, d) = if p.proper {
-        (w, qi, qj, qk)
-    } else {
-        (w - qj, qi + qk, qj + w, qk - qi)
-    };
-    // The middle angle needs both lengths to about 1/2 ulp, as libm's hypot gives them.
-    let n_ab = hypot_accurate(a, b);
-    let n_cd = hypot_accurate(c, d);
-    let middle = if p.proper {
-        T::TWO * n_cd.v_atan2(n_ab)
-    } else {
-        T::TWO * (n_cd - n_ab).v_atan2(n_cd + n_ab)
-    };
+fn group<T: Real, const PROPER: bool, const INTRINSIC: bool>(
+    e: T,
+    abcd: &[[T; LANES]; 4],
+    out: &mut [[T; LANES]; 3],
+    locked: &mut [bool; LANES],
+) {
     let tol = T::EPSILON * T::HALF;
-    let lock_zero = n_cd <= tol * n_ab;
-    let lock_pi = n_ab <= tol * n_cd;
-    let locked = lock_zero | lock_pi;
-    let (wy, wx) = if lock_zero {
-        (T::TWO * a * b, (a - b) * (a + b))
-    } else {
-        (T::TWO * c * d, (c - d) * (c + d))
-    };
-    let whole = wy.v_atan2(wx);
-    let whole = if lock_zero || p.intrinsic {
-        whole
-    } else {
-        -whole
-    };
-    let first = (b * c - a * d).v_atan2(a * c + b * d);
-    let third = (b * c + a * d).v_atan2(a * c - b * d);
-    let third = if p.proper { third } else { e * third };
-    let (first, third) = if locked {
-        if !p.intrinsic {
-            (whole, T::ZERO)
-        } else if p.proper {
-            (T::ZERO, whole)
+    for l in 0..LANES {
+        let (a, b, c, d) = (abcd[0][l], abcd[1][l], abcd[2][l], abcd[3][l]);
+        // The middle angle needs both lengths to about 1/2 ulp, as libm's hypot gives them.
+        let n_ab = hypot_accurate(a, b);
+        let n_cd = hypot_accurate(c, d);
+        let middle = if PROPER {
+            T::TWO * n_cd.v_atan2(n_ab)
         } else {
-            (T::ZERO, e * whole)
-        }
-    } else {
-        (first, third)
-    };
-    let (first, third) = (wrap(first), wrap(third));
-    let out = if p.intrinsic {
-        [third, middle, first]
-    } else {
-        [first, middle, third]
-    };
-    (out, locked)
+            T::TWO * (n_cd - n_ab).v_atan2(n_cd + n_ab)
+        };
+        let lock_zero = n_cd <= tol * n_ab;
+        let lock_pi = n_ab <= tol * n_cd;
+        let lock = lock_zero | lock_pi;
+        let (wy, wx) = if lock_zero {
+            (T::TWO * a * b, (a - b) * (a + b))
+        } else {
+            (T::TWO * c * d, (c - d) * (c + d))
+        };
+        let whole = wy.v_atan2(wx);
+        let whole = if lock_zero | INTRINSIC { whole } else { -whole };
+        let first = (b * c - a * d).v_atan2(a * c + b * d);
+        let third = (b * c + a * d).v_atan2(a * c - b * d);
+        let third = if PROPER { third } else { e * third };
+        let locked_third = if PROPER { whole } else { e * whole };
+        let (first, third) = match (lock, INTRINSIC) {
+            (false, _) => (first, third),
+            (true, false) => (whole, T::ZERO),
+            (true, true) => (T::ZERO, locked_third),
+        };
+        out[0][l] = wrap(first);
+        out[1][l] = middle;
+        out[2][l] = wrap(third);
+        locked[l] = lock;
+    }
+}
+
+/// Loads a lane group into the permuted components `(a, b, c, d)` of the plan.
+#[inline(always)]
+fn load_group<T: Real>(p: &EulerPlan, order: Order, rows: &[[T; 4]]) -> [[T; LANES]; 4] {
+    let e = if p.positive { T::ONE } else { -T::ONE };
+    let (si, sj, sk) = (slot(p.i), slot(p.j), slot(p.k));
+    let mut abcd = [[T::ZERO; LANES]; 4];
+    for (l, r) in rows.iter().enumerate().take(LANES) {
+        let q = wxyz(order, r);
+        let (w, qi, qj, qk) = (q[0], q[si], q[sj], e * q[sk]);
+        let (a, b, c, d) = if p.proper {
+            (w, qi, qj, qk)
+        } else {
+            (w - qj, qi + qk, qj + w, qk - qi)
+        };
+        abcd[0][l] = a;
+        abcd[1][l] = b;
+        abcd[2][l] = c;
+        abcd[3][l] = d;
+    }
+    abcd
+}
+
+/// The fast path over one full lane group, for the plan's kind of sequence.
+#[inline(always)]
+fn fast_group<T: Real>(
+    p: &EulerPlan,
+    order: Order,
+    rows: &[[T; 4]],
+    out: &mut [[T; 3]],
+    locked: &mut [bool; LANES],
+) {
+    let e = if p.positive { T::ONE } else { -T::ONE };
+    let abcd = load_group(p, order, rows);
+    let mut ang = [[T::ZERO; LANES]; 3];
+    match (p.proper, p.intrinsic) {
+        (false, false) => group::<T, false, false>(e, &abcd, &mut ang, locked),
+        (false, true) => group::<T, false, true>(e, &abcd, &mut ang, locked),
+        (true, false) => group::<T, true, false>(e, &abcd, &mut ang, locked),
+        (true, true) => group::<T, true, true>(e, &abcd, &mut ang, locked),
+    }
+    for (l, o) in out.iter_mut().enumerate().take(LANES) {
+        *o = if p.intrinsic {
+            [ang[2][l], ang[1][l], ang[0][l]]
+        } else {
+            [ang[0][l], ang[1][l], ang[2][l]]
+        };
+    }
 }
 
 /// True when the branch-free path applies to this row: finite, and `|q|^2` within `eps^3` of
@@ -124,9 +164,7 @@ kernel! {
         for (n, (qc, oc)) in q.chunks(LANES).zip(out.chunks_mut(LANES)).enumerate() {
             let fast = qc.len() == LANES && qc.iter().fold(true, |ok, r| ok & in_fast_range(r));
             if fast {
-                for ((o, f), r) in oc.iter_mut().zip(flags.iter_mut()).zip(qc) {
-                    (*o, *f) = angles(&plan, wxyz(order, r));
-                }
+                fast_group(&plan, order, qc, oc, &mut flags);
             } else {
                 for ((o, f), r) in oc.iter_mut().zip(flags.iter_mut()).zip(qc) {
                     (*o, *f) = order.load(r).to_euler(seq);

@@ -6,7 +6,7 @@ use crate::{Quat, Real};
 impl<T: Real> Quat<T> {
     /// The rotation by `angle` radians about `axis` (right-hand rule):
     /// `q = (cos(angle/2), sin(angle/2) axis/|axis|)`. The axis need not be unit length (any finite
-    /// non-zero length works, subnormal or near `MAX`). Error within 1.5 eps. A zero or non-finite
+    /// non-zero length works, subnormal or near `MAX`). Error within 2 eps of the angle (relative). A zero or non-finite
     /// axis gives NaN; see [`Quat::try_from_axis_angle`].
     ///
     /// ```

@@ -339,3 +339,20 @@ pub fn type_name<T: Real>() -> &'static str {
         "f64"
     }
 }
+
+/// The SIMD paths of the batch kernels that this CPU supports.
+pub fn supported_paths() -> Vec<quat_core::batch::SimdPath> {
+    quat_core::batch::SimdPath::ALL
+        .into_iter()
+        .filter(|p| p.is_supported())
+        .collect()
+}
+
+/// Runs `f` once on each supported batch path (forced on this thread), then restores the best.
+pub fn on_each_path(mut f: impl FnMut(quat_core::batch::SimdPath)) {
+    for p in supported_paths() {
+        quat_core::batch::force_path(Some(p)).unwrap();
+        f(p);
+    }
+    quat_core::batch::force_path(None).unwrap();
+}
