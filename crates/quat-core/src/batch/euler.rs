@@ -7,9 +7,9 @@
 
 use super::vmath::VMath;
 use super::{kernel, same_len, BatchError, Order, LANES};
-use crate::convert::euler::{euler_product_sc, Axis, EulerPlan};
+use crate::convert::euler::{cyclic, third_axis, Axis, EulerPlan};
 use crate::exact::hypot_accurate;
-use crate::{EulerSeq, Quat, Real};
+use crate::{EulerSeq, Frame, Quat, Real};
 
 /// Index of an axis in a `[w, x, y, z]` row.
 const fn slot(a: Axis) -> usize {
@@ -180,6 +180,56 @@ kernel! {
     }
 }
 
+/// `(s, c)` of half the angles of one lane group (in intrinsic order), in f64, component arrays.
+#[inline(always)]
+fn half_sin_cos<T: Real>(angles: &[[T; 3]], reversed: bool) -> [[[f64; LANES]; 2]; 3] {
+    let mut sc = [[[0.0; LANES]; 2]; 3];
+    for (l, a) in angles.iter().enumerate().take(LANES) {
+        let a = if reversed { [a[2], a[1], a[0]] } else { *a };
+        for k in 0..3 {
+            let (s, c) = (a[k].to_f64() * 0.5).v_sin_cos();
+            sc[k][0][l] = s;
+            sc[k][1][l] = c;
+        }
+    }
+    sc
+}
+
+/// The product `(c1 + s1 e_i)(c2 + s2 e_j)(c3 + s3 e_k)` of one lane group in closed form, for an
+/// intrinsic sequence `(i, j, k)` of parity `e` (proper: `k = i`, and `e` is the parity of `i, j`
+/// and the third axis). Returns `(w, q_i, q_j, q_k)` in component arrays.
+#[inline(always)]
+fn product<const PROPER: bool>(e: f64, sc: &[[[f64; LANES]; 2]; 3]) -> [[f64; LANES]; 4] {
+    let mut q = [[0.0; LANES]; 4];
+    for l in 0..LANES {
+        let (s1, c1) = (sc[0][0][l], sc[0][1][l]);
+        let (s2, c2) = (sc[1][0][l], sc[1][1][l]);
+        let (s3, c3) = (sc[2][0][l], sc[2][1][l]);
+        let (w, a, b, c) = if PROPER {
+            // (c1 + s1 i)(c2 + s2 j)(c3 + s3 i) with ji = -e k, ki = e j.
+            (
+                c2 * (c1 * c3) - c2 * (s1 * s3),
+                c2 * (c1 * s3) + c2 * (s1 * c3),
+                s2 * (c1 * c3) + s2 * (s1 * s3),
+                e * (s2 * (s1 * c3) - s2 * (c1 * s3)),
+            )
+        } else {
+            // (c1 + s1 i)(c2 + s2 j)(c3 + s3 k) with ij = e k, jk = e i, ik = -e j.
+            (
+                c2 * (c1 * c3) - e * (s2 * (s1 * s3)),
+                c2 * (s1 * c3) + e * (s2 * (c1 * s3)),
+                s2 * (c1 * c3) - e * (c2 * (s1 * s3)),
+                c2 * (c1 * s3) + e * (s2 * (s1 * c3)),
+            )
+        };
+        q[0][l] = w;
+        q[1][l] = a;
+        q[2][l] = b;
+        q[3][l] = c;
+    }
+    q
+}
+
 kernel! {
     /// `out[i]` = the rotation of the Euler angles `angles[i]` in convention `seq`
     /// ([`crate::Quat::from_euler`]: closed form from the half angles, computed in f64 also for
@@ -191,6 +241,18 @@ kernel! {
         order: Order,
     ) -> Result<(), BatchError> {
         same_len("out", angles.len(), out.len())?;
+        // In intrinsic form (I, J, K) with angles in that order; extrinsic (i, j, k) with
+        // [a, b, c] is intrinsic (k, j, i) with [c, b, a], so the angles are read reversed.
+        let [a0, a1, a2] = seq.axes();
+        let (axes, reversed) = match seq.frame() {
+            Frame::Intrinsic => ([a0, a1, a2], false),
+            Frame::Extrinsic => ([a2, a1, a0], true),
+        };
+        let proper = seq.is_proper();
+        let third = if proper { third_axis(axes[0], axes[1]) } else { axes[2] };
+        let e = if cyclic(axes[0], axes[1]) { 1.0 } else { -1.0 };
+        // Slots of (q_i, q_j, q_k) in a [w, x, y, z] row.
+        let (si, sj, sk) = (slot(axes[0]), slot(axes[1]), slot(third));
         // |a/2| within the polynomial's exact range; NaN fails the test and takes the scalar path.
         let limit = 2.0 * f64::TRIG_LIMIT;
         for (ac, oc) in angles.chunks(LANES).zip(out.chunks_mut(LANES)) {
@@ -201,15 +263,19 @@ kernel! {
                         & (a[2].to_f64().abs() <= limit)
                 });
             if fast {
-                for (o, a) in oc.iter_mut().zip(ac) {
-                    let half = |x: T| (x.to_f64() * 0.5).v_sin_cos();
-                    let q = euler_product_sc(seq, [half(a[0]), half(a[1]), half(a[2])]);
-                    *o = order.store(Quat::new(
-                        T::from_f64(q.w),
-                        T::from_f64(q.x),
-                        T::from_f64(q.y),
-                        T::from_f64(q.z),
-                    ));
+                let sc = half_sin_cos(ac, reversed);
+                let q = if proper {
+                    product::<true>(e, &sc)
+                } else {
+                    product::<false>(e, &sc)
+                };
+                for (l, o) in oc.iter_mut().enumerate() {
+                    let mut r = [T::ZERO; 4];
+                    r[0] = T::from_f64(q[0][l]);
+                    r[si] = T::from_f64(q[1][l]);
+                    r[sj] = T::from_f64(q[2][l]);
+                    r[sk] = T::from_f64(q[3][l]);
+                    *o = order.store(Quat::from_wxyz(r));
                 }
             } else {
                 for (o, a) in oc.iter_mut().zip(ac) {

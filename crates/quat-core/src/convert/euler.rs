@@ -341,7 +341,7 @@ fn comp<T: Real>(q: Quat<T>, axis: Axis) -> T {
 
 /// The axis that is neither `i` nor `j` (`i != j`).
 #[inline]
-fn third_axis(i: Axis, j: Axis) -> Axis {
+pub(crate) fn third_axis(i: Axis, j: Axis) -> Axis {
     match (i, j) {
         (Axis::X, Axis::Y) | (Axis::Y, Axis::X) => Axis::Z,
         (Axis::X, Axis::Z) | (Axis::Z, Axis::X) => Axis::Y,
@@ -351,7 +351,7 @@ fn third_axis(i: Axis, j: Axis) -> Axis {
 
 /// True when `(i, j, k)` is a cyclic permutation of `(x, y, z)` (parity `e = +1`).
 #[inline]
-const fn cyclic(i: Axis, j: Axis) -> bool {
+pub(crate) const fn cyclic(i: Axis, j: Axis) -> bool {
     matches!(
         (i, j),
         (Axis::X, Axis::Y) | (Axis::Y, Axis::Z) | (Axis::Z, Axis::X)
@@ -429,26 +429,21 @@ fn wrap<T: Real>(x: T) -> T {
 /// The product of the three axis quaternions of `seq` (see [`Quat::from_euler`]).
 #[inline]
 fn euler_product<T: Real>(seq: EulerSeq, angles: [T; 3]) -> Quat<T> {
-    let half = |a: T| (a * T::HALF).sin_cos();
-    euler_product_sc(seq, [half(angles[0]), half(angles[1]), half(angles[2])])
-}
-
-/// [`euler_product`] from the sines and cosines `(s, c)` of the three half angles, in the order of
-/// `seq`; the batch path computes those with its own polynomial.
-#[inline(always)]
-pub(crate) fn euler_product_sc<T: Real>(seq: EulerSeq, sc: [(T, T); 3]) -> Quat<T> {
     // Extrinsic (i, j, k) with [a, b, c] is intrinsic (k, j, i) with [c, b, a].
-    let (axes, sc) = match seq.frame {
-        Frame::Intrinsic => (seq.axes, sc),
+    let (axes, angles) = match seq.frame {
+        Frame::Intrinsic => (seq.axes, angles),
         Frame::Extrinsic => {
             let [i, j, k] = seq.axes;
-            let [a, b, c] = sc;
+            let [a, b, c] = angles;
             ([k, j, i], [c, b, a])
         }
     };
-    let q = mul_axis(Quat::IDENTITY, axes[0], sc[0].1, sc[0].0);
-    let q = mul_axis(q, axes[1], sc[1].1, sc[1].0);
-    mul_axis(q, axes[2], sc[2].1, sc[2].0)
+    let (s1, c1) = (angles[0] * T::HALF).sin_cos();
+    let (s2, c2) = (angles[1] * T::HALF).sin_cos();
+    let (s3, c3) = (angles[2] * T::HALF).sin_cos();
+    let q = mul_axis(Quat::IDENTITY, axes[0], c1, s1);
+    let q = mul_axis(q, axes[1], c2, s2);
+    mul_axis(q, axes[2], c3, s3)
 }
 
 impl<T: Real> Quat<T> {
