@@ -157,6 +157,50 @@ fn rotvec_f64() {
     from_rotvec_band::<f64>();
     to_rotvec_band::<f64>();
 }
+/// One rotation applied to many vectors goes through the matrix (`batch::rotate_by_one`).
+fn rotate_by_one_band<T: Real>() {
+    let mut rng = Rng::new(16);
+    let mut errs = vec![];
+    for _ in 0..200 {
+        let q: Quat<T> = quat_t::<T>(rng.uniform_quat());
+        let h = hq(q);
+        let n2 = &(&(&(&h[0] * &h[0]) + &(&h[1] * &h[1])) + &(&h[2] * &h[2])) + &(&h[3] * &h[3]);
+        let v: Vec<[T; 3]> = (0..16)
+            .map(|_| {
+                let u = rng.unit_vec3();
+                [T::from_f64(u[0]), T::from_f64(u[1]), T::from_f64(u[2])]
+            })
+            .collect();
+        let mut out = vec![[T::ZERO; 3]; v.len()];
+        quat_core::batch::rotate_by_one(q, &v, &mut out).unwrap();
+        for (v, got) in v.iter().zip(&out) {
+            let hvq = [
+                hp(0.0),
+                hp(v[0].to_f64()),
+                hp(v[1].to_f64()),
+                hp(v[2].to_f64()),
+            ];
+            let r = hmul(&hmul(&h, &hvq), &hconj(&h));
+            for i in 0..3 {
+                errs.push(abs_err(got[i], &(&r[i + 1] / &n2)));
+            }
+        }
+    }
+    check_band(
+        "batch rotate_by_one (abs, |v| = 1)",
+        "uniform",
+        type_name::<T>(),
+        errs,
+        3.0,
+    );
+}
+
+#[test]
+fn rotate_by_one() {
+    rotate_by_one_band::<f32>();
+    rotate_by_one_band::<f64>();
+}
+
 #[test]
 fn compose_and_rotate() {
     compose_band::<f32>();
