@@ -41,39 +41,7 @@ fn is_nan_row<T: Real>(r: [T; 4]) -> bool {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Reference slerp (as tests/accuracy/interp.rs).
-
-fn hadd(a: &HQ, b: &HQ) -> HQ {
-    [&a[0] + &b[0], &a[1] + &b[1], &a[2] + &b[2], &a[3] + &b[3]]
-}
-fn hsub(a: &HQ, b: &HQ) -> HQ {
-    [&a[0] - &b[0], &a[1] - &b[1], &a[2] - &b[2], &a[3] - &b[3]]
-}
-fn hscale(a: &HQ, s: &Hp) -> HQ {
-    [&a[0] * s, &a[1] * s, &a[2] * s, &a[3] * s]
-}
-fn hdot(a: &HQ, b: &HQ) -> Hp {
-    &(&(&(&a[0] * &b[0]) + &(&a[1] * &b[1])) + &(&a[2] * &b[2])) + &(&a[3] * &b[3])
-}
-fn hunit(a: &HQ) -> HQ {
-    hscale(a, &(&hp(1.0) / &hnorm(a)))
-}
-fn hslerp(a: &HQ, b: &HQ, t: f64) -> HQ {
-    let a = hunit(a);
-    let mut b = hunit(b);
-    if hdot(&a, &b).is_neg() {
-        b = hscale(&b, &hp(-1.0));
-    }
-    let alpha = &hp(2.0) * &hnorm(&hsub(&b, &a)).atan2(&hnorm(&hadd(&b, &a)));
-    if alpha.is_zero() {
-        return a;
-    }
-    let s = alpha.sin();
-    let t = hp(t);
-    let wa = &(&(&hp(1.0) - &t) * &alpha).sin() / &s;
-    let wb = &(&t * &alpha).sin() / &s;
-    hadd(&hscale(&a, &wa), &hscale(&b, &wb))
-}
+// Slerp bands against the reference slerp of tests/common.
 
 /// Slerp bands: (name, pairs, t, reference).
 type Band<T> = (String, Vec<(Quat<T>, Quat<T>, T)>, Vec<HQ>);

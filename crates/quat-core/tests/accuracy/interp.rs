@@ -3,44 +3,11 @@
 use crate::common::*;
 use quat_core::{Quat, Real};
 
-fn hadd(a: &HQ, b: &HQ) -> HQ {
-    [&a[0] + &b[0], &a[1] + &b[1], &a[2] + &b[2], &a[3] + &b[3]]
-}
-fn hsub(a: &HQ, b: &HQ) -> HQ {
-    [&a[0] - &b[0], &a[1] - &b[1], &a[2] - &b[2], &a[3] - &b[3]]
-}
-fn hscale(a: &HQ, s: &Hp) -> HQ {
-    [&a[0] * s, &a[1] * s, &a[2] * s, &a[3] * s]
-}
-fn hdot(a: &HQ, b: &HQ) -> Hp {
-    &(&(&(&a[0] * &b[0]) + &(&a[1] * &b[1])) + &(&a[2] * &b[2])) + &(&a[3] * &b[3])
-}
-fn hunit(a: &HQ) -> HQ {
-    hscale(a, &(&hp(1.0) / &hnorm(a)))
-}
 fn vnorm(v: &[Hp; 3]) -> Hp {
     (&(&(&v[0] * &v[0]) + &(&v[1] * &v[1])) + &(&v[2] * &v[2])).sqrt()
 }
 fn vt<T: Real>(v: [f64; 3]) -> [T; 3] {
     [T::from_f64(v[0]), T::from_f64(v[1]), T::from_f64(v[2])]
-}
-
-/// Reference slerp on the normalised exact inputs, shortest path.
-fn hslerp(a: &HQ, b: &HQ, t: f64) -> HQ {
-    let a = hunit(a);
-    let mut b = hunit(b);
-    if hdot(&a, &b).is_neg() {
-        b = hscale(&b, &hp(-1.0));
-    }
-    let alpha = &hp(2.0) * &hnorm(&hsub(&b, &a)).atan2(&hnorm(&hadd(&b, &a)));
-    if alpha.is_zero() {
-        return a;
-    }
-    let s = alpha.sin();
-    let t = hp(t);
-    let wa = &(&(&hp(1.0) - &t) * &alpha).sin() / &s;
-    let wb = &(&t * &alpha).sin() / &s;
-    hadd(&hscale(&a, &wa), &hscale(&b, &wb))
 }
 
 fn slerp_bands<T: Real>() {

@@ -3,6 +3,8 @@
 //! the accuracy report.
 #![allow(dead_code)]
 
+pub mod hmat;
+
 use std::cell::RefCell;
 use std::ops::{Add, Div, Mul, Neg, Sub};
 
@@ -355,4 +357,43 @@ pub fn on_each_path(mut f: impl FnMut(quat_core::batch::SimdPath)) {
         f(p);
     }
     quat_core::batch::force_path(None).unwrap();
+}
+
+/// Quaternion arithmetic and slerp in `Hp` (the interpolation references).
+pub fn hadd(a: &HQ, b: &HQ) -> HQ {
+    [&a[0] + &b[0], &a[1] + &b[1], &a[2] + &b[2], &a[3] + &b[3]]
+}
+
+pub fn hsub(a: &HQ, b: &HQ) -> HQ {
+    [&a[0] - &b[0], &a[1] - &b[1], &a[2] - &b[2], &a[3] - &b[3]]
+}
+
+pub fn hscale(a: &HQ, s: &Hp) -> HQ {
+    [&a[0] * s, &a[1] * s, &a[2] * s, &a[3] * s]
+}
+
+pub fn hdot(a: &HQ, b: &HQ) -> Hp {
+    &(&(&(&a[0] * &b[0]) + &(&a[1] * &b[1])) + &(&a[2] * &b[2])) + &(&a[3] * &b[3])
+}
+
+pub fn hunit(a: &HQ) -> HQ {
+    hscale(a, &(&hp(1.0) / &hnorm(a)))
+}
+
+/// Reference slerp on the normalised exact inputs, shortest path.
+pub fn hslerp(a: &HQ, b: &HQ, t: f64) -> HQ {
+    let a = hunit(a);
+    let mut b = hunit(b);
+    if hdot(&a, &b).is_neg() {
+        b = hscale(&b, &hp(-1.0));
+    }
+    let alpha = &hp(2.0) * &hnorm(&hsub(&b, &a)).atan2(&hnorm(&hadd(&b, &a)));
+    if alpha.is_zero() {
+        return a;
+    }
+    let s = alpha.sin();
+    let t = hp(t);
+    let wa = &(&(&hp(1.0) - &t) * &alpha).sin() / &s;
+    let wb = &(&t * &alpha).sin() / &s;
+    hadd(&hscale(&a, &wa), &hscale(&b, &wb))
 }
