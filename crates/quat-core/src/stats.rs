@@ -37,55 +37,98 @@ pub fn mean<T: Real>(quats: &[Quat<T>], weights: Option<&[T]>) -> Quat<T> {
 /// assert!(try_mean(&[Quat::<f32>::identity()], Some(&[0.0])).is_none());
 /// ```
 pub fn try_mean<T: Real>(quats: &[Quat<T>], weights: Option<&[T]>) -> Option<Quat<T>> {
-    if quats.is_empty() || weights.is_some_and(|w| w.len() != quats.len()) {
+    if weights.is_some_and(|w| w.len() != quats.len()) {
         return None;
     }
-    let mut m = [[0.0f64; 4]; 4];
-    let mut total = 0.0f64;
+    let mut acc = Markley::new();
     for (i, q) in quats.iter().enumerate() {
         let w = match weights {
             Some(ws) => ws.get(i)?.to_f64(),
             None => 1.0,
         };
-        if !(w >= 0.0 && w.is_finite()) {
+        if !acc.add(*q, w) {
             return None;
         }
-        let u = Quat::new(q.w.to_f64(), q.x.to_f64(), q.y.to_f64(), q.z.to_f64())
-            .try_normalize()?
-            .to_wxyz();
-        for r in 0..4 {
-            let wu = w * u[r];
-            for c in r..4 {
-                m[r][c] += wu * u[c];
+    }
+    acc.solve()
+}
+
+/// The running sums of the Markley mean: `sum w_i u_i u_i^T` (upper triangle, f64) over the
+/// normalised `u_i`, and `sum w_i`. Shared by [`try_mean`] and the batch kernel
+/// [`crate::batch::mean`].
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Markley {
+    m: [[f64; 4]; 4],
+    total: f64,
+    count: usize,
+}
+
+impl Markley {
+    pub(crate) const fn new() -> Self {
+        Markley {
+            m: [[0.0; 4]; 4],
+            total: 0.0,
+            count: 0,
+        }
+    }
+
+    /// Adds `w q q^T` for the normalised `q`; false (nothing added) for a zero or non-finite `q`
+    /// or a negative or non-finite weight.
+    #[inline]
+    pub(crate) fn add<T: Real>(&mut self, q: Quat<T>, w: f64) -> bool {
+        if !(w >= 0.0 && w.is_finite()) {
+            return false;
+        }
+        let u = match Quat::new(q.w.to_f64(), q.x.to_f64(), q.y.to_f64(), q.z.to_f64())
+            .try_normalize()
+        {
+            Some(u) => u.to_wxyz(),
+            None => return false,
+        };
+        for (r, &ur) in u.iter().enumerate() {
+            let wu = w * ur;
+            for (mc, &uc) in self.m[r].iter_mut().zip(&u).skip(r) {
+                *mc += wu * uc;
             }
         }
-        total += w;
+        self.total += w;
+        self.count += 1;
+        true
     }
-    if !(total > 0.0 && total.is_finite()) {
-        return None;
-    }
-    // Dividing by the total before the solve keeps the eigenvalues in [0, 1] (scipy's remark:
-    // leaving the scale to the solver is numerically worse).
-    for row in m.iter_mut() {
-        for v in row.iter_mut() {
-            *v /= total;
+
+    /// The mean (sign `w >= 0`), or `None` with no rows or a zero (or non-finite) total weight.
+    pub(crate) fn solve<T: Real>(self) -> Option<Quat<T>> {
+        let Markley {
+            mut m,
+            total,
+            count,
+        } = self;
+        if count == 0 || !(total > 0.0 && total.is_finite()) {
+            return None;
         }
+        // Dividing by the total before the solve keeps the eigenvalues in [0, 1] (scipy's remark:
+        // leaving the scale to the solver is numerically worse).
+        for row in m.iter_mut() {
+            for v in row.iter_mut() {
+                *v /= total;
+            }
+        }
+        let v = max_eigenvector(m);
+        // One power step: M is positive semi-definite, so it shrinks every other eigenvector's share
+        // by l_i / l_1 < 1 and wipes out most of the rounding left by the Jacobi rotations.
+        for (i, j) in [(0, 1), (0, 2), (0, 3), (1, 2), (1, 3), (2, 3)] {
+            m[j][i] = m[i][j];
+        }
+        let e = Quat::from_wxyz(core::array::from_fn(|i| {
+            m[i][0] * v[0] + m[i][1] * v[1] + m[i][2] * v[2] + m[i][3] * v[3]
+        }))
+        .normalize();
+        let q = Quat::new(
+            T::from_f64(e.w),
+            T::from_f64(e.x),
+            T::from_f64(e.y),
+            T::from_f64(e.z),
+        );
+        Some(if q.w.is_sign_negative() { -q } else { q })
     }
-    let v = max_eigenvector(m);
-    // One power step: M is positive semi-definite, so it shrinks every other eigenvector's share
-    // by l_i / l_1 < 1 and wipes out most of the rounding left by the Jacobi rotations.
-    for (i, j) in [(0, 1), (0, 2), (0, 3), (1, 2), (1, 3), (2, 3)] {
-        m[j][i] = m[i][j];
-    }
-    let e = Quat::from_wxyz(core::array::from_fn(|i| {
-        m[i][0] * v[0] + m[i][1] * v[1] + m[i][2] * v[2] + m[i][3] * v[3]
-    }))
-    .normalize();
-    let q = Quat::new(
-        T::from_f64(e.w),
-        T::from_f64(e.x),
-        T::from_f64(e.y),
-        T::from_f64(e.z),
-    );
-    Some(if q.w.is_sign_negative() { -q } else { q })
 }

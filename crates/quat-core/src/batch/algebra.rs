@@ -1,4 +1,4 @@
-//! Batch algebra: compose, rotate, inverse, normalise, canonical sign, angle.
+//! Batch algebra: compose, rotate, inverse, normalise, canonical sign, angle, angle between.
 //!
 //! These are short, branch-free loops over rows; LLVM vectorises them across rows, and at large
 //! sizes they run at the memory bandwidth.
@@ -139,6 +139,27 @@ kernel! {
         same_len("out", q.len(), out.len())?;
         for (o, q) in out.iter_mut().zip(q) {
             *o = order.load(q).angle();
+        }
+        Ok(())
+    }
+}
+
+kernel! {
+    /// `out[i]` = the angle of the rotation taking `a[i]` to `b[i]`, in `[0, pi]`, with `q` and
+    /// `-q` one rotation ([`Quat::angle_between`]: `4 atan2(|b - a|, |b + a|)` on the normalised
+    /// rows after the hemisphere flip; 2.5 eps relative above 1 rad, 2.5 eps absolute below, no
+    /// `acos` loss near 0). Zero or non-finite rows give NaN. Each slice has its own [`Order`].
+    pub fn angle_between<T: Real>(
+        a: &[[T; 4]],
+        a_order: Order,
+        b: &[[T; 4]],
+        b_order: Order,
+        out: &mut [T],
+    ) -> Result<(), BatchError> {
+        same_len("b", a.len(), b.len())?;
+        same_len("out", a.len(), out.len())?;
+        for ((o, p), q) in out.iter_mut().zip(a).zip(b) {
+            *o = a_order.load(p).angle_between(b_order.load(q));
         }
         Ok(())
     }

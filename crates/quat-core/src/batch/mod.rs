@@ -22,11 +22,13 @@ mod matrix;
 mod mrp;
 mod rotvec;
 mod series;
+mod stats;
 mod valid;
 pub(crate) mod vmath;
 
 pub use algebra::{
-    angle, canonical, compose, compose_one, inverse, normalize, rotate, rotate_by_one,
+    angle, angle_between, canonical, compose, compose_one, inverse, normalize, rotate,
+    rotate_by_one,
 };
 #[cfg(feature = "std")]
 pub use dispatch::force_path;
@@ -38,6 +40,7 @@ pub use matrix::{matrix_to_quat, matrix_to_quat_nearest, quat_to_matrix};
 pub use mrp::{mrp_to_quat, quat_to_mrp};
 pub use rotvec::{axis_angle_to_quat, quat_to_axis_angle, quat_to_rotvec, rotvec_to_quat};
 pub use series::{resample, unflip, ResampleMethod, UnflipState};
+pub use stats::mean;
 pub use valid::{matrix_validity, validity};
 
 use crate::{Quat, Real};
