@@ -9,10 +9,11 @@
 mod arrays;
 mod par;
 
-use arrays::{flat_mut, is_f64, one_quat, ro, rows, rows_mut, rw};
+use arrays::{flat, flat_mut, is_f64, one_quat, ro, rows, rows_mut, rw};
+use numpy::{PyArray1, PyArrayDyn, PyArrayMethods};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
-use quat_core::batch;
+use quat_core::batch::{self, ResampleMethod, UnflipState};
 use quat_core::{EulerSeq, Quat};
 
 /// Runs `$body` with `$T` the float type of array `$a` (`TypeError` for other dtypes).
@@ -221,6 +222,523 @@ fn quat_to_euler(
     })
 }
 
+/// `out[i]` (shape (..., 3, 3)) = the rotation matrix of `q[i]`, row-major.
+#[pyfunction]
+fn quat_to_matrix(
+    py: Python<'_>,
+    q: &Bound<'_, PyAny>,
+    out: &Bound<'_, PyAny>,
+    order: &str,
+) -> PyResult<()> {
+    let o = arrays::order(order)?;
+    with_float!(q, "q", T => {
+        let qa = ro::<T>(q, "q", 4)?;
+        let mut oa = rw::<T>(out, "out", 3)?;
+        let qi = rows::<T, 4>(&qa, "q")?;
+        let oo = rows_mut::<T, 9>(&mut oa, "out")?;
+        par::run(py, qi, oo, |q, out| batch::quat_to_matrix(q, o, out))?;
+        Ok(())
+    })
+}
+
+/// Matrices to quaternions. `mode`: `"plain"` (Shepperd, unchecked), `"nearest"` (every row the
+/// nearest rotation), `"checked"` (rows that are rotations within `tol`: Shepperd; the others the
+/// nearest rotation, NaN for non-finite or `det <= 0`), `"validate"` (only the validity test, no
+/// output written). Returns `(invalid rows, first invalid row or -1)` (0, -1 for `"plain"` and
+/// `"nearest"`).
+#[pyfunction]
+fn matrix_to_quat(
+    py: Python<'_>,
+    m: &Bound<'_, PyAny>,
+    out: &Bound<'_, PyAny>,
+    order: &str,
+    mode: &str,
+    tol: f64,
+) -> PyResult<(usize, i64)> {
+    let o = arrays::order(order)?;
+    with_float!(m, "m", T => {
+        let ma = ro::<T>(m, "m", 3)?;
+        let mi = rows::<T, 9>(&ma, "m")?;
+        let tol = tol as T;
+        let fold = |parts: Vec<(usize, Option<usize>, usize)>| {
+            let (mut bad, mut first, mut base) = (0usize, -1i64, 0usize);
+            for (b, f, len) in parts {
+                if first < 0 {
+                    if let Some(f) = f {
+                        first = (base + f) as i64;
+                    }
+                }
+                bad += b;
+                base += len;
+            }
+            (bad, first)
+        };
+        const BLOCK: usize = 256;
+        if mode == "validate" {
+            let mut mask = vec![false; mi.len()];
+            let parts = par::run(py, mi, mask.as_mut_slice(), |m, mask| {
+                let bad = batch::matrix_validity(m, tol, mask)?;
+                let first = if bad > 0 { mask.iter().position(|v| !v) } else { None };
+                Ok((bad, first, m.len()))
+            })?;
+            return Ok(fold(parts));
+        }
+        let mut oa = rw::<T>(out, "out", 4)?;
+        let oo = rows_mut::<T, 4>(&mut oa, "out")?;
+        match mode {
+            "plain" => {
+                par::run(py, mi, oo, |m, out| batch::matrix_to_quat(m, out, o))?;
+                Ok((0, -1))
+            }
+            "nearest" => {
+                par::run(py, mi, oo, |m, out| batch::matrix_to_quat_nearest(m, out, o))?;
+                Ok((0, -1))
+            }
+            "checked" => {
+                let parts = par::run(py, mi, oo, |m, out| {
+                                        let mut mask = [false; BLOCK];
+                    let (mut bad, mut first) = (0usize, None);
+                    for (k, (mb, ob)) in m.chunks(BLOCK).zip(out.chunks_mut(BLOCK)).enumerate() {
+                        let mk = &mut mask[..mb.len()];
+                        let nb = batch::matrix_validity(mb, tol, mk)?;
+                        batch::matrix_to_quat(mb, ob, o)?;
+                        if nb > 0 {
+                            for (i, ok) in mk.iter().enumerate() {
+                                if !ok {
+                                    first = first.or(Some(k * BLOCK + i));
+                                    batch::matrix_to_quat_nearest(
+                                        &mb[i..i + 1],
+                                        &mut ob[i..i + 1],
+                                        o,
+                                    )?;
+                                }
+                            }
+                        }
+                        bad += nb;
+                    }
+                    Ok((bad, first, m.len()))
+                })?;
+                Ok(fold(parts))
+            }
+            _ => Err(PyValueError::new_err(format!(
+                "mode must be 'plain', 'nearest', 'checked' or 'validate', got {mode:?}"
+            ))),
+        }
+    })
+}
+
+/// `out[i]` = whether `q[i]` is a finite unit quaternion within `tol`; returns the invalid count.
+#[pyfunction]
+fn validity(
+    py: Python<'_>,
+    q: &Bound<'_, PyAny>,
+    tol: f64,
+    out: &Bound<'_, PyAny>,
+    order: &str,
+) -> PyResult<usize> {
+    let o = arrays::order(order)?;
+    let mut ma = rw::<bool>(out, "out", 1)?;
+    let mask = flat_mut::<bool>(&mut ma, "out")?;
+    with_float!(q, "q", T => {
+        let qa = ro::<T>(q, "q", 4)?;
+        let qi = rows::<T, 4>(&qa, "q")?;
+        let tol = tol as T;
+        let n = par::run(py, qi, mask, |q, m| batch::validity(q, o, tol, m))?;
+        Ok(n.into_iter().sum())
+    })
+}
+
+/// `out[i]` = the quaternion of the Euler angles `angles[i]` (radians) in convention `seq`.
+#[pyfunction]
+fn euler_to_quat(
+    py: Python<'_>,
+    angles: &Bound<'_, PyAny>,
+    seq: &str,
+    out: &Bound<'_, PyAny>,
+    order: &str,
+) -> PyResult<()> {
+    let o = arrays::order(order)?;
+    let s = euler_seq(seq)?;
+    map_rows!(py, angles "angles" [3], out [4], |a, out| batch::euler_to_quat(a, s, out, o))
+}
+
+/// `out[i]` = the rotation vector (radians) of `q[i]`.
+#[pyfunction]
+fn quat_to_rotvec(
+    py: Python<'_>,
+    q: &Bound<'_, PyAny>,
+    out: &Bound<'_, PyAny>,
+    order: &str,
+) -> PyResult<()> {
+    let o = arrays::order(order)?;
+    map_rows!(py, q "q" [4], out [3], |q, out| batch::quat_to_rotvec(q, o, out))
+}
+
+/// `out[i]` = the quaternion of the rotation vector `v[i]` (radians).
+#[pyfunction]
+fn rotvec_to_quat(
+    py: Python<'_>,
+    v: &Bound<'_, PyAny>,
+    out: &Bound<'_, PyAny>,
+    order: &str,
+) -> PyResult<()> {
+    let o = arrays::order(order)?;
+    map_rows!(py, v "v" [3], out [4], |v, out| batch::rotvec_to_quat(v, out, o))
+}
+
+/// `out[i]` = the MRPs of `q[i]`.
+#[pyfunction]
+fn quat_to_mrp(
+    py: Python<'_>,
+    q: &Bound<'_, PyAny>,
+    out: &Bound<'_, PyAny>,
+    order: &str,
+) -> PyResult<()> {
+    let o = arrays::order(order)?;
+    map_rows!(py, q "q" [4], out [3], |q, out| batch::quat_to_mrp(q, o, out))
+}
+
+/// `out[i]` = the quaternion of the MRPs `p[i]`.
+#[pyfunction]
+fn mrp_to_quat(
+    py: Python<'_>,
+    p: &Bound<'_, PyAny>,
+    out: &Bound<'_, PyAny>,
+    order: &str,
+) -> PyResult<()> {
+    let o = arrays::order(order)?;
+    map_rows!(py, p "p" [3], out [4], |p, out| batch::mrp_to_quat(p, out, o))
+}
+
+/// `axis_out[i]`, `angle_out[i]` = the unit axis and angle (radians) of `q[i]`.
+#[pyfunction]
+fn quat_to_axis_angle(
+    py: Python<'_>,
+    q: &Bound<'_, PyAny>,
+    axis_out: &Bound<'_, PyAny>,
+    angle_out: &Bound<'_, PyAny>,
+    order: &str,
+) -> PyResult<()> {
+    let o = arrays::order(order)?;
+    with_float!(q, "q", T => {
+        let qa = ro::<T>(q, "q", 4)?;
+        let mut aa = rw::<T>(axis_out, "axis_out", 3)?;
+        let mut ta = rw::<T>(angle_out, "angle_out", 1)?;
+        let qi = rows::<T, 4>(&qa, "q")?;
+        let outs = (rows_mut::<T, 3>(&mut aa, "axis_out")?, flat_mut::<T>(&mut ta, "angle_out")?);
+        par::run(py, qi, outs, |q, (a, t)| batch::quat_to_axis_angle(q, o, a, t))?;
+        Ok(())
+    })
+}
+
+/// `out[i]` = the rotation by `angle[i]` radians about `axis[i]`.
+#[pyfunction]
+fn axis_angle_to_quat(
+    py: Python<'_>,
+    axis: &Bound<'_, PyAny>,
+    angle: &Bound<'_, PyAny>,
+    out: &Bound<'_, PyAny>,
+    order: &str,
+) -> PyResult<()> {
+    let o = arrays::order(order)?;
+    with_float!(axis, "axis", T => {
+        let (aa, ta) = (ro::<T>(axis, "axis", 3)?, ro::<T>(angle, "angle", 1)?);
+        let mut oa = rw::<T>(out, "out", 4)?;
+        let ins = (rows::<T, 3>(&aa, "axis")?, flat::<T>(&ta, "angle")?);
+        let oo = rows_mut::<T, 4>(&mut oa, "out")?;
+        par::run(py, ins, oo, |(a, t), out| batch::axis_angle_to_quat(a, t, out, o))?;
+        Ok(())
+    })
+}
+
+/// `out[i] = slerp(a[i], b[i], t[i])`; `t` an array with one value per row, or a float for all.
+#[pyfunction]
+fn slerp(
+    py: Python<'_>,
+    a: &Bound<'_, PyAny>,
+    b: &Bound<'_, PyAny>,
+    t: &Bound<'_, PyAny>,
+    out: &Bound<'_, PyAny>,
+    order: &str,
+) -> PyResult<()> {
+    let o = arrays::order(order)?;
+    with_float!(a, "a", T => {
+        let (aa, ba) = (ro::<T>(a, "a", 4)?, ro::<T>(b, "b", 4)?);
+        let mut oa = rw::<T>(out, "out", 4)?;
+        let ins = (rows::<T, 4>(&aa, "a")?, rows::<T, 4>(&ba, "b")?);
+        let oo = rows_mut::<T, 4>(&mut oa, "out")?;
+        if let Ok(ts) = t.extract::<f64>() {
+            let ts = ts as T;
+            par::run(py, ins, oo, |(a, b), out| batch::slerp_scalar_t(a, o, b, o, ts, out, o))?;
+        } else {
+            let tt = ro::<T>(t, "t", 1)?;
+            let ins = (ins, flat::<T>(&tt, "t")?);
+            par::run(py, ins, oo, |((a, b), t), out| batch::slerp(a, o, b, o, t, out, o))?;
+        }
+        Ok(())
+    })
+}
+
+/// Keyframes `(times, q)` resampled at `new_times` (int64, sorted); returns the rows outside.
+#[pyfunction]
+fn resample(
+    py: Python<'_>,
+    times: &Bound<'_, PyAny>,
+    q: &Bound<'_, PyAny>,
+    new_times: &Bound<'_, PyAny>,
+    out: &Bound<'_, PyAny>,
+    order: &str,
+    method: &str,
+) -> PyResult<usize> {
+    let o = arrays::order(order)?;
+    let m = match method {
+        "slerp" => ResampleMethod::Slerp,
+        "nlerp" => ResampleMethod::Nlerp,
+        "nearest" => ResampleMethod::Nearest,
+        _ => {
+            return Err(PyValueError::new_err(format!(
+                "method must be 'slerp', 'nlerp' or 'nearest', got {method:?}"
+            )))
+        }
+    };
+    let (ta, na) = (
+        ro::<i64>(times, "times", 1)?,
+        ro::<i64>(new_times, "new_times", 1)?,
+    );
+    let (ts, ns) = (flat(&ta, "times")?, flat(&na, "new_times")?);
+    with_float!(q, "q", T => {
+        let qa = ro::<T>(q, "q", 4)?;
+        let mut oa = rw::<T>(out, "out", 4)?;
+        let qi = rows::<T, 4>(&qa, "q")?;
+        let oo = rows_mut::<T, 4>(&mut oa, "out")?;
+        par::serial(py, ns.len(), || batch::resample(ts, qi, o, ns, oo, o, m))
+    })
+}
+
+/// Sign continuity of a series into `out`; `state` is the last reference (wxyz, float64) or
+/// None. Returns `(flips, new state or None)`.
+#[pyfunction]
+#[pyo3(signature = (q, out, order, state=None))]
+fn unflip(
+    py: Python<'_>,
+    q: &Bound<'_, PyAny>,
+    out: &Bound<'_, PyAny>,
+    order: &str,
+    state: Option<[f64; 4]>,
+) -> PyResult<(usize, Option<[f64; 4]>)> {
+    let o = arrays::order(order)?;
+    with_float!(q, "q", T => {
+        let qa = ro::<T>(q, "q", 4)?;
+        let mut oa = rw::<T>(out, "out", 4)?;
+        let qi = rows::<T, 4>(&qa, "q")?;
+        let oo = rows_mut::<T, 4>(&mut oa, "out")?;
+        let mut st = UnflipState::<T> {
+            last: state.map(|s| Quat::from_wxyz(s.map(|v| v as T))),
+        };
+        let flips = par::serial(py, qi.len(), || batch::unflip(qi, o, oo, &mut st))?;
+        Ok((flips, st.last.map(|p| p.to_wxyz().map(|v| v as f64))))
+    })
+}
+
+/// The weighted mean of all rows of `q` into `out` (shape (4,)); `weights` one per row or None.
+/// Returns whether a mean is defined (else `out` is NaN).
+#[pyfunction]
+#[pyo3(signature = (q, out, order, weights=None))]
+fn mean(
+    py: Python<'_>,
+    q: &Bound<'_, PyAny>,
+    out: &Bound<'_, PyAny>,
+    order: &str,
+    weights: Option<&Bound<'_, PyAny>>,
+) -> PyResult<bool> {
+    let o = arrays::order(order)?;
+    with_float!(q, "q", T => {
+        let qa = ro::<T>(q, "q", 4)?;
+        let qi = rows::<T, 4>(&qa, "q")?;
+        let wa = weights.map(|w| ro::<T>(w, "weights", 1)).transpose()?;
+        let ws = match wa.as_ref() {
+            Some(w) => Some(flat::<T>(w, "weights")?),
+            None => None,
+        };
+        let mut oa = rw::<T>(out, "out", 4)?;
+        let oo = rows_mut::<T, 4>(&mut oa, "out")?;
+        let [oo] = oo else {
+            return Err(PyValueError::new_err("`out` must have shape (4,)"));
+        };
+        par::serial(py, qi.len(), || batch::mean(qi, o, ws, oo, o))
+    })
+}
+
+/// `out[i]` = the angle between the rotations `p[i]` and `q[i]`.
+#[pyfunction]
+fn angle_between(
+    py: Python<'_>,
+    p: &Bound<'_, PyAny>,
+    q: &Bound<'_, PyAny>,
+    out: &Bound<'_, PyAny>,
+    order: &str,
+) -> PyResult<()> {
+    let o = arrays::order(order)?;
+    with_float!(p, "p", T => {
+        let (pa, qa) = (ro::<T>(p, "p", 4)?, ro::<T>(q, "q", 4)?);
+        let mut oa = rw::<T>(out, "out", 1)?;
+        let ins = (rows::<T, 4>(&pa, "p")?, rows::<T, 4>(&qa, "q")?);
+        let oo = flat_mut::<T>(&mut oa, "out")?;
+        par::run(py, ins, oo, |(p, q), out| batch::angle_between(p, o, q, o, out))?;
+        Ok(())
+    })
+}
+
+// ------------------------------------------------------------------------------------------------
+// The single-rotation fast path: one float64 C-contiguous array of one rotation in, a new array
+// out, the GIL kept (the work is tens of nanoseconds), no thread plan, no borrow bookkeeping beyond
+// numpy's own. The same batch kernels on one row, so the bits equal those of a batch call on that
+// row alone.
+
+/// The `N` float64 values of a C-contiguous float64 array of `N` elements.
+fn one_in<const N: usize>(x: &Bound<'_, PyAny>, name: &str) -> PyResult<[f64; N]> {
+    let a = x
+        .cast::<PyArrayDyn<f64>>()
+        .map_err(|_| PyValueError::new_err(format!("`{name}` must be a float64 numpy array")))?;
+    let r = a
+        .try_readonly()
+        .map_err(|e| PyValueError::new_err(format!("`{name}`: {e}")))?;
+    let s = r
+        .as_slice()
+        .map_err(|e| PyValueError::new_err(format!("`{name}`: {e}")))?;
+    <[f64; N]>::try_from(s).map_err(|_| {
+        PyValueError::new_err(format!("`{name}` must have {N} elements, got {}", s.len()))
+    })
+}
+
+/// A new float64 array of shape `shape` holding `v`.
+fn one_out<'py, const N: usize>(
+    py: Python<'py>,
+    v: [f64; N],
+    shape: &[usize],
+) -> PyResult<Bound<'py, PyAny>> {
+    let a = PyArray1::from_slice(py, &v);
+    if shape.len() == 1 {
+        return Ok(a.into_any());
+    }
+    Ok(a.reshape(shape)?.into_any())
+}
+
+fn kerr(e: batch::BatchError) -> PyErr {
+    PyValueError::new_err(e.to_string())
+}
+
+/// One rotation through a conversion: `op` in `as_matrix`, `from_matrix` (checked with the
+/// float64 tolerance `tol`, the nearest rotation otherwise), `from_rotvec`, `as_rotvec`,
+/// `from_mrp`, `as_mrp`.
+#[pyfunction]
+#[pyo3(signature = (op, x, order, tol=1e-12))]
+fn one<'py>(
+    py: Python<'py>,
+    op: &str,
+    x: &Bound<'py, PyAny>,
+    order: &str,
+    tol: f64,
+) -> PyResult<Bound<'py, PyAny>> {
+    let o = arrays::order(order)?;
+    match op {
+        "as_matrix" => {
+            let q = one_in::<4>(x, "q")?;
+            let mut m = [[0.0; 9]];
+            batch::quat_to_matrix(&[q], o, &mut m).map_err(kerr)?;
+            one_out(py, m[0], &[3, 3])
+        }
+        "from_matrix" => {
+            let m = one_in::<9>(x, "m")?;
+            let mut ok = [false];
+            let mut q = [[0.0; 4]];
+            batch::matrix_validity(&[m], tol, &mut ok).map_err(kerr)?;
+            if ok[0] {
+                batch::matrix_to_quat(&[m], &mut q, o).map_err(kerr)?;
+            } else {
+                batch::matrix_to_quat_nearest(&[m], &mut q, o).map_err(kerr)?;
+            }
+            one_out(py, q[0], &[4])
+        }
+        "from_rotvec" | "from_mrp" => {
+            let v = one_in::<3>(x, "v")?;
+            let mut q = [[0.0; 4]];
+            if op == "from_rotvec" {
+                batch::rotvec_to_quat(&[v], &mut q, o).map_err(kerr)?;
+            } else {
+                batch::mrp_to_quat(&[v], &mut q, o).map_err(kerr)?;
+            }
+            one_out(py, q[0], &[4])
+        }
+        "as_rotvec" | "as_mrp" => {
+            let q = one_in::<4>(x, "q")?;
+            let mut v = [[0.0; 3]];
+            if op == "as_rotvec" {
+                batch::quat_to_rotvec(&[q], o, &mut v).map_err(kerr)?;
+            } else {
+                batch::quat_to_mrp(&[q], o, &mut v).map_err(kerr)?;
+            }
+            one_out(py, v[0], &[3])
+        }
+        _ => Err(PyValueError::new_err(format!("unknown operation {op:?}"))),
+    }
+}
+
+/// One rotation from Euler angles (radians, float64 (3,)).
+#[pyfunction]
+fn one_euler<'py>(
+    py: Python<'py>,
+    angles: &Bound<'py, PyAny>,
+    seq: &str,
+    order: &str,
+) -> PyResult<Bound<'py, PyAny>> {
+    let o = arrays::order(order)?;
+    let s = euler_seq(seq)?;
+    let a = one_in::<3>(angles, "angles")?;
+    let mut q = [[0.0; 4]];
+    batch::euler_to_quat(&[a], s, &mut q, o).map_err(kerr)?;
+    one_out(py, q[0], &[4])
+}
+
+/// Euler angles (radians) of one float64 (4,) quaternion, and whether it is at gimbal lock.
+#[pyfunction]
+fn one_as_euler<'py>(
+    py: Python<'py>,
+    q: &Bound<'py, PyAny>,
+    seq: &str,
+    order: &str,
+) -> PyResult<(Bound<'py, PyAny>, bool)> {
+    let o = arrays::order(order)?;
+    let s = euler_seq(seq)?;
+    let q = one_in::<4>(q, "q")?;
+    let mut a = [[0.0; 3]];
+    let locked = batch::quat_to_euler(&[q], o, s, &mut a, None).map_err(kerr)?;
+    Ok((one_out(py, a[0], &[3])?, locked > 0))
+}
+
+/// `p * q` (`op = "multiply"`, both (4,)) or `q v q*` (`op = "rotate"`, `q` (4,), `v` (3,)).
+#[pyfunction]
+fn one2<'py>(
+    py: Python<'py>,
+    op: &str,
+    a: &Bound<'py, PyAny>,
+    b: &Bound<'py, PyAny>,
+    order: &str,
+) -> PyResult<Bound<'py, PyAny>> {
+    let o = arrays::order(order)?;
+    let p = one_in::<4>(a, "p")?;
+    if op == "rotate" {
+        let v = one_in::<3>(b, "v")?;
+        let mut r = [[0.0; 3]];
+        batch::rotate(&[p], o, &[v], &mut r).map_err(kerr)?;
+        return one_out(py, r[0], &[3]);
+    }
+    let q = one_in::<4>(b, "q")?;
+    let mut r = [[0.0; 4]];
+    batch::compose(&[p], o, &[q], o, &mut r, o).map_err(kerr)?;
+    one_out(py, r[0], &[4])
+}
+
 /// Sets the number of threads used for large arrays (0: all cores).
 #[pyfunction]
 fn set_num_threads(n: usize) {
@@ -290,6 +808,25 @@ fn _quatkit(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(angle, m)?)?;
     m.add_function(wrap_pyfunction!(parse_euler_seq, m)?)?;
     m.add_function(wrap_pyfunction!(quat_to_euler, m)?)?;
+    m.add_function(wrap_pyfunction!(quat_to_matrix, m)?)?;
+    m.add_function(wrap_pyfunction!(matrix_to_quat, m)?)?;
+    m.add_function(wrap_pyfunction!(validity, m)?)?;
+    m.add_function(wrap_pyfunction!(euler_to_quat, m)?)?;
+    m.add_function(wrap_pyfunction!(quat_to_rotvec, m)?)?;
+    m.add_function(wrap_pyfunction!(rotvec_to_quat, m)?)?;
+    m.add_function(wrap_pyfunction!(quat_to_mrp, m)?)?;
+    m.add_function(wrap_pyfunction!(mrp_to_quat, m)?)?;
+    m.add_function(wrap_pyfunction!(quat_to_axis_angle, m)?)?;
+    m.add_function(wrap_pyfunction!(axis_angle_to_quat, m)?)?;
+    m.add_function(wrap_pyfunction!(slerp, m)?)?;
+    m.add_function(wrap_pyfunction!(resample, m)?)?;
+    m.add_function(wrap_pyfunction!(unflip, m)?)?;
+    m.add_function(wrap_pyfunction!(mean, m)?)?;
+    m.add_function(wrap_pyfunction!(angle_between, m)?)?;
+    m.add_function(wrap_pyfunction!(one, m)?)?;
+    m.add_function(wrap_pyfunction!(one_euler, m)?)?;
+    m.add_function(wrap_pyfunction!(one_as_euler, m)?)?;
+    m.add_function(wrap_pyfunction!(one2, m)?)?;
     m.add_function(wrap_pyfunction!(set_num_threads, m)?)?;
     m.add_function(wrap_pyfunction!(get_num_threads, m)?)?;
     m.add_function(wrap_pyfunction!(default_num_threads, m)?)?;

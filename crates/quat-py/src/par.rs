@@ -211,6 +211,28 @@ fn panic_err(p: Box<dyn std::any::Any + Send>) -> PyErr {
     PyRuntimeError::new_err(format!("quatkit internal error (Rust panic): {msg}"))
 }
 
+/// Runs `f` once on the calling thread (for kernels that walk a whole series, such as `resample`,
+/// `unflip` or `mean`), with the GIL released above [`SMALL_ROWS`] rows; a panic is a
+/// `RuntimeError`.
+pub fn serial<R: Send>(
+    py: Python<'_>,
+    rows: usize,
+    f: impl FnOnce() -> Result<R, BatchError> + Send,
+) -> PyResult<R> {
+    let res = if rows < SMALL_ROWS {
+        catch_unwind(AssertUnwindSafe(f))
+    } else {
+        py.detach(move || catch_unwind(AssertUnwindSafe(f)))
+    };
+    match res {
+        Ok(r) => r.map_err(batch_err),
+        Err(p) => Err(panic_err(p)),
+    }
+}
+
+/// Calls of fewer rows keep the GIL: releasing and taking it back costs more than the work.
+pub const SMALL_ROWS: usize = 256;
+
 /// Runs `kernel(inputs, outputs)` with the GIL released: on the calling thread for small calls,
 /// else over chunks of rows on the pool. Returns the result of each chunk, in row order. A length
 /// mismatch is the kernel's own `BatchError` (a `ValueError`); a panic is a `RuntimeError`.
@@ -231,7 +253,8 @@ where
         Some(n) if same => pool_for(n)?.map(|(p, t)| (p, t, n)),
         _ => None,
     };
-    let res = py.detach(move || {
+    let small = plan.is_none() && n.is_some_and(|n| n < SMALL_ROWS);
+    let work = move || {
         catch_unwind(AssertUnwindSafe(move || match plan {
             None => kernel(inputs, outputs).map(|r| vec![r]),
             Some((pool, threads, n)) => {
@@ -253,7 +276,8 @@ where
                 })
             }
         }))
-    });
+    };
+    let res = if small { work() } else { py.detach(work) };
     match res {
         Ok(r) => r.map_err(batch_err),
         Err(p) => Err(panic_err(p)),
