@@ -536,7 +536,7 @@ fn unflip(
             last: state.map(|s| Quat::from_wxyz(s.map(|v| v as T))),
         };
         let flips = par::serial(py, qi.len(), || batch::unflip(qi, o, oo, &mut st))?;
-        Ok((flips, st.last.map(|p| p.to_wxyz().map(|v| v as f64))))
+        Ok((flips, st.last.map(|p| p.to_wxyz().map(f64::from))))
     })
 }
 
