@@ -30,6 +30,17 @@ Arrays:
   failed batch; ``errors="raise"`` turns them into a ``ValueError`` that names the first bad row
   and their count, before anything is written.
 
+Choices worth knowing (each function's docstring has the details):
+
+* :func:`from_matrix` tests every matrix (``|M^T M - I|_F`` within a dtype tolerance and
+  ``det > 0``): rotations convert exactly; others get the nearest rotation, as scipy's
+  orthogonalisation does (NaN for reflections, singular or non-finite matrices), or a
+  ``ValueError`` with ``errors="raise"``.
+* :func:`resample` times are int64 nanoseconds, float seconds (read to the nanosecond) or
+  datetime64/timedelta64; unsorted times are a ``ValueError``; queries outside the keys give NaN.
+* A single float64 rotation (a C-contiguous ndarray of shape (4,), (3,) or (3, 3)) takes a fast
+  path of well under a microsecond per call for the conversions, ``multiply`` and ``rotate``.
+
 Large arrays (65536 rows and more) run on all cores, with the GIL released; see
 :func:`set_num_threads` and the ``QUATKIT_NUM_THREADS`` environment variable.
 

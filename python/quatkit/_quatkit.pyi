@@ -7,7 +7,7 @@ the kernel runs; calls of ``get_min_parallel_rows()`` rows and more run on ``get
 threads.
 """
 
-from typing import Literal, Optional
+from typing import Literal, Optional, Tuple, Union
 
 import numpy as np
 from numpy.typing import NDArray
@@ -49,6 +49,54 @@ def quat_to_euler(
 ) -> int:
     """Euler angles (radians) into ``out`` (..., 3); the gimbal mask into ``gimbal`` (...) if
     given. Returns the number of rows at gimbal lock."""
+
+def quat_to_matrix(q: _F, out: _F, order: _Order) -> None:
+    """Rotation matrices into ``out`` (..., 3, 3), row-major."""
+
+def matrix_to_quat(
+    m: _F, out: _F, order: _Order, mode: Literal["plain", "nearest", "checked", "validate"], tol: float
+) -> Tuple[int, int]:
+    """Matrices (..., 3, 3) to quaternions; ``"checked"``: rotations within ``tol`` by Shepperd, the
+    others the nearest rotation (NaN for non-finite or det <= 0); ``"validate"`` writes nothing.
+    Returns (invalid rows, first invalid row or -1)."""
+
+def validity(q: _F, tol: float, out: NDArray[np.bool_], order: _Order) -> int:
+    """Mask of finite unit quaternions within ``tol`` into ``out``; returns the invalid count."""
+
+def euler_to_quat(angles: _F, seq: str, out: _F, order: _Order) -> None:
+    """Quaternions of Euler angles (radians, (..., 3))."""
+
+def quat_to_rotvec(q: _F, out: _F, order: _Order) -> None: ...
+def rotvec_to_quat(v: _F, out: _F, order: _Order) -> None: ...
+def quat_to_mrp(q: _F, out: _F, order: _Order) -> None: ...
+def mrp_to_quat(p: _F, out: _F, order: _Order) -> None: ...
+def quat_to_axis_angle(q: _F, axis_out: _F, angle_out: _F, order: _Order) -> None: ...
+def axis_angle_to_quat(axis: _F, angle: _F, out: _F, order: _Order) -> None: ...
+def slerp(a: _F, b: _F, t: Union[float, _F], out: _F, order: _Order) -> None:
+    """Pairwise slerp; ``t`` one value per row or one float for all."""
+
+def resample(
+    times: NDArray[np.int64], q: _F, new_times: NDArray[np.int64], out: _F, order: _Order,
+    method: Literal["slerp", "nlerp", "nearest"],
+) -> int:
+    """Keyframe resampling (int64 times, sorted); returns the rows outside the key range (NaN)."""
+
+def unflip(
+    q: _F, out: _F, order: _Order, state: Optional[Tuple[float, float, float, float]] = None
+) -> Tuple[int, Optional[Tuple[float, float, float, float]]]:
+    """Sign continuity; ``state``: the last reference row (wxyz) or None. Returns (flips, state)."""
+
+def mean(q: _F, out: _F, order: _Order, weights: Optional[_F] = None) -> bool:
+    """Weighted Markley mean of all rows into ``out`` (4,); False (NaN ``out``) when undefined."""
+
+def angle_between(p: _F, q: _F, out: _F, order: _Order) -> None: ...
+def one(op: str, x: _F, order: _Order, tol: float = 1e-12) -> _F:
+    """Single-rotation fast path (float64, C-contiguous): ``as_matrix``, ``from_matrix``,
+    ``from_rotvec``, ``as_rotvec``, ``from_mrp``, ``as_mrp``."""
+
+def one_euler(angles: _F, seq: str, order: _Order) -> _F: ...
+def one_as_euler(q: _F, seq: str, order: _Order) -> Tuple[_F, bool]: ...
+def one2(op: Literal["multiply", "rotate"], a: _F, b: _F, order: _Order) -> _F: ...
 
 def set_num_threads(n: int) -> None:
     """Threads for large calls (0: all cores)."""

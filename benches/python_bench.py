@@ -1,0 +1,296 @@
+"""quatkit beside scipy.spatial.transform.Rotation and numpy-quaternion: ns per element at
+N = 1, 1e3 and 1e6, float64 and float32, quatkit on 1 thread and on all threads; medians over
+repeats, all in one run. Writes benches/PYTHON_RESULTS.md.
+
+    python benches/python_bench.py [--quick] [--out benches/PYTHON_RESULTS.md]
+
+Conventions of the measurement:
+
+* Inputs are prepared once per size (uniform random rotations, C-contiguous); every timed call
+  allocates its output as a user's call would, unless the row says ``out=``.
+* scipy's operations that need a ``Rotation`` object are timed with its construction
+  (``from_quat``) when the quatkit call starts from a quaternion array, and without it where the
+  row says "prebuilt" (as_euler, as_rotvec, Slerp evaluation: the stricter comparison).
+* numpy-quaternion (``import quaternion``) works on its own dtype; the zero-copy view
+  ``as_quat_array`` is made outside the timing.
+* float32: quatkit computes and returns float32; scipy and numpy-quaternion compute in float64
+  (their rows at float32 time them on the float32 input, conversion included).
+* Below 65536 rows quatkit runs on the calling thread whatever the thread setting, so "all
+  threads" is only measured at N = 1e6.
+"""
+
+from __future__ import annotations
+
+import argparse
+import datetime
+import os
+import platform
+import statistics
+import sys
+import timeit
+
+import numpy as np
+import scipy
+from scipy.spatial.transform import Rotation, Slerp
+
+import quatkit as qk
+
+try:
+    import quaternion as npq
+except ImportError:  # pragma: no cover
+    npq = None
+
+SIZES = (1, 1000, 1_000_000)
+
+
+def cpu_name() -> str:
+    try:
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                if line.startswith("model name"):
+                    return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or "unknown"
+
+
+def med_time(f, n: int, quick: bool) -> float:
+    """Median seconds per call of f()."""
+    if n == 1:
+        number, repeat = (2000, 5) if quick else (20000, 7)
+    elif n <= 1000:
+        number, repeat = (50, 5) if quick else (300, 7)
+    else:
+        number, repeat = 1, (3 if quick else 5)
+    f()  # warm up (page faults of the first allocation, thread pool start)
+    ts = timeit.repeat(f, number=number, repeat=repeat)
+    return statistics.median(ts) / number
+
+
+def scipy_med_time(f, n: int, quick: bool) -> float:
+    if n >= 1_000_000:
+        f()
+        ts = timeit.repeat(f, number=1, repeat=1 if quick else 3)
+        return statistics.median(ts)
+    return med_time(f, n, quick)
+
+
+def inputs(n: int, dt):
+    rng = np.random.default_rng(n)
+    r = Rotation.random(n, rng=rng)
+    q_xyzw = r.as_quat()
+    q = np.ascontiguousarray(np.roll(q_xyzw, 1, axis=-1)).astype(dt)  # wxyz
+    p = np.ascontiguousarray(np.roll(Rotation.random(n, rng=rng).as_quat(), 1, axis=-1)).astype(dt)
+    m = r.as_matrix().astype(dt)
+    e = r.as_euler("ZYX").astype(dt)
+    v = r.as_rotvec().astype(dt)
+    t = rng.uniform(0, 1, n).astype(dt)
+    times = np.cumsum(rng.uniform(0.5, 1.5, n))
+    new_times = np.sort(rng.uniform(times[0], times[-1], n))
+    # A series with random sign flips (for unflip).
+    series = q * np.where(rng.uniform(size=(n, 1)) < 0.5, -1, 1).astype(dt)
+    if n == 1:
+        one = lambda a: np.ascontiguousarray(a[0])  # noqa: E731  single rotation, shape (4,)
+        return dict(
+            q=one(q), p=one(p), m=one(m), e=one(e), v=one(v), t=float(t[0]),
+            q2=q, p2=p, m2=m, e2=e, v2=v, t2=t, times=times, new_times=new_times, series=series,
+        )
+    return dict(q=q, p=p, m=m, e=e, v=v, t=t, times=times, new_times=new_times, series=series)
+
+
+def cases(d, n, dt):
+    """(name, quatkit fn, scipy fn or None, npq fn or None, note)."""
+    q, p, m, e, v, t = d["q"], d["p"], d["m"], d["e"], d["v"], d["t"]
+    # Batch forms (scipy's constructors at N = 1 still take (4,)/(3,3)).
+    qx = np.roll(q, -1, axis=-1)
+    px = np.roll(p, -1, axis=-1)
+    r = Rotation.from_quat(qx)
+    rp = Rotation.from_quat(px)
+    out_m = np.empty(q.shape[:-1] + (3, 3), dt)
+    c = []
+    c.append(("as_matrix", lambda: qk.as_matrix(q), lambda: Rotation.from_quat(qx).as_matrix(), None,
+              "scipy: from_quat + as_matrix"))
+    c.append(("as_matrix out=", lambda: qk.as_matrix(q, out=out_m), None, None,
+              "preallocated output"))
+    c.append(("from_matrix (validated)", lambda: qk.from_matrix(m), lambda: Rotation.from_matrix(m), None,
+              "quatkit: orthogonality + det test per row; scipy: its default checks/orthogonalisation"))
+    c.append(("from_euler ZYX", lambda: qk.from_euler(e, "ZYX"), lambda: Rotation.from_euler("ZYX", e), None, ""))
+    c.append(("as_euler ZYX", lambda: qk.as_euler(q, "ZYX", return_gimbal=True),
+              lambda: r.as_euler("ZYX"), None, "scipy prebuilt Rotation"))
+    c.append(("multiply", lambda: qk.multiply(p, q), lambda: rp * r, None, "scipy: prebuilt r1 * r2"))
+    c.append(("rotate (N x N)", lambda: qk.rotate(q, v), lambda: r.apply(v), None, "scipy prebuilt"))
+    c.append(("as_rotvec", lambda: qk.as_rotvec(q), lambda: r.as_rotvec(), None, "scipy prebuilt"))
+    c.append(("from_rotvec", lambda: qk.from_rotvec(v), lambda: Rotation.from_rotvec(v), None, ""))
+    c.append(("as_mrp", lambda: qk.as_mrp(q), lambda: r.as_mrp(), None, "scipy prebuilt"))
+    if npq is not None and n > 1:
+        qa, pa = npq.as_quat_array(q.astype(np.float64)), npq.as_quat_array(p.astype(np.float64))
+        c[0] = c[0][:3] + (lambda: npq.as_rotation_matrix(qa), c[0][4])
+        c[2] = c[2][:3] + (lambda: npq.from_rotation_matrix(m, nonorthogonal=False), c[2][4])
+        c[5] = c[5][:3] + (lambda: pa * qa, c[5][4])
+        c[7] = c[7][:3] + (lambda: npq.as_rotation_vector(qa), c[7][4])
+        c[8] = c[8][:3] + (lambda: npq.from_rotation_vector(v), c[8][4])
+    if n > 1:
+        s0, s1 = Rotation.from_quat(qx), Rotation.from_quat(px)  # noqa: F841
+        c.append(("slerp (pairwise, per-row t)", lambda: qk.slerp(p, q, t), None,
+                  (lambda: np.slerp_vectorized(pa, qa, t)) if npq is not None else None, ""))
+        times, new_times = d["times"], d["new_times"]
+        sl = Slerp(times, r)
+        c.append(("resample (N keys, N times)", lambda: qk.resample(times, q, new_times),
+                  lambda: sl(new_times), None, "scipy: prebuilt Slerp, evaluation only"))
+        c.append(("resample vs Slerp build+eval", lambda: qk.resample(times, q, new_times),
+                  lambda: Slerp(times, r)(new_times), None, "scipy: Slerp(times, r)(new_times)"))
+        series = d["series"]
+        sa = npq.as_quat_array(series.astype(np.float64)) if npq is not None else None
+        c.append(("unflip", lambda: qk.unflip(series), None,
+                  (lambda: npq.unflip_rotors(sa)) if npq is not None else None, ""))
+        c.append(("mean", lambda: qk.mean(q), lambda: r.mean(), None, "scipy prebuilt"))
+    else:
+        c.append(("slerp (one pair, scalar t)", lambda: qk.slerp(p, q, t),
+                  lambda: Slerp([0.0, 1.0], Rotation.from_quat(np.stack([px, qx])))(t), None,
+                  "scipy: Slerp of two keys"))
+    return c
+
+
+def fmt(x):
+    if x is None:
+        return "–"
+    if x >= 100:
+        return f"{x:.0f}"
+    if x >= 10:
+        return f"{x:.1f}"
+    return f"{x:.2f}"
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--quick", action="store_true")
+    ap.add_argument("--out", default=os.path.join(os.path.dirname(__file__), "PYTHON_RESULTS.md"))
+    args = ap.parse_args()
+    all_threads = qk._quatkit.default_num_threads()
+    res = {}  # (dtype, op) -> dict of columns
+    notes = {}
+    floor = {}
+    for dt in (np.float64, np.float32):
+        dn = np.dtype(dt).name
+        for n in SIZES:
+            d = inputs(n, dt)
+            for name, fq, fs, fn, note in cases(d, n, dt):
+                notes[name] = note
+                row = res.setdefault((dn, name), {})
+                qk.set_num_threads(1)
+                row[(n, "qk1")] = med_time(fq, n, args.quick) / n * 1e9
+                if n == SIZES[-1] and all_threads > 1:
+                    qk.set_num_threads(0)
+                    row[(n, "qkall")] = med_time(fq, n, args.quick) / n * 1e9
+                    qk.set_num_threads(1)
+                if fs is not None:
+                    row[(n, "scipy")] = scipy_med_time(fs, n, args.quick) / n * 1e9
+                if fn is not None:
+                    row[(n, "npq")] = scipy_med_time(fn, n, args.quick) / n * 1e9
+                print(f"{dn} N={n} {name}: " + ", ".join(
+                    f"{k[1]} {fmt(v)}" for k, v in row.items() if k[0] == n), flush=True)
+            if n == SIZES[-1]:
+                src = np.empty((n, 3, 3), dt)
+                src.fill(1)
+                dst = np.empty_like(src)
+                tcopy = med_time(lambda: np.copyto(dst, src), n, args.quick) / n * 1e9
+                floor[dn] = tcopy
+            del d
+    qk.set_num_threads(0)
+
+    # ------------------------------------------------------------------------------------------
+    lines = []
+    w = lines.append
+    w("# quatkit Python benchmark results\n")
+    w(f"- Date: {datetime.datetime.now().strftime('%Y-%m-%d %H:%M')}")
+    w(f"- Machine: {cpu_name()}, {os.cpu_count()} logical CPUs, {platform.system()} {platform.release()}")
+    w(f"- Python {platform.python_version()}, numpy {np.__version__}, scipy {scipy.__version__}, "
+      f"numpy-quaternion {getattr(npq, '__version__', 'absent')}, quatkit {qk.__version__} "
+      f"(kernels on `{qk._quatkit.simd_path()}`)")
+    w(f"- Command: `python benches/python_bench.py{' --quick' if args.quick else ''}`")
+    w("- **The machine is shared with other jobs (2 vCPUs, several agents building and testing at "
+      "once): every figure is noisy, by 20 % or more on a bad run.** Medians over repeats "
+      "(N = 1: 7 x 20000 calls; N = 1e3: 7 x 300; N = 1e6: 5 single calls for quatkit, 3 for "
+      "scipy and numpy-quaternion).")
+    w("")
+    w("Figures: ns per element (N = 1: microseconds per call). `qk 1t` = quatkit on 1 thread, "
+      f"`qk all` = on all {all_threads} threads (only at N = 1e6: smaller calls stay on one thread), "
+      "`npq` = numpy-quaternion. Outputs freshly allocated on each call unless the row says `out=`; "
+      "a fresh 72 MB output costs page faults (about 6.5 ns/elem here, research/python-anchors.md "
+      "6.1).\n")
+    for dn in ("float64", "float32"):
+        w(f"## {dn}\n")
+        if dn == "float32":
+            w("quatkit computes in float32 (Euler -> quat and the mean in float64 internally); scipy "
+              "and numpy-quaternion convert to float64.\n")
+        w("| operation | N=1 qk (µs) | N=1 scipy (µs) | N=1e3 qk | N=1e3 scipy | N=1e3 npq | "
+          "N=1e6 qk 1t | N=1e6 qk all | N=1e6 scipy | N=1e6 npq | note |")
+        w("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|")
+        names = [k[1] for k in res if k[0] == dn]
+        for name in names:
+            row = res[(dn, name)]
+            us = lambda k: (row[k] / 1000 if k in row else None)  # noqa: E731
+            w(f"| {name} | {fmt(us((1, 'qk1')))} | {fmt(us((1, 'scipy')))} | "
+              f"{fmt(row.get((1000, 'qk1')))} | {fmt(row.get((1000, 'scipy')))} | "
+              f"{fmt(row.get((1000, 'npq')))} | {fmt(row.get((1_000_000, 'qk1')))} | "
+              f"{fmt(row.get((1_000_000, 'qkall')))} | {fmt(row.get((1_000_000, 'scipy')))} | "
+              f"{fmt(row.get((1_000_000, 'npq')))} | {notes.get(name, '')} |")
+        w("")
+        w(f"numpy copy floor, {dn}: `np.copyto` of an (N, 3, 3) array at N = 1e6: "
+          f"{fmt(floor[dn])} ns/elem.\n")
+
+    # ------------------------------------------------------------------------------------------
+    w("## Targets (issue 4): float64, one thread, N = 1e6, ratios from this run\n")
+    r64 = {k[1]: v for k, v in res.items() if k[0] == "float64"}
+    big = 1_000_000
+
+    def ratio(name, key="scipy"):
+        row = r64.get(name, {})
+        a, b = row.get((big, "qk1")), row.get((big, key))
+        return (b / a) if a and b else None
+
+    w("| target | measured | met |")
+    w("|---|---|---|")
+    for label, name, need in [
+        ("from_euler >= 30x scipy", "from_euler ZYX", 30),
+        ("from_matrix (validated) >= 15x scipy", "from_matrix (validated)", 15),
+        ("multiply >= 30x scipy", "multiply", 30),
+        ("as_euler >= 4x scipy (prebuilt Rotation)", "as_euler ZYX", 4),
+        ("resample >= 25x scipy Slerp (evaluation only, prebuilt)", "resample (N keys, N times)", 25),
+        ("resample >= 25x scipy Slerp (build + evaluation)", "resample vs Slerp build+eval", 25),
+    ]:
+        x = ratio(name)
+        w(f"| {label} | {fmt(x)}x | {'met' if x is not None and x >= need else 'NOT met'} |")
+    # as_matrix vs the copy of the same bytes: it reads 32 B and writes 72 B per element; the
+    # np.copyto of (N, 3, 3) moves 72 + 72 B, so the floor for 104 B is scaled by 104/144.
+    cp = floor["float64"]
+    same_bytes = cp * 104 / 144
+    for label, name in [("as_matrix (fresh output)", "as_matrix"), ("as_matrix out=", "as_matrix out=")]:
+        t = r64[name][(big, "qk1")]
+        w(f"| {label} within 1.5x of a numpy copy of the same bytes | {fmt(t)} ns vs copy "
+          f"{fmt(same_bytes)} ns (104 B read+written; np.copyto (N,3,3) {fmt(cp)} ns for 144 B): "
+          f"{fmt(t / same_bytes)}x | {'met' if t <= 1.5 * same_bytes else 'NOT met'} |")
+    ones = [(name, row[(1, 'qk1')]) for (dn, name), row in res.items()
+            if dn == "float64" and (1, "qk1") in row and "out=" not in name]
+    fast = [o for o in ones if not o[0].startswith("slerp")]
+    worst = max(fast, key=lambda x: x[1])
+    w(f"| a single-rotation call < 1 µs (the {len(fast)} fast-path conversions and products) | "
+      f"slowest {worst[0]} {worst[1] / 1000:.2f} µs, fastest {min(o[1] for o in fast) / 1000:.2f} µs"
+      f" | {'met' if worst[1] < 1000 else 'NOT met'} |")
+    for name, t in ones:
+        if name.startswith("slerp"):
+            w(f"| a single-rotation call < 1 µs: {name} (no fast path) | {t / 1000:.2f} µs | "
+              f"{'met' if t < 1000 else 'NOT met'} |")
+    w("")
+    w("Single calls: a float64 C-contiguous ndarray of one rotation (shape (4,), (3,) or (3, 3)) "
+      "goes straight to a compiled function (no broadcasting or dtype work, the GIL kept); a list, "
+      "a float32 or a strided input takes the general path (a few µs). Slerp and axis-angle have "
+      "no fast path.")
+    text = "\n".join(lines) + "\n"
+    with open(args.out, "w") as f:
+        f.write(text)
+    print(text)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
