@@ -21,6 +21,7 @@ import io
 import os
 import re
 import tempfile
+import warnings
 from decimal import Decimal, InvalidOperation
 from typing import Iterator, List, Optional, Sequence, Tuple
 
@@ -32,7 +33,7 @@ except Exception:  # pragma: no cover - depends on the environment
     _pl = None
 
 ENGINE_ENV = "QUATKIT_IO_ENGINE"  # "polars" | "numpy" | "python": force one (tests, debugging)
-BLOCK_BYTES = 1 << 24  # 16 MiB of text per block: bounded memory whatever the file size
+BLOCK_BYTES = 1 << 25  # 32 MiB of text per block: bounded memory whatever the file size
 
 _INT64_MAX = np.iinfo(np.int64).max
 _TIME_RE = re.compile(r"^[+-]?\d+(\.\d*)?$")
@@ -100,27 +101,22 @@ def _np_time_from_strings(s: np.ndarray, digits: int) -> np.ndarray:
 
 
 def _pl_time_from_strings(s, digits: int) -> np.ndarray:
+    """Exact: polars' decimal parser at scale ``digits``; lines it would round go to the slow path."""
     pl = _pl
-    s = s.str.strip_chars()
-    if s.null_count() or not s.str.contains(r"^[+-]?\d+(\.\d*)?$").all():
-        raise ValueError("time column: not plain decimals")
-    neg = s.str.starts_with("-")
-    body = s.str.strip_chars_start("+-")
-    parts = body.str.split_exact(".", 1)
-    ip = parts.struct.field("field_0")
-    fp = parts.struct.field("field_1").fill_null("")
-    if (ip.str.len_chars() > 19 - digits).any():
-        raise ValueError("time column: overflows int64")
-    out = ip.cast(pl.Int64) * (10**digits)
-    if digits:
-        tail = fp.str.slice(digits)
-        if (tail.str.strip_chars_end("0").str.len_chars() > 0).any():
+    if s.null_count():
+        raise ValueError("time column: empty field")
+    if s.str.contains("[eE ]").any():
+        raise ValueError("time column: exponent or spaces (slow exact path)")
+    n = s.str.len_bytes()
+    dot = s.str.find(".", literal=True)
+    frac_len = (n - dot - 1).fill_null(0)
+    if (frac_len > digits).any():
+        tail_ok = s.str.slice(dot + 1 + digits).str.strip_chars_end("0").str.len_bytes().fill_null(0) == 0
+        if not tail_ok.all():
             raise ValueError(f"time column: more precision than 1e-{digits}")
-        out = out + fp.str.slice(0, digits).str.pad_end(digits, "0").cast(pl.Int64)
-    elif (fp.str.strip_chars_end("0").str.len_chars() > 0).any():
-        raise ValueError("time column: fractional integer time")
-    a = out.to_numpy()
-    return np.where(neg.to_numpy(), -a, a).astype(np.int64, copy=False)
+        s = pl.select(pl.when(frac_len > digits).then(s.str.slice(0, dot + 1 + digits)).otherwise(s)).to_series()
+    d = s.cast(pl.Decimal(38, digits), strict=True)
+    return d.to_physical().cast(pl.Int64, strict=True).to_numpy()
 
 
 def format_time_scalar(v: int, digits: int) -> str:
@@ -215,8 +211,8 @@ class TableSpec:
 
 def _parse_polars(block: bytes, spec: TableSpec):
     pl = _pl
-    if spec.sep is None and (b"\t" in block or b"  " in block or b" \n" in block
-                             or b"\n " in block or block.startswith(b" ") or b"\r" in block):
+    # irregular whitespace (double or trailing spaces) gives empty or extra fields, which fail below
+    if spec.sep is None and (b"\t" in block or b"\r" in block):
         raise ValueError("irregular whitespace")
     ncols = spec.ncols
     if ncols is None:
@@ -225,17 +221,17 @@ def _parse_polars(block: bytes, spec: TableSpec):
     for i in range(ncols):
         schema[f"c{i}"] = pl.String if i == spec.time_col else pl.Float64
     df = pl.read_csv(
-        io.BytesIO(block), separator=spec.sep or " ", has_header=False, comment_prefix="#",
+        block, separator=spec.sep or " ", has_header=False, comment_prefix="#",
         schema=schema, quote_char=None, truncate_ragged_lines=False, raise_if_empty=False,
     )
     n = df.height
     t = None
+    if df.null_count().sum_horizontal().item():
+        raise ValueError("empty field")
     if spec.time_col is not None:
         t = _pl_time_from_strings(df.get_column(f"c{spec.time_col}"), spec.time_digits)
     if spec.float_cols:
         sub = df.select([f"c{i}" for i in spec.float_cols])
-        if any(sub.null_count().row(0)):
-            raise ValueError("empty field")
         F = sub.to_numpy(order="c").astype(np.float64, copy=False)
     else:
         F = np.empty((n, 0))
@@ -244,7 +240,9 @@ def _parse_polars(block: bytes, spec: TableSpec):
 
 def _parse_numpy(block: bytes, spec: TableSpec):
     lines = block.decode("utf-8").splitlines()
-    A = np.loadtxt(lines, dtype=str, delimiter=spec.sep, comments="#", ndmin=2)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", UserWarning)  # "line contained no data" (blank lines)
+        A = np.loadtxt(lines, dtype=str, delimiter=spec.sep, comments="#", ndmin=2)
     if A.shape[0] and not spec.check_width(A.shape[1]):
         raise ValueError("wrong number of columns")
     t = None
@@ -431,6 +429,9 @@ class TableWriter:
     def commit(self):
         if self._own:
             self._f.close()
+            umask = os.umask(0)
+            os.umask(umask)
+            os.chmod(self._tmp, 0o666 & ~umask)
             os.replace(self._tmp, self.path)
             self._tmp = None
         else:
