@@ -250,13 +250,9 @@ def _reorder(q, native, claimed):
 
 
 def _sel(c, m):
-    c.t = c.t[m]
-    c.q = c.q[m]
-    if c.p is not None:
-        c.p = c.p[m]
-    if c.reset is not None:
-        c.reset = c.reset[m]
-    return c
+    """A new chunk with the rows ``m`` (mask or indices) of ``c``."""
+    return qio.Chunk(t=c.t[m], q=c.q[m], p=None if c.p is None else c.p[m],
+                     reset=None if c.reset is None else c.reset[m], first_line=c.first_line)
 
 
 def _cat_chunks(a, b):
@@ -560,14 +556,17 @@ def convert(args) -> int:
     prog.done()
     if not args.quiet:
         s = stats
-        print(f"quatkit: rows read {s['read']}, written {s['written']}, skipped (malformed) {s['skipped']}, "
-              f"invalid {s['invalid']} ({args.invalid}), renormalised {s['renormalised']}"
-              f" (beyond {args.renormalize}: {s['beyond_tolerance']})" * (args.renormalize is not None)
-              + f", duplicates {s['duplicates']} ({args.duplicates}), unsorted dropped {s['unsorted_dropped']}"
-              f", flipped {s['flipped']}"
-              + (f", gimbal-lock rows {s['gimbal']}" if rep["kind"] == "euler" else "")
-              + (f", queries in gaps {s['in_gap']} ({args.gap_policy}), outside {s['outside']}"
-                 if args.resample or args.at else ""), file=sys.stderr)
+        parts = [f"rows read {s['read']}", f"written {s['written']}", f"skipped (malformed) {s['skipped']}",
+                 f"invalid {s['invalid']} ({args.invalid})"]
+        if args.renormalize is not None:
+            parts.append(f"renormalised {s['renormalised']} (beyond {args.renormalize:g}: {s['beyond_tolerance']})")
+        parts += [f"duplicates {s['duplicates']} ({args.duplicates})", f"unsorted dropped {s['unsorted_dropped']}",
+                  f"flipped {s['flipped']}"]
+        if rep["kind"] == "euler":
+            parts.append(f"gimbal-lock rows {s['gimbal']}")
+        if args.resample or args.at:
+            parts.append(f"queries in gaps {s['in_gap']} ({args.gap_policy}), outside the log {s['outside']}")
+        print("quatkit: " + ", ".join(parts), file=sys.stderr)
     return 0
 
 

@@ -33,7 +33,8 @@ except Exception:  # pragma: no cover - depends on the environment
     _pl = None
 
 ENGINE_ENV = "QUATKIT_IO_ENGINE"  # "polars" | "numpy" | "python": force one (tests, debugging)
-BLOCK_BYTES = 1 << 25  # 32 MiB of text per block: bounded memory whatever the file size
+# 32 MiB of text per block: bounded memory whatever the file size (QUATKIT_IO_BLOCK_BYTES overrides)
+BLOCK_BYTES = int(os.environ.get("QUATKIT_IO_BLOCK_BYTES", 1 << 25))
 
 _INT64_MAX = np.iinfo(np.int64).max
 _TIME_RE = re.compile(r"^[+-]?\d+(\.\d*)?$")
@@ -163,8 +164,9 @@ def _pl_format_times(t: np.ndarray, digits: int):
 # reading
 
 
-def iter_blocks(path: str, block_bytes: int = BLOCK_BYTES, skip_bytes: int = 0) -> Iterator[Tuple[int, bytes]]:
+def iter_blocks(path: str, block_bytes: Optional[int] = None, skip_bytes: int = 0) -> Iterator[Tuple[int, bytes]]:
     """(line number of the block's first line, block of whole lines), in bounded memory."""
+    block_bytes = block_bytes or BLOCK_BYTES
     with open(path, "rb") as f:
         if skip_bytes:
             f.seek(skip_bytes)
@@ -349,7 +351,7 @@ def read_preamble(path: str, sep, numeric_header: bool = False, max_lines: int =
 
 
 def iter_table(path: str, spec: TableSpec, offset: int, first_line: int,
-               on_error: str = "error", block_bytes: int = BLOCK_BYTES):
+               on_error: str = "error", block_bytes: Optional[int] = None):
     """Yield (first line number, times, floats, skipped) per block, from byte ``offset``."""
     for rel_line, block in iter_blocks(path, block_bytes, offset):
         line0 = first_line + rel_line - 1

@@ -139,7 +139,7 @@ def _table_chunks(path, spec, offset, line0, on_error, block_bytes, build):
         yield c
 
 
-def iter_tum(path, on_error="error", block_bytes=_text.BLOCK_BYTES, **_):
+def iter_tum(path, on_error="error", block_bytes=None, **_):
     _, off, line0 = _text.read_preamble(path, None)
     spec = TableSpec(None, 8, 0, 9, [1, 2, 3, 7, 4, 5, 6], path)
     return _table_chunks(path, spec, off, line0, on_error, block_bytes,
@@ -153,7 +153,7 @@ def _header_csv(path, sep=","):
     return header, off, line0
 
 
-def iter_euroc(path, on_error="error", block_bytes=_text.BLOCK_BYTES, **_):
+def iter_euroc(path, on_error="error", block_bytes=None, **_):
     header, off, line0 = _text.read_preamble(path, ",")
     ncols = len(header) if header else None
     if ncols is not None and ncols < 8:
@@ -163,7 +163,7 @@ def iter_euroc(path, on_error="error", block_bytes=_text.BLOCK_BYTES, **_):
                          lambda t, F: Chunk(t=t, p=F[:, :3], q=F[:, 3:7]))
 
 
-def iter_kitti(path, times=None, on_error="error", block_bytes=_text.BLOCK_BYTES, **_):
+def iter_kitti(path, times=None, on_error="error", block_bytes=None, **_):
     if times is None:
         raise LogFormatError(f"{path}: KITTI poses have no timestamps: give --times FILE (seconds, one per line)")
     _, off, line0 = _text.read_preamble(path, None)
@@ -187,7 +187,7 @@ def iter_kitti(path, times=None, on_error="error", block_bytes=_text.BLOCK_BYTES
         raise LogFormatError(f"{times}: {rest} more timestamps than poses in {path}")
 
 
-def iter_px4(path, on_error="error", block_bytes=_text.BLOCK_BYTES, **_):
+def iter_px4(path, on_error="error", block_bytes=None, **_):
     header, off, line0 = _header_csv(path)
     ti = _index(header, "timestamp", path)
     qi = [_index(header, f"q[{k}]", path) for k in range(4)]
@@ -202,7 +202,7 @@ def iter_px4(path, on_error="error", block_bytes=_text.BLOCK_BYTES, **_):
     return _table_chunks(path, spec, off, line0, on_error, block_bytes, build)
 
 
-def iter_csv(path, columns=None, time_unit=None, sep=",", on_error="error", block_bytes=_text.BLOCK_BYTES, **_):
+def iter_csv(path, columns=None, time_unit=None, sep=",", on_error="error", block_bytes=None, **_):
     header, off, line0 = _header_csv(path, sep)
     mapping = parse_columns(columns) if isinstance(columns, str) else dict(columns or {})
     if not mapping:
