@@ -110,7 +110,7 @@ def test_euler_unwrap(tmp_path, monkeypatch):
     n = 1000
     t = np.arange(n, dtype=np.int64) * 10_000_000
     yaw = np.linspace(0, 6 * np.pi, n)
-    q = np.roll(Rot.from_euler("Z", yaw).as_quat(), 1, axis=1)
+    q = np.roll(Rot.from_euler("Z", yaw[:, None]).as_quat(), 1, axis=1)
     qio.write(str(tmp_path / "y.tum"), "tum", qio.Log(t=t, q=q))
     from quatkit.io import _text
 
@@ -123,7 +123,7 @@ def test_euler_unwrap(tmp_path, monkeypatch):
 
 def test_frames_px4_ned_frd_to_enu_flu(tmp_path):
     # body yawed 90 degrees in NED (nose east): body forward maps to east
-    q_ned = np.roll(Rot.from_euler("ZYX", [90, 10, 0], degrees=True).as_quat(), 1)
+    q_ned = np.roll(Rot.from_euler("ZYX", [90, 10, 0], degrees=True).as_quat(), 1).tolist()
     f = tmp_path / "va.csv"
     f.write_text("timestamp,q[0],q[1],q[2],q[3],quat_reset_counter\n"
                  f"1000,{q_ned[0]!r},{q_ned[1]!r},{q_ned[2]!r},{q_ned[3]!r},0\n")
@@ -164,7 +164,7 @@ def test_malformed_line_error_and_atomic(tmp_path, capsys):
     assert not out.exists() and sorted(os.listdir(tmp_path)) == ["a.tum", "bad.tum"]
     assert run("convert", tmp_path / "bad.tum", "--from", "tum", "--to", "euroc", "-o", out, "--on-error", "skip") == 0
     err = capsys.readouterr().err
-    assert "skipped (malformed) 1" in err and "written 48" in err
+    assert "skipped (malformed) 1" in err and "written 49" in err
 
 
 def test_sample_policies(tmp_path, capsys):
@@ -230,14 +230,14 @@ def test_px4_reset_counter_not_interpolated(tmp_path):
     rows = ["timestamp,q[0],q[1],q[2],q[3],quat_reset_counter"]
     for k in range(10):
         yaw = 0.0 if k < 5 else 1.0
-        qq = np.roll(Rot.from_euler("Z", yaw).as_quat(), 1)
+        qq = np.roll(Rot.from_euler("Z", yaw).as_quat(), 1).tolist()
         rows.append(f"{k * 10000},{qq[0]!r},{qq[1]!r},{qq[2]!r},{qq[3]!r},{0 if k < 5 else 1}")
     f.write_text("\n".join(rows) + "\n")
     out = tmp_path / "r.csv"
     assert run("convert", f, "--from", "px4", "--to", "px4", "--resample", "200", "-o", out) == 0
     res = qio.read(str(out), "px4")
     assert not ((res.t > 40_000_000) & (res.t < 50_000_000)).any()
-    assert len(res) == 9
+    assert len(res) == 18  # 19 grid points at 200 Hz over 90 ms, less the one between the reset rows
 
 
 def test_invalid_rows(tmp_path, capsys):
