@@ -313,9 +313,9 @@ def _clean(chunks, args, stats):
         # hold back the rows of the last stamp
         if len(t):
             last = t[-1]
-            keep = t < last
-            tail = _sel(qio.Chunk(t=c.t, q=c.q, p=c.p, reset=c.reset), ~keep)
-            c = _sel(c, keep)
+            k = int(np.searchsorted(t, last, "left"))  # t is non-decreasing here: a suffix
+            tail = _sel(c, slice(k, None))
+            c = _sel(c, slice(0, k))
             last_t = last
         if len(c):
             yield _dedupe(c, args, stats)
