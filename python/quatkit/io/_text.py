@@ -33,8 +33,8 @@ except Exception:  # pragma: no cover - depends on the environment
     _pl = None
 
 ENGINE_ENV = "QUATKIT_IO_ENGINE"  # "polars" | "numpy" | "python": force one (tests, debugging)
-# 32 MiB of text per block: bounded memory whatever the file size (QUATKIT_IO_BLOCK_BYTES overrides)
-BLOCK_BYTES = int(os.environ.get("QUATKIT_IO_BLOCK_BYTES", 1 << 25))
+# 8 MiB of text per block: bounded memory whatever the file size (QUATKIT_IO_BLOCK_BYTES overrides)
+BLOCK_BYTES = int(os.environ.get("QUATKIT_IO_BLOCK_BYTES", 1 << 23))
 
 _INT64_MAX = np.iinfo(np.int64).max
 _TIME_RE = re.compile(r"^[+-]?\d+(\.\d*)?$")
