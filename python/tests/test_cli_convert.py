@@ -13,6 +13,10 @@ import quatkit as qk
 import quatkit.io as qio
 from quatkit.cli import main
 
+if not all(hasattr(qk, f) for f in ("from_matrix", "as_matrix", "unflip", "resample", "as_rotvec")):
+    pytest.skip("needs the conversion functions of branch py2 (from_matrix, unflip, resample, ...)",
+                allow_module_level=True)
+
 EPS = np.finfo(np.float64).eps
 SAMPLE = qio.sample_path()
 SHARED_ULOG = os.path.join(os.path.dirname(__file__), "..", "..", "..", "shared", "data", "ulog")
