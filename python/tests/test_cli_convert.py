@@ -89,7 +89,9 @@ def test_kitti_times_tum_kitti(tmp_path):
     np.testing.assert_array_equal(back.t, t)
     np.testing.assert_array_equal(back.p, p)
     err = _rot_err(R, back.R.reshape(-1, 3, 3))
-    assert err.max() <= 2 * EPS, err.max() / EPS
+    # Two conversions (matrix -> quaternion -> matrix), each within 2 eps; the f64 metric and
+    # the input's own orthogonality error add to that.
+    assert err.max() <= 4 * EPS, err.max() / EPS
     # the intermediate TUM agrees with scipy
     tum = qio.read(str(tmp_path / "k.tum"), "tum")
     ref = Rot.from_matrix(R)
