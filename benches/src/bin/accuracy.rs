@@ -305,10 +305,11 @@ fn euler_probe<T: Float>(out: &mut Out, zyz: bool) {
             })
             .collect();
         let refs: Vec<HQ> = qs.iter().map(hrow).collect();
-        let band = if zyz {
-            format!("b = {d:.0e}, pi-{d:.0e}")
-        } else {
-            format!("b = +-(pi/2-{d:.0e})")
+        let band = match (zyz, d == 0.0) {
+            (true, true) => "b = 0, pi (lock)".to_string(),
+            (true, false) => format!("b = {d:.0e}, pi-{d:.0e}"),
+            (false, true) => "b = +-pi/2 (lock)".to_string(),
+            (false, false) => format!("b = +-(pi/2-{d:.0e})"),
         };
         each(&to, |name, path, f| {
             let Some(&(_, g)) = from.iter().find(|(n, _)| *n == name) else {
