@@ -54,7 +54,9 @@ NOTES = {
     "quat_to_rotvec": "uv: n/a (no rotation-vector conversion).",
     "rotvec_to_quat": "uv: n/a (no rotation-vector conversion).",
     "resample": "no peer has it: the peers' column is a hand-written merge walk around their own `slerp` "
-    "(queries inside the key range, no equal-time or outside handling); uv: n/a.",
+    "(queries inside the key range, no equal-time or outside handling); uv: n/a. The keys are a smooth log "
+    "(steps of 0.05 rad): quaternion-core's slerp then takes its unnormalised lerp fallback (dot > 0.9995, no "
+    "trigonometry), which is why it is fast here, and up to 2e-5 rad off.",
     "unflip": "no peer has it: a hand-written loop (`if prev.dot(q) < 0 { q = -q }`) with the peer's types; "
     "uv: n/a.",
     "slerp": "uv's wide slerp takes no shortest path and has no small-angle fallback (see the accuracy table).",
@@ -256,6 +258,23 @@ def main():
             vs_floor = ours / r["memcpy"] if (ours and r.get("memcpy")) else None
             cells = [fmt_ns(r.get(i)) for i in IMPLS] + [fmt_ns(r.get("memcpy")), fmt_ratio(vs_peer), fmt_ratio(vs_floor)]
             w(f"| {ty} | {n} | " + " | ".join(cells) + " |")
+        w("")
+
+    pathed = sorted({k for r in speed.values() for k in r if k.startswith("ours@")})
+    if pathed:
+        w("### quat-core on each SIMD path")
+        w("")
+        w("From a run with `QUAT_BENCH_PATHS=1` (`force_path`); **ours** is the active path.")
+        w("")
+        w("| op | type | N | ours | " + " | ".join(pathed) + " |")
+        w("|---|---|---:|---:|" + "---:|" * len(pathed))
+        for op, _ in OPS:
+            for ty in TYPES:
+                for n in SIZES:
+                    r = speed.get((op, ty, n), {})
+                    if not any(p in r for p in pathed):
+                        continue
+                    w(f"| {op} | {ty} | {n} | {fmt_ns(r.get('ours'))} | " + " | ".join(fmt_ns(r.get(p)) for p in pathed) + " |")
         w("")
 
     w("## Accuracy")

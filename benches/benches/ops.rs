@@ -4,7 +4,8 @@
 //! output into `benches/RESULTS.md`.
 //!
 //! Settings: the default is the full run (about 10 minutes). `QUAT_BENCH_QUICK=1` gives short
-//! settings for a noisy look on a shared machine. Criterion's own flags (`--warm-up-time`,
+//! settings for a noisy look on a shared machine; `QUAT_BENCH_PATHS=1` adds quat-core on every
+//! other SIMD path the CPU supports (`ours@baseline`, `ours@avx2+fma`). Criterion's own flags (`--warm-up-time`,
 //! `--measurement-time`, a filter such as `compose/f64`) override both.
 
 use std::hint::black_box;
@@ -19,8 +20,14 @@ use quat_benches::data::{
     angles, fractions, matrices, quats, resample_times, rotvecs, vecs, walk_quats,
 };
 use quat_benches::{memory_floor, Float, Named, M, Q, V};
+use quat_core::batch::{force_path, SimdPath};
 
 const SIZES: [usize; 3] = [1, 4096, 1_000_000];
+
+/// `QUAT_BENCH_PATHS=1`: also time ours on every other supported SIMD path.
+fn all_paths() -> bool {
+    std::env::var_os("QUAT_BENCH_PATHS").is_some_and(|v| v != "0")
+}
 
 fn quick() -> bool {
     std::env::var_os("QUAT_BENCH_QUICK").is_some_and(|v| v != "0")
@@ -101,6 +108,17 @@ fn run<F: Copy>(
     mut bench: impl FnMut(&mut criterion::Bencher<'_>, F),
 ) {
     for (name, f) in impls {
+        if name == "ours" && all_paths() {
+            // Every other supported SIMD path too, as `ours@<path>`.
+            let active = quat_core::batch::active_path();
+            for p in SimdPath::ALL {
+                if p.is_supported() && p != active {
+                    force_path(Some(p)).unwrap();
+                    g.bench_function(format!("ours@{}", p.name()), |b| bench(b, f));
+                }
+            }
+            force_path(None).unwrap();
+        }
         g.bench_function(name, |b| bench(b, f));
     }
 }

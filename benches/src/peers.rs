@@ -454,13 +454,10 @@ macro_rules! uv_mod {
 
             #[inline(always)]
             fn gather<const K: usize>(rows: &[[T; K]], pad: [T; K]) -> [$w; K] {
-                let mut c = [[0.0 as T; W]; K];
-                for k in 0..K {
-                    c[k] = [pad[k]; W];
-                }
+                let mut c = pad.map(|p| [p; W]);
                 for (i, r) in rows.iter().enumerate() {
-                    for k in 0..K {
-                        c[k][i] = r[k];
+                    for (ck, &x) in c.iter_mut().zip(r) {
+                        ck[i] = x;
                     }
                 }
                 c.map($w::new)
@@ -469,8 +466,8 @@ macro_rules! uv_mod {
             fn scatter<const K: usize>(v: [$w; K], out: &mut [[T; K]]) {
                 let a = v.map(|x| x.to_array());
                 for (i, o) in out.iter_mut().enumerate() {
-                    for k in 0..K {
-                        o[k] = a[k][i];
+                    for (x, ak) in o.iter_mut().zip(&a) {
+                        *x = ak[i];
                     }
                 }
             }

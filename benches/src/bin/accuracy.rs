@@ -98,12 +98,11 @@ fn shepperd_ref<T: Float>(m: &M<T>) -> HQ {
         at(1, 1).clone(),
         at(2, 2).clone(),
     ];
+    // The first of the largest.
     let mut k = 0;
-    for i in 1..4 {
-        if (&cands[i] - &cands[k]).is_neg() {
-            continue;
-        }
-        if !(&cands[i] - &cands[k]).is_zero() {
+    for (i, c) in cands.iter().enumerate().skip(1) {
+        let d = c - &cands[k];
+        if !d.is_neg() && !d.is_zero() {
             k = i;
         }
     }
