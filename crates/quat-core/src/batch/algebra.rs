@@ -3,7 +3,7 @@
 //! These are short, branch-free loops over rows; LLVM vectorises them across rows, and at large
 //! sizes they run at the memory bandwidth.
 
-use super::{kernel, same_len, BatchError, Order};
+use super::{kernel, same_len, BatchError, Order, LANES};
 use crate::{Quat, Real};
 
 kernel! {
@@ -110,8 +110,21 @@ kernel! {
         out: &mut [[T; 4]],
     ) -> Result<(), BatchError> {
         same_len("out", q.len(), out.len())?;
-        for (o, q) in out.iter_mut().zip(q) {
-            *o = order.store(order.load(q).normalize());
+        for (qc, oc) in q.chunks(LANES).zip(out.chunks_mut(LANES)) {
+            // The scalar formula `q / sqrt(|q|^2)`, branch-free while |q|^2 is a normal float;
+            // a group with another row (zero, tiny, huge, non-finite) is redone by the scalar.
+            let mut ok = true;
+            for (o, r) in oc.iter_mut().zip(qc) {
+                let q = order.load(r);
+                let s = q.norm_squared();
+                ok &= (s >= T::MIN_POSITIVE) & (s <= T::MAX);
+                *o = order.store(q.scale(T::ONE / s.sqrt()));
+            }
+            if !ok {
+                for (o, r) in oc.iter_mut().zip(qc) {
+                    *o = order.store(order.load(r).normalize());
+                }
+            }
         }
         Ok(())
     }
