@@ -10,7 +10,7 @@ use quat_core::batch::{self, BatchError, Order};
 use quat_core::{EulerSeq, Quat, Real};
 
 const ORDERS: [Order; 2] = [Order::Wxyz, Order::Xyzw];
-const LENGTHS: [usize; 6] = [0, 1, 7, 8, 9, 1000];
+const LENGTHS: [usize; 9] = [0, 1, 7, 8, 9, 15, 16, 17, 1000];
 
 /// Random unit quaternions, with a NaN row at index 3 (inside the first lane group) when `n > 3`.
 fn rows<T: Real>(rng: &mut Rng, n: usize) -> Vec<Quat<T>> {

@@ -20,7 +20,7 @@ use quat_core::batch::{self, force_path, BatchError, Order, SimdPath};
 use quat_core::{Mat3, Quat, Real};
 
 const ORDERS: [Order; 2] = [Order::Wxyz, Order::Xyzw];
-const LENGTHS: [usize; 6] = [0, 1, 7, 8, 9, 1000];
+const LENGTHS: [usize; 9] = [0, 1, 7, 8, 9, 15, 16, 17, 1000];
 
 /// Runs `f` once on every supported path (forced on this thread), then restores the default.
 fn on_paths(mut f: impl FnMut(SimdPath)) {

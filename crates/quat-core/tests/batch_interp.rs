@@ -9,7 +9,7 @@ use quat_core::ortho::is_rotation;
 use quat_core::{Quat, Real};
 
 const ORDERS: [Order; 2] = [Order::Wxyz, Order::Xyzw];
-const LENGTHS: [usize; 6] = [0, 1, 7, 8, 9, 1000];
+const LENGTHS: [usize; 9] = [0, 1, 7, 8, 9, 15, 16, 17, 1000];
 
 fn paths() -> Vec<SimdPath> {
     SimdPath::ALL

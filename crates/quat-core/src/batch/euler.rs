@@ -180,11 +180,15 @@ kernel! {
     }
 }
 
+/// Rows per group of `euler_to_quat`: its f64 working arrays for 16 rows outgrow the registers
+/// (measured: 8 rows 12.7 ns per row, 16 rows 20.3 ns, AVX-512 f64).
+const E2Q_LANES: usize = 8;
+
 /// `(s, c)` of half the angles of one lane group (in intrinsic order), in f64, component arrays.
 #[inline(always)]
-fn half_sin_cos<T: Real>(angles: &[[T; 3]], reversed: bool) -> [[[f64; LANES]; 2]; 3] {
-    let mut sc = [[[0.0; LANES]; 2]; 3];
-    for (l, a) in angles.iter().enumerate().take(LANES) {
+fn half_sin_cos<T: Real>(angles: &[[T; 3]], reversed: bool) -> [[[f64; E2Q_LANES]; 2]; 3] {
+    let mut sc = [[[0.0; E2Q_LANES]; 2]; 3];
+    for (l, a) in angles.iter().enumerate().take(E2Q_LANES) {
         let a = if reversed { [a[2], a[1], a[0]] } else { *a };
         for k in 0..3 {
             let (s, c) = (a[k].to_f64() * 0.5).v_sin_cos();
@@ -199,9 +203,9 @@ fn half_sin_cos<T: Real>(angles: &[[T; 3]], reversed: bool) -> [[[f64; LANES]; 2
 /// intrinsic sequence `(i, j, k)` of parity `e` (proper: `k = i`, and `e` is the parity of `i, j`
 /// and the third axis). Returns `(w, q_i, q_j, q_k)` in component arrays.
 #[inline(always)]
-fn product<const PROPER: bool>(e: f64, sc: &[[[f64; LANES]; 2]; 3]) -> [[f64; LANES]; 4] {
-    let mut q = [[0.0; LANES]; 4];
-    for l in 0..LANES {
+fn product<const PROPER: bool>(e: f64, sc: &[[[f64; E2Q_LANES]; 2]; 3]) -> [[f64; E2Q_LANES]; 4] {
+    let mut q = [[0.0; E2Q_LANES]; 4];
+    for l in 0..E2Q_LANES {
         let (s1, c1) = (sc[0][0][l], sc[0][1][l]);
         let (s2, c2) = (sc[1][0][l], sc[1][1][l]);
         let (s3, c3) = (sc[2][0][l], sc[2][1][l]);
@@ -255,8 +259,8 @@ kernel! {
         let (si, sj, sk) = (slot(axes[0]), slot(axes[1]), slot(third));
         // |a/2| within the polynomial's exact range; NaN fails the test and takes the scalar path.
         let limit = 2.0 * f64::TRIG_LIMIT;
-        for (ac, oc) in angles.chunks(LANES).zip(out.chunks_mut(LANES)) {
-            let fast = ac.len() == LANES
+        for (ac, oc) in angles.chunks(E2Q_LANES).zip(out.chunks_mut(E2Q_LANES)) {
+            let fast = ac.len() == E2Q_LANES
                 && ac.iter().fold(true, |ok, a| {
                     ok & (a[0].to_f64().abs() <= limit)
                         & (a[1].to_f64().abs() <= limit)

@@ -47,8 +47,10 @@ use crate::{Quat, Real};
 use core::fmt;
 
 /// Rows per lane group: kernels with a fallback decide per group of this many rows whether the
-/// branch-free path applies.
-pub(crate) const LANES: usize = 8;
+/// branch-free path applies. 16 rows fill a 512-bit register with f32 lanes; measured against 8,
+/// it is as fast or faster for every kernel but `euler_to_quat` (which keeps 8), e.g. quat ->
+/// rotvec on AVX2 21 -> 9 ns and quat -> Euler f32 on AVX-512 14.6 -> 10.9 ns per row.
+pub(crate) const LANES: usize = 16;
 
 /// The storage order of the four components of a quaternion row.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
