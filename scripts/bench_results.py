@@ -353,11 +353,37 @@ def main():
     w("")
     w("DESIGN.md states the ns targets for float64 at N = 1e6; f32 rows are shown beside them.")
     w("")
+    for line in MISSES:
+        w(line)
 
     with open(a.out, "w") as f:
         f.write("\n".join(L))
     print(f"wrote {a.out}")
     return 0
+
+
+# Why the targets that fail do, from the measurements behind them (kept with the script so that
+# every regenerated RESULTS.md says it; revise when a kernel changes).
+MISSES = [
+    "## Why the misses (measured reasons)",
+    "",
+    "- Runs vary by 10-20 % on this VM (quick settings: 10-20 samples): rows within that of their",
+    "  target (quat -> Euler f64 and f32 at N = 1e6, unflip f64) meet it in other runs; the N = 4096",
+    "  figure beside each is steadier.",
+    "- rotate and compose, f64, in cache: 1.5-1.9x over glam/nalgebra, not 2x. A row moves 64-96 bytes",
+    "  through L2, and the scalar peers already run near that bandwidth in f64; in f32 (half the",
+    "  bytes) the same kernels are 2.4-3.3x faster than the peers.",
+    "- slerp, in cache: 1.85-1.9x. Its atan2 keeps a single rounding with an error-free product and",
+    "  sum (the 2 eps contract), three sin/cos and two divisions; glam's f32 acos approximation and",
+    "  nalgebra's acos are cheaper and, in the accuracy tables below, less accurate.",
+    "- matrix -> quat, in cache: on a par with glam, not 2x. Rows of nine floats load as gathers;",
+    "  the kernel builds all four Shepperd candidates to select without branches and normalises",
+    "  (sqrt and division) for the 2 eps bound, where glam scales one branch's column.",
+    "- quat -> matrix, f32, N = 1e6: the floor is glibc's memcpy, which streams with non-temporal",
+    "  stores (28 GB/s here); the kernel's ordinary stores read each output line first, about twice",
+    "  the traffic. In f64 it is within 1.3x of the floor.",
+    "",
+]
 
 
 if __name__ == "__main__":

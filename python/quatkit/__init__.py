@@ -1158,6 +1158,21 @@ def slerp(
     array([[0.        , 0.        , 0.78539816],
            [0.        , 0.        , 1.57079633]])
     """
+    if (
+        out is None
+        and type(q0) is np.ndarray
+        and type(q1) is np.ndarray
+        and type(t) is float
+        and q0.dtype is _F64
+        and q1.dtype is _F64
+        and q0.shape == _S4
+        and q1.shape == _S4
+        and errors == "propagate"
+    ):
+        try:
+            return _rs.one_slerp(q0, q1, t, order)
+        except ValueError:
+            pass
     order = _check_order(order)
     strict = _check_errors(errors)
     scalar_t = isinstance(t, (float, int)) and not isinstance(t, bool)

@@ -484,6 +484,14 @@ def _columns_for(rep, order):
     return ["t", "rx", "ry", "rz"]
 
 
+
+def _rotation_matrices(q):
+    """Row-major 3x3 rotation matrices (flattened to 9) of the rotations of `q`: the rotation of
+    q/|q|, so that a log's rounded quaternions still give orthonormal matrices (as_matrix alone
+    scales by |q|^2). The rotation is unchanged; --renormalize reports the norms."""
+    qk = _qk()
+    return qk.as_matrix(qk.normalize(q)).reshape(-1, 9)
+
 def convert(args) -> int:
     qk = _qk()
     src = _src_format(args)
@@ -527,7 +535,7 @@ def convert(args) -> int:
             elif dst == "px4":
                 writer.write(c.t, q=q, reset=c.reset)
             elif dst == "kitti":
-                writer.write(c.t, R=qk.as_matrix(q).reshape(-1, 9), p=c.p)
+                writer.write(c.t, R=_rotation_matrices(q), p=c.p)
             else:
                 if rep["kind"] == "quat":
                     v = q if out_order == "wxyz" else q[:, [1, 2, 3, 0]]
@@ -542,7 +550,7 @@ def convert(args) -> int:
                             v = np.unwrap(v, axis=0, period=period)
                         last_angles = v[-1:]
                 elif rep["kind"] == "matrix":
-                    v = qk.as_matrix(q).reshape(-1, 9)
+                    v = _rotation_matrices(q)
                 else:
                     v = qk.as_rotvec(q, degrees=rep["deg"])
                 writer.write(c.t, values=v)

@@ -98,6 +98,21 @@ def test_kitti_times_tum_kitti(tmp_path):
     assert (ref.inv() * Rot.from_quat(xyzw(tum.q))).magnitude().max() < 1e-15
 
 
+def test_rounded_quaternions_give_rotation_matrices(tmp_path):
+    # Logs store rounded quaternions (|q| off by up to 1e-4): KITTI output must still hold the
+    # rotation matrices of q/|q|, as scipy's from_quat gives them.
+    rng = np.random.default_rng(8)
+    n = 300
+    t = np.arange(n, dtype=np.int64) * 10_000_000
+    q = np.round(np.roll(Rot.random(n, rng=rng).as_quat(), 1, axis=1), 4)
+    qio.write(str(tmp_path / "r.tum"), "tum", qio.Log(t=t, q=q, p=np.zeros((n, 3))))
+    assert run("convert", tmp_path / "r.tum", "--from", "tum", "--to", "kitti", "-o", tmp_path / "r.txt",
+               "--times-out", tmp_path / "rt.txt") == 0
+    back = qio.read(str(tmp_path / "r.txt"), "kitti", times=str(tmp_path / "rt.txt"))
+    ref = Rot.from_quat(xyzw(q)).as_matrix().reshape(-1, 9)
+    assert np.abs(back.R - ref).max() <= 8 * EPS
+
+
 def test_euler_matrix_rotvec_against_scipy(tmp_path):
     t, q, p = synth_tum(tmp_path / "a.tum")
     r = Rot.from_quat(xyzw(q))

@@ -402,6 +402,10 @@ def test_fast_path_equals_batch(order):
         (qk.as_mrp(q, order=order), qk.as_mrp(q[None], order=order)[0]),
         (qk.multiply(q, q, order=order), qk.multiply(q[None], q[None], order=order)[0]),
         (qk.rotate(q, v, order=order), qk.rotate(q[None], v[None], order=order)[0]),
+        (
+            qk.slerp(q, q[::-1].copy(), 0.3, order=order),
+            qk.slerp(q[None], q[::-1][None], 0.3, order=order)[0],
+        ),
     ]
     for fast, slow in cases:
         assert fast.shape == slow.shape and fast.dtype == slow.dtype

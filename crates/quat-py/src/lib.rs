@@ -739,6 +739,23 @@ fn one2<'py>(
     one_out(py, r[0], &[4])
 }
 
+/// One pair through slerp at one fraction `t` (the single-call fast path of `slerp`).
+#[pyfunction]
+fn one_slerp<'py>(
+    py: Python<'py>,
+    a: &Bound<'py, PyAny>,
+    b: &Bound<'py, PyAny>,
+    t: f64,
+    order: &str,
+) -> PyResult<Bound<'py, PyAny>> {
+    let o = arrays::order(order)?;
+    let p = one_in::<4>(a, "q0")?;
+    let q = one_in::<4>(b, "q1")?;
+    let mut r = [[0.0; 4]];
+    batch::slerp_scalar_t(&[p], o, &[q], o, t, &mut r, o).map_err(kerr)?;
+    one_out(py, r[0], &[4])
+}
+
 /// Sets the number of threads used for large arrays (0: all cores).
 #[pyfunction]
 fn set_num_threads(n: usize) {
@@ -827,6 +844,7 @@ fn _quatkit(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(one_euler, m)?)?;
     m.add_function(wrap_pyfunction!(one_as_euler, m)?)?;
     m.add_function(wrap_pyfunction!(one2, m)?)?;
+    m.add_function(wrap_pyfunction!(one_slerp, m)?)?;
     m.add_function(wrap_pyfunction!(set_num_threads, m)?)?;
     m.add_function(wrap_pyfunction!(get_num_threads, m)?)?;
     m.add_function(wrap_pyfunction!(default_num_threads, m)?)?;
