@@ -208,8 +208,7 @@ def main():
       f"numpy-quaternion {getattr(npq, '__version__', 'absent')}, quatkit {qk.__version__} "
       f"(kernels on `{qk._quatkit.simd_path()}`)")
     w(f"- Command: `python benches/python_bench.py{' --quick' if args.quick else ''}`")
-    w("- **The machine is shared with other jobs (2 vCPUs, several agents building and testing at "
-      "once): every figure is noisy, by 20 % or more on a bad run.** Medians over repeats "
+    w("- **One run on a 2-vCPU VM: figures vary by 10-20 % between runs.** Medians over repeats "
       "(N = 1: 7 x 20000 calls; N = 1e3: 7 x 300; N = 1e6: 5 single calls for quatkit, 3 for "
       "scipy and numpy-quaternion).")
     w("")
