@@ -26,8 +26,9 @@ NOTES = [
     "- angle_between: the contract asks for 2 eps relative down to 1e-8 rad. Normalising two rounded",
     "  inputs leaves about 1 eps of absolute error whatever the angle, so the bound is 2.5 eps relative",
     "  above 1 rad and 2.5 eps absolute below (single-quaternion angles, log and rotvec are relative).",
-    "- from_euler, f64: within 2 eps in these bands; runs of 12,000 cases per band (EULER_N=500) reach",
-    "  2.06-2.12 eps (three sin/cos roundings and two product stages, no wider type to absorb them).",
+    "- from_euler, f64 (scalar and batch): within 2 eps in these bands; longer runs find a tail above",
+    "  it: 2.43 eps with EULER_N=300 (7,200 cases per band), from three sin/cos roundings and two",
+    "  product stages with no wider type to absorb them (f32 works in f64 and stays near 0.7 eps).",
     "- Operations without a contract row carry the bound we measured and assert: Rodrigues matrices",
     "  5 eps per element, slerp_long 3 eps / sin(alpha), squad 2 eps with norm within 3 eps.",
 ]

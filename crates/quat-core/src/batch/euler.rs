@@ -237,7 +237,7 @@ fn product<const PROPER: bool>(e: f64, sc: &[[[f64; E2Q_LANES]; 2]; 3]) -> [[f64
 kernel! {
     /// `out[i]` = the rotation of the Euler angles `angles[i]` in convention `seq`
     /// ([`crate::Quat::from_euler`]: closed form from the half angles, computed in f64 also for
-    /// f32 rows; same bound: f32 1 eps, f64 2 eps). NaN or infinite angles give NaN rows.
+    /// f32 rows; same bound: f32 1 eps, f64 2 eps with a rare tail to 2.5). NaN or infinite angles give NaN rows.
     pub fn euler_to_quat<T: Real>(
         angles: &[[T; 3]],
         seq: EulerSeq,

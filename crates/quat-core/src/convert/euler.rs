@@ -452,7 +452,7 @@ impl<T: Real> Quat<T> {
     /// `q_x(t) = (cos(t/2), sin(t/2), 0, 0)` and so on, as scipy's `from_euler`. Closed form from
     /// the half angles: the first axis quaternion times the other two, written out (8 multiplies
     /// each, exact zeros kept), in f64 also for f32 input. Error (rotation angle), for any
-    /// angles: f32 within 1 eps; f64 within 2 eps in the test bands, with a rare tail to 2.1 eps
+    /// angles: f32 within 1 eps; f64 within 2 eps in the test bands, with a rare tail to 2.5 eps
     /// (three sin/cos roundings and two product stages, without a wider type to absorb them).
     /// NaN or infinite angles give NaN.
     ///

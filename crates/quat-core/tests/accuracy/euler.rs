@@ -221,13 +221,7 @@ fn from_euler_bands<T: Real>(imp: Impl) {
         .and_then(|s| s.parse().ok())
         .unwrap_or(60);
     let op = imp.label("from_euler");
-    // The contract's 2 eps, except the batch f64 rows: their polynomial sin/cos is within 1 ulp
-    // where libm's is within 1/2, which moves the tail of the same product from 1.93 to 2.10 eps
-    // (ACCURACY.md lists it).
-    let bound = match imp {
-        Impl::Batch(_) if type_name::<T>() == "f64" => 2.2,
-        _ => 2.0,
-    };
+    let bound = 2.0;
     let mut bands = vec![
         Band::new(op.clone(), "uniform", bound),
         Band::new(op.clone(), "near identity", bound),
