@@ -16,7 +16,8 @@
 //! `slerp` / `dot` (stated in RESULTS.md).
 
 pub mod data;
-pub mod hp;
+/// The reference arithmetic of the accuracy probe, shared with quat-core's tests.
+pub use quat_testkit as hp;
 mod peers;
 
 pub use peers::{glam_impl, nalgebra_impl, ours, qcore_impl, uv_impl};

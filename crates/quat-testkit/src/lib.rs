@@ -1,5 +1,6 @@
-//! The accuracy probe's reference arithmetic: 192-bit binary floats (astro-float), about 57
-//! decimal digits; the same type as quat-core's test suite (`tests/common/mod.rs`).
+//! Test support shared by quat-core's test suite and the benchmarks' accuracy probe: the
+//! high-precision reference number `Hp` (192-bit binary floats from astro-float, about 57 decimal
+//! digits), reference quaternions and the rotation error between a result and its reference.
 #![allow(missing_docs)]
 
 use std::cell::RefCell;
