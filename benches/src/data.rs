@@ -2,66 +2,7 @@
 
 use crate::{M, Q, V};
 use quat_core::{Quat, Real};
-
-/// SplitMix64: the same inputs on every run.
-pub struct Rng(u64);
-
-impl Rng {
-    pub fn new(seed: u64) -> Self {
-        Rng(seed)
-    }
-    pub fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    /// Uniform in [0, 1).
-    pub fn uniform(&mut self) -> f64 {
-        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
-    }
-    /// Uniform in [lo, hi).
-    pub fn range(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.uniform()
-    }
-    /// Log-uniform in [lo, hi].
-    pub fn log_uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        (lo.ln() + (hi.ln() - lo.ln()) * self.uniform()).exp()
-    }
-    pub fn sign(&mut self) -> f64 {
-        if self.next_u64() & 1 == 0 {
-            1.0
-        } else {
-            -1.0
-        }
-    }
-    /// A uniformly distributed unit vector.
-    pub fn unit_vec3(&mut self) -> [f64; 3] {
-        let z = self.range(-1.0, 1.0);
-        let phi = self.range(0.0, std::f64::consts::TAU);
-        let r = (1.0 - z * z).sqrt();
-        [r * phi.cos(), r * phi.sin(), z]
-    }
-    /// A uniformly distributed rotation (Shoemake), as an f64 `Quat` (either sign).
-    pub fn uniform_quat(&mut self) -> Quat<f64> {
-        let (u1, u2, u3) = (self.uniform(), self.uniform(), self.uniform());
-        let (a, b) = ((1.0 - u1).sqrt(), u1.sqrt());
-        let t = std::f64::consts::TAU;
-        Quat::new(
-            b * (t * u3).cos(),
-            a * (t * u2).sin(),
-            a * (t * u2).cos(),
-            b * (t * u3).sin(),
-        )
-    }
-    /// A rotation by `angle` about a random axis.
-    pub fn quat_with_angle(&mut self, angle: f64) -> Quat<f64> {
-        let a = self.unit_vec3();
-        let (s, c) = (angle / 2.0).sin_cos();
-        Quat::new(c, a[0] * s, a[1] * s, a[2] * s)
-    }
-}
+pub use quat_testkit::Rng;
 
 /// An f64 quaternion rounded to a `T` row `[x, y, z, w]`.
 pub fn row<T: Real>(q: Quat<f64>) -> Q<T> {
@@ -76,7 +17,7 @@ pub fn quat64<T: Real>(r: &Q<T>) -> Quat<f64> {
 /// `n` uniform unit quaternions.
 pub fn quats<T: Real>(n: usize, seed: u64) -> Vec<Q<T>> {
     let mut r = Rng::new(seed);
-    (0..n).map(|_| row(r.uniform_quat())).collect()
+    (0..n).map(|_| row(r.uniform_rotation())).collect()
 }
 
 /// `n` vectors with components uniform in [-1, 1).
@@ -92,7 +33,7 @@ pub fn matrices<T: Real>(n: usize, seed: u64) -> Vec<M<T>> {
     let mut r = Rng::new(seed);
     (0..n)
         .map(|_| {
-            let [a, b, c] = r.uniform_quat().to_matrix();
+            let [a, b, c] = r.uniform_rotation().to_matrix();
             [a[0], a[1], a[2], b[0], b[1], b[2], c[0], c[1], c[2]].map(T::from_f64)
         })
         .collect()
@@ -111,7 +52,7 @@ pub fn angles<T: Real>(n: usize, seed: u64) -> Vec<V<T>> {
 pub fn rotvecs<T: Real>(n: usize, seed: u64) -> Vec<V<T>> {
     let mut r = Rng::new(seed);
     (0..n)
-        .map(|_| r.uniform_quat().to_rotvec().map(T::from_f64))
+        .map(|_| r.uniform_rotation().to_rotvec().map(T::from_f64))
         .collect()
 }
 
@@ -126,10 +67,10 @@ pub fn fractions<T: Real>(n: usize, seed: u64) -> Vec<T> {
 /// from a sensor that does not keep the hemisphere come).
 pub fn walk_quats<T: Real>(n: usize, seed: u64) -> Vec<Q<T>> {
     let mut r = Rng::new(seed);
-    let mut q = r.uniform_quat();
+    let mut q = r.uniform_rotation();
     (0..n)
         .map(|_| {
-            q = (q * r.quat_with_angle(0.05)).normalize();
+            q = (q * r.rotation_with_angle(0.05)).normalize();
             let s = r.sign();
             row(Quat::new(q.w * s, q.x * s, q.y * s, q.z * s))
         })

@@ -169,10 +169,12 @@ fn matrix_probe<T: Float>(out: &mut Out) {
     };
     bands.push((
         "uniform".into(),
-        (0..N).map(|_| to_m(rng.uniform_quat())).collect(),
+        (0..N).map(|_| to_m(rng.uniform_rotation())).collect(),
     ));
     for d in [1e-1, 1e-3, 1e-5, 1e-7] {
-        let ms = (0..N).map(|_| to_m(rng.quat_with_angle(pi - d))).collect();
+        let ms = (0..N)
+            .map(|_| to_m(rng.rotation_with_angle(pi - d)))
+            .collect();
         bands.push((format!("pi-{d:.0e}"), ms));
     }
     // Exactly pi: R = 2 a a^T - I, exact for these axes.
@@ -223,10 +225,10 @@ fn slerp_probe<T: Float>(out: &mut Out) {
     type Case<T> = (Q<T>, Q<T>, T);
     let mut bands: Vec<(String, Vec<Case<T>>)> = Vec::new();
     let pair = |rng: &mut Rng, angle: Option<f64>, t: Option<f64>| {
-        let a = rng.uniform_quat();
+        let a = rng.uniform_rotation();
         let b = match angle {
-            Some(th) => a * rng.quat_with_angle(th),
-            None => rng.uniform_quat(),
+            Some(th) => a * rng.rotation_with_angle(th),
+            None => rng.uniform_rotation(),
         };
         let s = rng.sign();
         let b = Quat::new(b.w * s, b.x * s, b.y * s, b.z * s);
@@ -252,7 +254,7 @@ fn slerp_probe<T: Float>(out: &mut Out) {
     for (band, sign) in [("q1 = q0", 1.0), ("q1 = -q0", -1.0)] {
         let cs = (0..N)
             .map(|_| {
-                let a = row::<T>(rng.uniform_quat());
+                let a = row::<T>(rng.uniform_rotation());
                 let b = a.map(|x| x * T::from_f64(sign));
                 (a, b, T::from_f64(rng.uniform()))
             })

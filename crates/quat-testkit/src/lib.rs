@@ -1,6 +1,7 @@
 //! Test support shared by quat-core's test suite and the benchmarks' accuracy probe: the
 //! high-precision reference number `Hp` (192-bit binary floats from astro-float, about 57 decimal
-//! digits), reference quaternions and the rotation error between a result and its reference.
+//! digits), reference quaternions, the rotation error between a result and its reference, and a
+//! deterministic input generator.
 #![allow(missing_docs)]
 
 use std::cell::RefCell;
@@ -185,4 +186,72 @@ pub fn rot_angle_row<T: Real>(got: &[T; 4], reference: &HQ) -> f64 {
     let d = hmul(&hconj(&hrow(got)), reference);
     let v = (&(&(&d[1] * &d[1]) + &(&d[2] * &d[2])) + &(&d[3] * &d[3])).sqrt();
     2.0 * v.to_f64().atan2(d[0].abs().to_f64())
+}
+
+/// A small deterministic generator (SplitMix64): the same inputs on every run.
+pub struct Rng(u64);
+
+impl Rng {
+    pub fn new(seed: u64) -> Self {
+        Rng(seed)
+    }
+    pub fn next_u64(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+    /// Uniform in [0, 1).
+    pub fn uniform(&mut self) -> f64 {
+        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
+    }
+    /// Uniform in [lo, hi).
+    pub fn range(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * self.uniform()
+    }
+    /// Log-uniform in [lo, hi], lo > 0.
+    pub fn log_uniform(&mut self, lo: f64, hi: f64) -> f64 {
+        (lo.ln() + (hi.ln() - lo.ln()) * self.uniform()).exp()
+    }
+    pub fn sign(&mut self) -> f64 {
+        if self.next_u64() & 1 == 0 {
+            1.0
+        } else {
+            -1.0
+        }
+    }
+    /// A uniformly distributed unit vector.
+    pub fn unit_vec3(&mut self) -> [f64; 3] {
+        let z = self.range(-1.0, 1.0);
+        let phi = self.range(0.0, std::f64::consts::TAU);
+        let r = (1.0 - z * z).sqrt();
+        [r * phi.cos(), r * phi.sin(), z]
+    }
+    /// A uniformly distributed rotation (Shoemake 1992), `[w, x, y, z]`.
+    pub fn uniform_quat(&mut self) -> [f64; 4] {
+        let (u1, u2, u3) = (self.uniform(), self.uniform(), self.uniform());
+        let (a, b) = ((1.0 - u1).sqrt(), u1.sqrt());
+        let t = std::f64::consts::TAU;
+        [
+            b * (t * u3).cos(),
+            a * (t * u2).sin(),
+            a * (t * u2).cos(),
+            b * (t * u3).sin(),
+        ]
+    }
+    /// A rotation by `angle` about a random axis, `[w, x, y, z]`, computed in f64.
+    pub fn quat_with_angle(&mut self, angle: f64) -> [f64; 4] {
+        let a = self.unit_vec3();
+        let (s, c) = (angle / 2.0).sin_cos();
+        [c, a[0] * s, a[1] * s, a[2] * s]
+    }
+    /// [`Rng::uniform_quat`] as an f64 `Quat`.
+    pub fn uniform_rotation(&mut self) -> Quat<f64> {
+        Quat::from_wxyz(self.uniform_quat())
+    }
+    /// [`Rng::quat_with_angle`] as an f64 `Quat`.
+    pub fn rotation_with_angle(&mut self, angle: f64) -> Quat<f64> {
+        Quat::from_wxyz(self.quat_with_angle(angle))
+    }
 }
