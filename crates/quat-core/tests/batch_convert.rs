@@ -55,27 +55,6 @@ fn vnorm(v: &[Hp; 3]) -> Hp {
 // ---------------------------------------------------------------------------------------------
 // Inputs.
 
-/// Rotation bands as f64 `[w, x, y, z]`: uniform, near identity, near pi, exactly pi,
-/// axis-aligned pi (with `w = 0` and `w = cos(pi/2)` rounded).
-fn rotation_bands(rng: &mut Rng, n: usize) -> Vec<(&'static str, Vec<[f64; 4]>)> {
-    let mut bands: Vec<(&'static str, Vec<[f64; 4]>)> = angle_bands(rng, n)
-        .into_iter()
-        .map(|(name, angles)| {
-            let qs = angles.iter().map(|&a| rng.quat_with_angle(a)).collect();
-            (name, qs)
-        })
-        .collect();
-    bands[0].1 = (0..n).map(|_| rng.uniform_quat()).collect();
-    let c = (std::f64::consts::PI / 2.0).cos();
-    let mut axis_pi = vec![];
-    for a in special_axes() {
-        axis_pi.push([0.0, a[0], a[1], a[2]]);
-        axis_pi.push([c, a[0], a[1], a[2]]);
-    }
-    bands.push(("axis-aligned pi", axis_pi));
-    bands
-}
-
 /// The rotation bands rounded to `T`, random signs, plus a band with norms off by 1e-7..1e-3.
 fn quat_bands<T: Real>(seed: u64) -> Vec<(&'static str, Vec<Quat<T>>)> {
     let mut rng = Rng::new(seed);
@@ -794,16 +773,7 @@ fn mrp_suite<T: Real>() {
                     let r = [&h[1] / &d, &h[2] / &d, &h[3] / &d];
                     let rn = vnorm(&r);
                     for i in 0..3 {
-                        let e = &hp(p[i].to_f64()) - &r[i];
-                        to_errs.push(if rn.is_zero() {
-                            if e.is_zero() {
-                                0.0
-                            } else {
-                                f64::INFINITY
-                            }
-                        } else {
-                            (&e / &rn).abs().to_f64() / eps::<T>()
-                        });
+                        to_errs.push(rel_to_norm(p[i], &r[i], &rn));
                     }
                     let hpv = hv(*p);
                     let s = &(&(&hpv[0] * &hpv[0]) + &(&hpv[1] * &hpv[1])) + &(&hpv[2] * &hpv[2]);

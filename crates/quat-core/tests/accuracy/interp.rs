@@ -210,16 +210,7 @@ fn mrp_bands<T: Real>() {
             let r = hmrp(&hq(q));
             let rn = vnorm(&r);
             for i in 0..3 {
-                let e = &hp(p[i].to_f64()) - &r[i];
-                to_errs.push(if rn.is_zero() {
-                    if e.is_zero() {
-                        0.0
-                    } else {
-                        f64::INFINITY
-                    }
-                } else {
-                    (&e / &rn).abs().to_f64() / eps::<T>()
-                });
+                to_errs.push(rel_to_norm(p[i], &r[i], &rn));
             }
             // The shadow set -p/|p|^2, relative to its length.
             if !rn.is_zero() {

@@ -33,28 +33,6 @@ fn h_quat(q: [f64; 4]) -> HQ {
     std::array::from_fn(|i| &h[i] / &n)
 }
 
-/// The rotation bands of DESIGN.md section 3 as f64 quaternions: uniform, near identity, near pi,
-/// exactly pi (random axes), axis-aligned and diagonal pi (with `w = 0` exactly and `w =
-/// cos(pi/2)` rounded).
-fn rotation_bands(rng: &mut Rng, n: usize) -> Vec<(&'static str, Vec<[f64; 4]>)> {
-    let mut bands: Vec<(&'static str, Vec<[f64; 4]>)> = angle_bands(rng, n)
-        .into_iter()
-        .map(|(name, angles)| {
-            let qs = angles.iter().map(|&a| rng.quat_with_angle(a)).collect();
-            (name, qs)
-        })
-        .collect();
-    bands[0].1 = (0..n).map(|_| rng.uniform_quat()).collect();
-    let c = (std::f64::consts::PI / 2.0).cos();
-    let mut axis_pi = vec![];
-    for a in special_axes() {
-        axis_pi.push([0.0, a[0], a[1], a[2]]);
-        axis_pi.push([c, a[0], a[1], a[2]]);
-    }
-    bands.push(("axis-aligned pi", axis_pi));
-    bands
-}
-
 fn to_matrix_band<T: Real>() {
     let mut rng = Rng::new(21);
     for (band, qs) in rotation_bands(&mut rng, 300) {

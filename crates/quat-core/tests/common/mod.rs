@@ -178,3 +178,40 @@ pub fn hslerp(a: &HQ, b: &HQ, t: f64) -> HQ {
     let wb = &(&t * &alpha).sin() / &s;
     hadd(&hscale(&a, &wa), &hscale(&b, &wb))
 }
+
+/// The rotation bands of DESIGN.md section 3 as f64 quaternions: uniform, near identity, near pi,
+/// exactly pi (random axes), axis-aligned and diagonal pi (with `w = 0` exactly and `w =
+/// cos(pi/2)` rounded).
+pub fn rotation_bands(rng: &mut Rng, n: usize) -> Vec<(&'static str, Vec<[f64; 4]>)> {
+    let mut bands: Vec<(&'static str, Vec<[f64; 4]>)> = angle_bands(rng, n)
+        .into_iter()
+        .map(|(name, angles)| {
+            let qs = angles.iter().map(|&a| rng.quat_with_angle(a)).collect();
+            (name, qs)
+        })
+        .collect();
+    bands[0].1 = (0..n).map(|_| rng.uniform_quat()).collect();
+    let c = (std::f64::consts::PI / 2.0).cos();
+    let mut axis_pi = vec![];
+    for a in special_axes() {
+        axis_pi.push([0.0, a[0], a[1], a[2]]);
+        axis_pi.push([c, a[0], a[1], a[2]]);
+    }
+    bands.push(("axis-aligned pi", axis_pi));
+    bands
+}
+
+/// The error of one component of a vector result against its reference, relative to the
+/// reference vector's length `norm`, in units of `T`'s epsilon (0 when both are exactly zero).
+pub fn rel_to_norm<T: Real>(got: T, reference: &Hp, norm: &Hp) -> f64 {
+    let e = &hp(got.to_f64()) - reference;
+    if norm.is_zero() {
+        if e.is_zero() {
+            0.0
+        } else {
+            f64::INFINITY
+        }
+    } else {
+        (&e / norm).abs().to_f64() / eps::<T>()
+    }
+}
