@@ -1,0 +1,299 @@
+//! Writers: text tables formatted on all cores, each file replaced atomically.
+//!
+//! A file is written to a temporary file beside it, flushed to disk, then renamed over the
+//! destination, so a failure (disk full, an interrupt) leaves the previous file as it was and no
+//! partial output; dropping a writer without [`LogWriter::commit`] removes the temporary file.
+//! New files get the usual permissions (0666 less the umask).
+
+use crate::format::Format;
+use crate::number::write_f64;
+use crate::time::{write_ns, TimeUnit};
+use crate::{Error, Result};
+use rayon::prelude::*;
+use std::io::{BufWriter, Write};
+use std::path::Path;
+
+/// Rows formatted by one task.
+const ROWS_PER_TASK: usize = 8192;
+
+enum Sink {
+    Stdout(std::io::Stdout),
+    File {
+        w: BufWriter<tempfile::NamedTempFile>,
+        path: String,
+    },
+}
+
+/// One delimited text file being written.
+struct Text {
+    sink: Sink,
+    name: String,
+}
+
+impl Text {
+    /// `path` `None` or `"-"` is standard output (not atomic).
+    fn create(path: Option<&str>, header: Option<&str>) -> Result<Self> {
+        let sink = match path {
+            None | Some("-") => Sink::Stdout(std::io::stdout()),
+            Some(p) => {
+                let dest = Path::new(p);
+                let dir = match dest.parent() {
+                    Some(d) if !d.as_os_str().is_empty() => d,
+                    _ => Path::new("."),
+                };
+                if dest.is_dir() {
+                    return Err(Error::input(p, "is a folder: give a file name to write"));
+                }
+                let name = dest
+                    .file_name()
+                    .map(|n| n.to_string_lossy())
+                    .unwrap_or_default();
+                let prefix = format!(".{name}.");
+                let mut b = tempfile::Builder::new();
+                b.prefix(&prefix).suffix(".tmp");
+                #[cfg(unix)]
+                {
+                    use std::os::unix::fs::PermissionsExt;
+                    b.permissions(std::fs::Permissions::from_mode(0o666));
+                }
+                let tmp = b.tempfile_in(dir).map_err(|e| Error::io(p, e))?;
+                Sink::File {
+                    w: BufWriter::with_capacity(1 << 20, tmp),
+                    path: p.to_owned(),
+                }
+            }
+        };
+        let mut t = Text {
+            sink,
+            name: path.unwrap_or("-").to_owned(),
+        };
+        if let Some(h) = header {
+            t.put(format!("{h}\n").as_bytes())?;
+        }
+        Ok(t)
+    }
+
+    fn put(&mut self, bytes: &[u8]) -> Result<()> {
+        let r = match &mut self.sink {
+            Sink::Stdout(s) => s.write_all(bytes),
+            Sink::File { w, .. } => w.write_all(bytes),
+        };
+        r.map_err(|e| Error::io(&self.name, e))
+    }
+
+    /// Formats rows `0..n` with `row` (in parallel, joined in order) and writes them.
+    fn rows(&mut self, n: usize, row: impl Fn(usize, &mut Vec<u8>) + Sync) -> Result<()> {
+        let parts: Vec<Vec<u8>> = (0..n.div_ceil(ROWS_PER_TASK))
+            .into_par_iter()
+            .map(|k| {
+                let mut s = Vec::with_capacity(ROWS_PER_TASK * 96);
+                for i in k * ROWS_PER_TASK..((k + 1) * ROWS_PER_TASK).min(n) {
+                    row(i, &mut s);
+                    s.push(b'\n');
+                }
+                s
+            })
+            .collect();
+        parts.iter().try_for_each(|p| self.put(p))
+    }
+
+    fn commit(self) -> Result<()> {
+        match self.sink {
+            Sink::Stdout(mut s) => s.flush().map_err(|e| Error::io("-", e)),
+            Sink::File { w, path } => {
+                let tmp = w
+                    .into_inner()
+                    .map_err(|e| Error::io(&path, e.into_error()))?;
+                tmp.as_file().sync_all().map_err(|e| Error::io(&path, e))?;
+                tmp.persist(&path).map_err(|e| Error::io(&path, e.error))?;
+                Ok(())
+            }
+        }
+    }
+}
+
+/// The layout written for each format.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Layout {
+    /// `t tx ty tz qx qy qz qw`, seconds.
+    Tum,
+    /// `t_ns,px,py,pz,qw,qx,qy,qz`.
+    Euroc,
+    /// 12 numbers per line; the stamps (seconds) in a second file.
+    Kitti,
+    /// `timestamp,q[0],q[1],q[2],q[3],quat_reset_counter`, whole microseconds.
+    Px4,
+    /// `t` in `unit`, then the values, under a header of `names` (the first is the time's).
+    Csv {
+        /// Column names, time first.
+        names: Vec<String>,
+        /// The time column's unit.
+        unit: TimeUnit,
+    },
+}
+
+const TUM_HEADER: &str = "# timestamp tx ty tz qx qy qz qw";
+const EUROC_HEADER: &str =
+    "#timestamp [ns],p_RS_R_x [m],p_RS_R_y [m],p_RS_R_z [m],q_RS_w [],q_RS_x [],q_RS_y [],q_RS_z []";
+const PX4_HEADER: &str = "timestamp,q[0],q[1],q[2],q[3],quat_reset_counter";
+
+impl Layout {
+    /// The layout of a fixed format (csv needs its column names: build [`Layout::Csv`]).
+    pub fn of(format: Format) -> Option<Layout> {
+        match format {
+            Format::Tum => Some(Layout::Tum),
+            Format::Euroc => Some(Layout::Euroc),
+            Format::Kitti => Some(Layout::Kitti),
+            Format::Px4 => Some(Layout::Px4),
+            Format::Csv => None,
+        }
+    }
+}
+
+/// A log being written in one layout.
+pub struct LogWriter {
+    main: Text,
+    times: Option<Text>,
+    layout: Layout,
+    rows: u64,
+}
+
+fn put_f(x: f64, s: &mut Vec<u8>, sep: u8) {
+    s.push(sep);
+    write_f64(x, s);
+}
+
+const ZERO: [f64; 3] = [0.0; 3];
+
+impl LogWriter {
+    /// Creates the output (`None` or `"-"`: standard output); KITTI needs `times`, the stamps file.
+    pub fn create(path: Option<&str>, layout: Layout, times: Option<&str>) -> Result<Self> {
+        let header = match &layout {
+            Layout::Tum => Some(TUM_HEADER.to_owned()),
+            Layout::Euroc => Some(EUROC_HEADER.to_owned()),
+            Layout::Kitti => None,
+            Layout::Px4 => Some(PX4_HEADER.to_owned()),
+            Layout::Csv { names, .. } => Some(names.join(",")),
+        };
+        let times = match (&layout, times) {
+            (Layout::Kitti, Some(t)) => Some(Text::create(Some(t), None)?),
+            (Layout::Kitti, None) => {
+                return Err(Error::Usage(
+                    "writing KITTI needs a file for the stamps (--times-out FILE)".into(),
+                ))
+            }
+            _ => None,
+        };
+        Ok(LogWriter {
+            main: Text::create(path, header.as_deref())?,
+            times,
+            layout,
+            rows: 0,
+        })
+    }
+
+    /// Rows written so far.
+    pub fn rows(&self) -> u64 {
+        self.rows
+    }
+
+    /// Writes quaternion rows (`[w, x, y, z]`) for tum, euroc and px4. Missing positions are
+    /// written as zeros; a missing reset counter as 0. PX4 stamps must be whole microseconds.
+    pub fn write_quats(
+        &mut self,
+        t: &[i64],
+        q: &[[f64; 4]],
+        p: Option<&[[f64; 3]]>,
+        reset: Option<&[i64]>,
+    ) -> Result<()> {
+        let pos = |i: usize| p.map_or(ZERO, |p| p[i]);
+        match self.layout {
+            Layout::Tum => self.main.rows(t.len(), |i, s| {
+                write_ns(t[i], TimeUnit::S, s);
+                pos(i).iter().for_each(|&x| put_f(x, s, b' '));
+                let [w, x, y, z] = q[i];
+                [x, y, z, w].iter().for_each(|&v| put_f(v, s, b' '));
+            })?,
+            Layout::Euroc => self.main.rows(t.len(), |i, s| {
+                write_ns(t[i], TimeUnit::Ns, s);
+                pos(i).iter().for_each(|&x| put_f(x, s, b','));
+                q[i].iter().for_each(|&v| put_f(v, s, b','));
+            })?,
+            Layout::Px4 => {
+                if let Some(k) = t.iter().position(|&v| v % 1000 != 0) {
+                    return Err(Error::Usage(format!(
+                        "px4 timestamps are whole microseconds; row {} has {} ns",
+                        self.rows + k as u64 + 1,
+                        t[k]
+                    )));
+                }
+                self.main.rows(t.len(), |i, s| {
+                    s.extend_from_slice(itoa::Buffer::new().format(t[i] / 1000).as_bytes());
+                    q[i].iter().for_each(|&v| put_f(v, s, b','));
+                    s.push(b',');
+                    let r = reset.map_or(0, |r| r[i]);
+                    s.extend_from_slice(itoa::Buffer::new().format(r).as_bytes());
+                })?
+            }
+            Layout::Kitti | Layout::Csv { .. } => {
+                return Err(Error::Usage(
+                    "this layout takes matrices or values, not quaternions".into(),
+                ))
+            }
+        }
+        self.rows += t.len() as u64;
+        Ok(())
+    }
+
+    /// Writes KITTI rows: row-major rotation `m` and position `p` as a 3x4 pose; stamps to the
+    /// times file (seconds).
+    pub fn write_matrices(
+        &mut self,
+        t: &[i64],
+        m: &[[f64; 9]],
+        p: Option<&[[f64; 3]]>,
+    ) -> Result<()> {
+        let Some(times) = self.times.as_mut() else {
+            return Err(Error::Usage("only KITTI takes matrices".into()));
+        };
+        times.rows(t.len(), |i, s| write_ns(t[i], TimeUnit::S, s))?;
+        self.main.rows(t.len(), |i, s| {
+            let r = m[i];
+            let pi = p.map_or(ZERO, |p| p[i]);
+            for row in 0..3 {
+                for c in 0..3 {
+                    if row + c > 0 {
+                        s.push(b' ');
+                    }
+                    write_f64(r[3 * row + c], s);
+                }
+                put_f(pi[row], s, b' ');
+            }
+        })?;
+        self.rows += t.len() as u64;
+        Ok(())
+    }
+
+    /// Writes csv rows: the time, then `k` values per row (`v` row-major).
+    pub fn write_values(&mut self, t: &[i64], v: &[f64], k: usize) -> Result<()> {
+        let Layout::Csv { unit, .. } = self.layout else {
+            return Err(Error::Usage("only csv takes values".into()));
+        };
+        self.main.rows(t.len(), |i, s| {
+            write_ns(t[i], unit, s);
+            v[i * k..(i + 1) * k]
+                .iter()
+                .for_each(|&x| put_f(x, s, b','));
+        })?;
+        self.rows += t.len() as u64;
+        Ok(())
+    }
+
+    /// Flushes and renames every file into place.
+    pub fn commit(self) -> Result<()> {
+        if let Some(t) = self.times {
+            t.commit()?;
+        }
+        self.main.commit()
+    }
+}
