@@ -7,6 +7,7 @@
 //! `out=` handling and `errors=` lives in `python/quatkit/__init__.py`.
 
 mod arrays;
+mod io;
 mod par;
 
 use arrays::{flat, flat_mut, is_f64, one_quat, ro, rows, rows_mut, rw};
@@ -815,6 +816,7 @@ fn _panic_for_test(py: Python<'_>, in_worker: bool) -> PyResult<()> {
 /// The compiled core of quatkit (use the functions of `quatkit` itself).
 #[pymodule]
 fn _quatkit(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    io::register(m)?;
     m.add_function(wrap_pyfunction!(compose, m)?)?;
     m.add_function(wrap_pyfunction!(compose_one, m)?)?;
     m.add_function(wrap_pyfunction!(rotate, m)?)?;

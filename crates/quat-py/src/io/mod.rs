@@ -1,0 +1,265 @@
+//! Bindings of quat-io: log readers, writers, the convert pipeline and `info`, over numpy arrays.
+//!
+//! Options come as a dict of the command line's names (parsed and checked here, once, into
+//! quat-io's types); arrays go out zero-copy (the Rust vectors become the numpy buffers). Long
+//! calls run with the GIL released and call `progress(rows_read)` after each block, with the GIL,
+//! so Ctrl-C (or an exception in the callback) stops the conversion and removes the partial
+//! output.
+
+use numpy::{PyReadonlyArray1, PyReadonlyArray2, PyUntypedArrayMethods};
+use pyo3::exceptions::{
+    PyFileNotFoundError, PyIsADirectoryError, PyOSError, PyPermissionError, PyValueError,
+};
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+use quat_io::info::{self, Info};
+use quat_io::pipeline::{self, Summary};
+use quat_io::{Chunk, Error, Format, Reader};
+use std::sync::Mutex;
+
+mod files;
+mod options;
+
+use options::{convert_options, format_of, input_meaning, read_options, Opts};
+
+pyo3::create_exception!(
+    _quatkit,
+    LogFormatError,
+    PyValueError,
+    "A malformed input line (the message names file:line) or an inconsistent input."
+);
+
+/// Rows per chunk for in-memory logs.
+const ARRAY_CHUNK: usize = 1 << 18;
+
+/// The one mapping of quat-io errors to Python exceptions.
+fn py_err(e: Error) -> PyErr {
+    let msg = e.to_string();
+    match e {
+        Error::Line { .. } | Error::Input { .. } => LogFormatError::new_err(msg),
+        Error::Usage(_) => PyValueError::new_err(msg),
+        Error::Io { source, .. } => match source.kind() {
+            std::io::ErrorKind::NotFound => PyFileNotFoundError::new_err(msg),
+            std::io::ErrorKind::PermissionDenied => PyPermissionError::new_err(msg),
+            std::io::ErrorKind::IsADirectory => PyIsADirectoryError::new_err(msg),
+            _ => PyOSError::new_err(msg),
+        },
+        Error::Stopped => pyo3::exceptions::PyKeyboardInterrupt::new_err("stopped"),
+    }
+}
+
+/// The progress callback, with the GIL, keeping the first Python exception for the caller.
+struct Callback<'a> {
+    f: Option<&'a Py<PyAny>>,
+    err: Mutex<Option<PyErr>>,
+}
+
+impl Callback<'_> {
+    fn call(&self, rows: u64) -> quat_io::Result<()> {
+        Python::attach(|py| {
+            let r = py.check_signals().and_then(|_| match self.f {
+                Some(f) => f.call1(py, (rows,)).map(|_| ()),
+                None => Ok(()),
+            });
+            r.map_err(|e| {
+                *self.err.lock().unwrap_or_else(|p| p.into_inner()) = Some(e);
+                Error::Stopped
+            })
+        })
+    }
+
+    fn finish<T>(self, r: quat_io::Result<T>) -> PyResult<T> {
+        match r {
+            Ok(v) => Ok(v),
+            Err(Error::Stopped) => Err(self
+                .err
+                .into_inner()
+                .unwrap_or_else(|p| p.into_inner())
+                .unwrap_or_else(|| py_err(Error::Stopped))),
+            Err(e) => Err(py_err(e)),
+        }
+    }
+}
+
+fn summary_dict<'py>(py: Python<'py>, s: &Summary) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    for (k, v) in [
+        ("read", s.read),
+        ("skipped", s.skipped),
+        ("invalid", s.invalid),
+        ("dropped_invalid", s.dropped_invalid),
+        ("renormalised", s.renormalised),
+        ("beyond_tolerance", s.beyond_tolerance),
+        ("duplicates", s.duplicates),
+        ("unsorted", s.unsorted),
+        ("unsorted_dropped", s.unsorted_dropped),
+        ("flipped", s.flipped),
+        ("negated", s.negated),
+        ("gimbal", s.gimbal),
+        ("outside", s.outside),
+        ("in_gap", s.in_gap),
+        ("written", s.written),
+    ] {
+        d.set_item(k, v)?;
+    }
+    Ok(d)
+}
+
+/// Converts the log at `path` (format `from`) as the options say; returns the summary counts.
+#[pyfunction]
+#[pyo3(signature = (path, fmt, opts, progress=None))]
+fn io_convert<'py>(
+    py: Python<'py>,
+    path: &str,
+    fmt: &str,
+    opts: &Bound<'py, PyDict>,
+    progress: Option<Py<PyAny>>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let input = format_of(fmt)?;
+    let o = convert_options(&Opts(opts), input, input.frames())?;
+    let cb = Callback {
+        f: progress.as_ref(),
+        err: Mutex::new(None),
+    };
+    let r = py.detach(|| pipeline::convert_file(path, &o, &mut |rows| cb.call(rows)));
+    let s = cb.finish(r)?;
+    summary_dict(py, &s)
+}
+
+/// An in-memory log (`t` int64 ns, `q` (n, 4) float64 w x y z, optional `reset`) as chunks.
+fn array_chunks(t: &[i64], q: &[[f64; 4]], reset: Option<&[i64]>) -> Vec<quat_io::Result<Chunk>> {
+    (0..t.len())
+        .step_by(ARRAY_CHUNK)
+        .map(|a| {
+            let b = (a + ARRAY_CHUNK).min(t.len());
+            let mut c = Chunk::quats(
+                t[a..b].to_vec(),
+                q[a..b].to_vec(),
+                (a as u64 + 1..b as u64 + 1).collect(),
+            );
+            c.reset = reset.map(|r| r[a..b].to_vec());
+            Ok(c)
+        })
+        .collect()
+}
+
+fn quat_rows<'a>(q: &'a PyReadonlyArray2<'_, f64>, n: usize) -> PyResult<&'a [[f64; 4]]> {
+    let rows = q.as_slice()?.as_chunks::<4>().0;
+    if q.shape() != [n, 4] {
+        return Err(PyValueError::new_err(format!(
+            "q must have shape ({n}, 4), got {:?}",
+            q.shape()
+        )));
+    }
+    Ok(rows)
+}
+
+/// Converts an in-memory log named `name` (a ULog topic read by pyulog, for example) in frames
+/// `frames` (None: unnamed).
+#[pyfunction]
+#[pyo3(signature = (name, t, q, reset, frames, opts, progress=None))]
+#[allow(clippy::too_many_arguments)]
+fn io_convert_arrays<'py>(
+    py: Python<'py>,
+    name: &str,
+    t: PyReadonlyArray1<'py, i64>,
+    q: PyReadonlyArray2<'py, f64>,
+    reset: Option<PyReadonlyArray1<'py, i64>>,
+    frames: Option<&str>,
+    opts: &Bound<'py, PyDict>,
+    progress: Option<Py<PyAny>>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let o = convert_options(&Opts(opts), Format::Csv, frames)?;
+    let t = t.as_slice()?;
+    let q = quat_rows(&q, t.len())?;
+    let reset = reset.as_ref().map(|r| r.as_slice()).transpose()?;
+    let chunks = array_chunks(t, q, reset);
+    let cb = Callback {
+        f: progress.as_ref(),
+        err: Mutex::new(None),
+    };
+    let r = py.detach(|| pipeline::convert(chunks, name, &o, &mut |rows| cb.call(rows)));
+    let s = cb.finish(r)?;
+    summary_dict(py, &s)
+}
+
+fn info_dict<'py>(py: Python<'py>, i: &Info) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    d.set_item("rows", i.rows)?;
+    d.set_item("start", i.start)?;
+    d.set_item("duration", i.duration)?;
+    d.set_item("median_dt", i.median_dt)?;
+    d.set_item("gap_threshold", i.gap_threshold)?;
+    d.set_item("gaps", i.gaps)?;
+    d.set_item("longest_gap", i.longest_gap)?;
+    d.set_item("duplicates", i.duplicates)?;
+    d.set_item("unsorted", i.unsorted)?;
+    d.set_item("nan_rows", i.nan_rows)?;
+    d.set_item("zero_rows", i.zero_rows)?;
+    d.set_item("norm_error_max", i.norm_error_max)?;
+    d.set_item("norm_error_rms", i.norm_error_rms)?;
+    d.set_item("sign_flips", i.sign_flips)?;
+    d.set_item("w_negative_rows", i.w_negative_rows)?;
+    d.set_item("gimbal_rows", i.gimbal_rows)?;
+    d.set_item("quat_resets", i.quat_resets)?;
+    d.set_item("skipped", i.skipped)?;
+    Ok(d)
+}
+
+/// `quatkit info`'s statistics of the log at `path`.
+#[pyfunction]
+#[pyo3(signature = (path, fmt, opts, gimbal_deg=0.5, gap_ns=None))]
+fn io_info<'py>(
+    py: Python<'py>,
+    path: &str,
+    fmt: &str,
+    opts: &Bound<'py, PyDict>,
+    gimbal_deg: f64,
+    gap_ns: Option<i64>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let f = format_of(fmt)?;
+    let o = Opts(opts);
+    let read = read_options(&o, f)?;
+    let m = input_meaning(&o, f.frames())?;
+    let r = py
+        .detach(|| Reader::open(path, &read).and_then(|rd| info::info(rd, &m, gimbal_deg, gap_ns)));
+    info_dict(py, &r.map_err(py_err)?)
+}
+
+/// `quatkit info`'s statistics of an in-memory log.
+#[pyfunction]
+#[pyo3(signature = (t, q, reset, opts, gimbal_deg=0.5, gap_ns=None))]
+fn io_info_arrays<'py>(
+    py: Python<'py>,
+    t: PyReadonlyArray1<'py, i64>,
+    q: PyReadonlyArray2<'py, f64>,
+    reset: Option<PyReadonlyArray1<'py, i64>>,
+    opts: &Bound<'py, PyDict>,
+    gimbal_deg: f64,
+    gap_ns: Option<i64>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let t = t.as_slice()?;
+    let q = quat_rows(&q, t.len())?;
+    let reset = reset.as_ref().map(|r| r.as_slice()).transpose()?;
+    let m = input_meaning(&Opts(opts), None)?;
+    let chunks = array_chunks(t, q, reset);
+    let r = py.detach(|| info::info(chunks, &m, gimbal_deg, gap_ns));
+    info_dict(py, &r.map_err(py_err)?)
+}
+
+/// Registers the io functions and classes.
+pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add("LogFormatError", m.py().get_type::<LogFormatError>())?;
+    m.add_class::<files::Chunks>()?;
+    m.add_class::<files::Writer>()?;
+    m.add_function(wrap_pyfunction!(io_convert, m)?)?;
+    m.add_function(wrap_pyfunction!(io_convert_arrays, m)?)?;
+    m.add_function(wrap_pyfunction!(io_info, m)?)?;
+    m.add_function(wrap_pyfunction!(io_info_arrays, m)?)?;
+    m.add_function(wrap_pyfunction!(files::io_chunks, m)?)?;
+    m.add_function(wrap_pyfunction!(files::io_writer, m)?)?;
+    m.add_function(wrap_pyfunction!(files::parse_time, m)?)?;
+    m.add_function(wrap_pyfunction!(files::format_time, m)?)?;
+    m.add_function(wrap_pyfunction!(files::repr_columns, m)?)?;
+    Ok(())
+}
