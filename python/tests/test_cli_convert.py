@@ -127,17 +127,16 @@ def test_euler_matrix_rotvec_against_scipy(tmp_path):
         np.testing.assert_allclose(data[:, 1:].astype(float), ref, atol=1e-12, err_msg=rep)
 
 
-def test_euler_unwrap(tmp_path, monkeypatch):
+def test_euler_unwrap(tmp_path):
     n = 1000
     t = np.arange(n, dtype=np.int64) * 10_000_000
     yaw = np.linspace(0, 6 * np.pi, n)
     q = np.roll(Rot.from_euler("Z", yaw[:, None]).as_quat(), 1, axis=1)
     qio.write(str(tmp_path / "y.tum"), "tum", qio.Log(t=t, q=q))
-    from quatkit.io import _text
-
-    monkeypatch.setattr(_text, "BLOCK_BYTES", 2000)  # many chunks: the unwrap state is carried
     out = tmp_path / "e.csv"
-    assert run("convert", tmp_path / "y.tum", "--from", "tum", "--to", "csv", "--repr", "euler:ZYX:unwrap", "-o", out) == 0
+    # small blocks: many chunks, the unwrap state is carried
+    assert run("convert", tmp_path / "y.tum", "--from", "tum", "--to", "csv", "--repr", "euler:ZYX:unwrap",
+               "--block-bytes", 2000, "-o", out) == 0
     a = np.loadtxt(out, delimiter=",", skiprows=1)
     np.testing.assert_allclose(a[:, 1], yaw, atol=1e-12)
 
@@ -190,33 +189,66 @@ def test_malformed_line_error_and_atomic(tmp_path, capsys):
 
 def test_sample_policies(tmp_path, capsys):
     out = tmp_path / "o.csv"
-    assert run("convert", SAMPLE, "--from", "tum", "--to", "euroc", "-o", out) == 2
-    assert "--unsorted" in capsys.readouterr().err
-    assert run("convert", SAMPLE, "--from", "tum", "--to", "euroc", "-o", out, "--unsorted", "drop") == 2
-    assert "--duplicates" in capsys.readouterr().err
+    # A plain conversion keeps every row, counts the quirks and says how to resolve them.
+    assert run("convert", SAMPLE, "--from", "tum", "--to", "euroc", "-o", out) == 0
+    err = capsys.readouterr().err
+    assert "rows read 2000" in err and "written 2000" in err
+    assert "duplicate stamps 1 kept: --duplicates first|last|mean" in err
+    assert "stamps going backwards 1 kept: --unsorted drop" in err
+    assert qio.read(str(out), "euroc").t.tolist() == qio.read(SAMPLE, "tum").t.tolist()
+    # Resampling needs increasing time: the error names the policy and the line.
+    assert run("convert", SAMPLE, "--from", "tum", "--to", "euroc", "--resample", "50", "-o", out) == 2
+    err = capsys.readouterr().err
+    assert "sample.tum:" in err and "--unsorted drop" in err
+    assert run("convert", SAMPLE, "--from", "tum", "--to", "euroc", "--resample", "50", "--unsorted", "drop",
+               "-o", out) == 2
+    assert "--duplicates first|last|mean" in capsys.readouterr().err
     assert run("convert", SAMPLE, "--from", "tum", "--to", "euroc", "-o", out, "--unsorted", "drop",
                "--duplicates", "mean", "--renormalize", "1e-4", "--unflip") == 0
     err = capsys.readouterr().err
-    assert "rows read 2000" in err and "written 1998" in err and "duplicates 1 (mean)" in err
+    assert "rows read 2000" in err and "written 1998" in err and "duplicate stamps 1 (mean)" in err
     log = qio.read(str(out), "euroc")
     assert (np.diff(log.t) > 0).all()
     assert (np.sum(log.q[1:] * log.q[:-1], axis=1) >= 0).all()
     np.testing.assert_allclose(np.linalg.norm(log.q, axis=1), 1, atol=2 * EPS)
+    # "flipped" counts the sign jumps repaired, not the rows negated.
+    raw = qio.read(SAMPLE, "tum").q
+    jumps = int((np.sum(raw[1:] * raw[:-1], axis=1) < 0).sum())
+    assert f"sign flips repaired {jumps}\n" in err and jumps < 50
 
 
-def test_unflip_across_chunks_equals_whole(tmp_path, monkeypatch):
-    from quatkit.io import _text
+def test_duplicates_mean_changes_only_the_groups(tmp_path):
+    rows = ["1 0 0 0 0 0 0.6 0.8", "2 1 1 1 0 0 0.6 0.8", "2 3 3 3 0 0.6 0 0.8", "3 0 0 0 0.01 0 0.6 0.8"]
+    (tmp_path / "d.tum").write_text("\n".join(rows) + "\n")
+    out = tmp_path / "m.tum"
+    assert run("convert", tmp_path / "d.tum", "--from", "tum", "--to", "tum", "--duplicates", "mean", "-o", out) == 0
+    lines = out.read_text().splitlines()[1:]
+    assert lines[0] == "1 0.0 0.0 0.0 0.0 0.0 0.6 0.8"  # untouched, not renormalised
+    assert lines[2] == "3 0.0 0.0 0.0 0.01 0.0 0.6 0.8"
+    t, *v = lines[1].split()
+    assert t == "2" and [float(x) for x in v[:3]] == [2.0, 2.0, 2.0]
+    ref = Rot.from_quat([[0, 0, 0.6, 0.8], [0, 0.6, 0, 0.8]]).mean()
+    got = Rot.from_quat([float(x) for x in v[3:]])
+    assert (ref.inv() * got).magnitude() < 1e-15
 
+
+def test_empty_input_says_so(tmp_path, capsys):
+    (tmp_path / "e.tum").write_text("# nothing here\n")
+    assert run("convert", tmp_path / "e.tum", "--from", "tum", "--to", "euroc", "-o", tmp_path / "o.csv") == 0
+    assert "e.tum: no data rows" in capsys.readouterr().err
+
+
+def test_unflip_across_chunks_equals_whole(tmp_path):
     n = 3000
     rng = np.random.default_rng(1)
     t = np.arange(n, dtype=np.int64) * 5_000_000
     q = np.roll(Rot.from_rotvec(np.cumsum(rng.normal(0, 0.05, (n, 3)), axis=0)).as_quat(), 1, axis=1)
     q *= np.where(rng.random(n) < 0.3, -1.0, 1.0)[:, None]
     qio.write(str(tmp_path / "a.tum"), "tum", qio.Log(t=t, q=q))
-    monkeypatch.setattr(_text, "BLOCK_BYTES", 4000)
     assert len(list(qio.iter_chunks(str(tmp_path / "a.tum"), "tum", block_bytes=4000))) > 20
     out = tmp_path / "u.csv"
-    assert run("convert", tmp_path / "a.tum", "--from", "tum", "--to", "euroc", "--unflip", "-o", out) == 0
+    assert run("convert", tmp_path / "a.tum", "--from", "tum", "--to", "euroc", "--unflip", "--block-bytes", 4000,
+               "-o", out) == 0
     np.testing.assert_array_equal(qio.read(str(out), "euroc").q, qk.unflip(q))
 
 

@@ -1,4 +1,4 @@
-"""quatkit.io: exact parsing and formatting, every engine, every format, bad input."""
+"""quatkit.io: exact parsing and formatting, every format, bad input (over the Rust quat-io)."""
 
 import os
 import glob
@@ -7,19 +7,9 @@ import numpy as np
 import pytest
 
 import quatkit.io as qio
-from quatkit.io import _text
 
-ENGINES = ["polars", "numpy", "python"]
 SHARED_ULOG = os.path.join(os.path.dirname(__file__), "..", "..", "..", "shared", "data", "ulog")
 ULOGS = sorted(glob.glob(os.path.join(SHARED_ULOG, "*.ulg")))
-
-
-@pytest.fixture(params=ENGINES)
-def eng(request, monkeypatch):
-    if request.param == "polars":
-        pytest.importorskip("polars")
-    monkeypatch.setenv(_text.ENGINE_ENV, request.param)
-    return request.param
 
 
 def synth(n=1000, seed=0):
@@ -44,12 +34,11 @@ def test_time_parse_exact():
     assert qio.format_time_scalar(7_000_000_000, 9) == "7"
 
 
-def test_vector_time_parse_matches_scalar(eng):
-    strs = ["1305031102.175304", "0.000000001", "-3.25", "42", "1.", "9223372036.854775807", "+7.5"]
-    path_body = "\n".join(f"{s} 0 0 0 0 0 0 1" for s in strs) + "\n"
-    spec = _text.TableSpec(None, 8, 0, 9, [1], "x")
-    t, F, skipped = _text.parse_block(path_body.encode(), spec, 1)
-    assert list(t) == [qio.parse_time_scalar(s, 9) for s in strs]
+def test_file_times_match_scalar_parse(tmp_path):
+    strs = ["1305031102.175304", "0.000000001", "-3.25", "42", "1.", "9223372036.854775807", "+7.5", "1.5e-3"]
+    f = tmp_path / "t.tum"
+    f.write_text("\n".join(f"{s} 0 0 0 0 0 0 1" for s in strs) + "\n")
+    assert qio.read(str(f), "tum").t.tolist() == [qio.parse_time_scalar(s, 9) for s in strs]
 
 
 def test_format_times_vector():
@@ -57,7 +46,7 @@ def test_format_times_vector():
     assert list(qio.format_times(t, 9)) == ["1305031102.175304", "-0.5", "0", "7", "0.000000001"]
 
 
-def test_tum_euroc_tum_exact(tmp_path, eng):
+def test_tum_euroc_tum_exact(tmp_path):
     t, q, p = synth()
     a, b, c = tmp_path / "a.tum", tmp_path / "b.csv", tmp_path / "c.tum"
     qio.write(str(a), "tum", qio.Log(t=t, q=q, p=p))
@@ -76,7 +65,7 @@ def test_tum_euroc_tum_exact(tmp_path, eng):
     assert "0000000000e" not in a.read_text()  # no %.18e padding
 
 
-def test_kitti_times_round_trip(tmp_path, eng):
+def test_kitti_times_round_trip(tmp_path):
     rng = np.random.default_rng(3)
     n = 50
     R = rng.normal(size=(n, 9))
@@ -101,7 +90,7 @@ def test_kitti_scientific_times(tmp_path):
         qio.read(str(tmp_path / "k.txt"), "kitti", times=str(tmp_path / "t1.txt"))
 
 
-def test_tum_lenient_whitespace_comments_headers(tmp_path, eng):
+def test_tum_lenient_whitespace_comments_headers(tmp_path):
     text = (
         "# ground truth\n"
         "timestamp tx ty tz qx qy qz qw\n"
@@ -118,7 +107,7 @@ def test_tum_lenient_whitespace_comments_headers(tmp_path, eng):
     np.testing.assert_array_equal(log.q[1], [0.5, 0, 0, 0.5])
 
 
-def test_malformed_line_names_file_and_line(tmp_path, eng):
+def test_malformed_line_names_file_and_line(tmp_path):
     f = tmp_path / "bad.tum"
     f.write_text("# h\n1 0 0 0 0 0 0 1\n2 0 0 0 0 0 0 1\n3 0 0 0 0 0 oops 1\n4 0 0 0 0 0 0\n5 0 0 0 0 0 0 1\n")
     with pytest.raises(qio.LogFormatError, match=r"bad\.tum:4:"):
@@ -128,7 +117,7 @@ def test_malformed_line_names_file_and_line(tmp_path, eng):
     assert log.skipped == 2
 
 
-def test_malformed_line_number_in_later_block(tmp_path, eng):
+def test_malformed_line_number_in_later_block(tmp_path):
     lines = [f"{i} 0 0 0 0 0 0 1" for i in range(1, 3001)]
     lines[2500] = "2501 0 0 0 x 0 0 1"
     f = tmp_path / "big.tum"
@@ -137,7 +126,7 @@ def test_malformed_line_number_in_later_block(tmp_path, eng):
         qio.read(str(f), "tum", block_bytes=4096)
 
 
-def test_streaming_chunks_equal_whole(tmp_path, eng):
+def test_streaming_chunks_equal_whole(tmp_path):
     t, q, p = synth(3000)
     f = tmp_path / "s.tum"
     qio.write(str(f), "tum", qio.Log(t=t, q=q, p=p))
@@ -165,7 +154,7 @@ def test_atomic_output(tmp_path):
     assert oct(os.stat(out).st_mode & 0o777) != oct(0o600) or os.umask(0o022) == 0o077
 
 
-def test_csv_column_mapping_reversed(tmp_path, eng):
+def test_csv_column_mapping_reversed(tmp_path):
     f = tmp_path / "Orientation.csv"
     f.write_text("time,seconds_elapsed,qz,qy,qx,qw,roll,pitch,yaw\n"
                  "1700000000123456789,0.0,0.3,0.2,0.1,0.9,0,0,0\n"
@@ -188,7 +177,7 @@ def test_csv_time_units(tmp_path):
         qio.read(str(f), "csv", time_unit="ns")  # 1.5 ns is not an integer
 
 
-def test_px4_csv(tmp_path, eng):
+def test_px4_csv(tmp_path):
     f = tmp_path / "log_vehicle_attitude_0.csv"
     f.write_text("timestamp,timestamp_sample,q[0],q[1],q[2],q[3],delta_q_reset[0],delta_q_reset[1],"
                  "delta_q_reset[2],delta_q_reset[3],quat_reset_counter\n"
@@ -253,3 +242,54 @@ def test_sample_generator_deterministic(tmp_path):
     make_sample.write(str(tmp_path / "s.tum"))
     with open(qio.sample_path()) as f:
         assert (tmp_path / "s.tum").read_text() == f.read()
+
+
+def test_non_finite_positions_and_times_name_the_line(tmp_path):
+    f = tmp_path / "n.tum"
+    for bad, what in (("1 inf 0 0 0 0 0 1", "is infinite"), ("1 " + "9" * 400 + " 0 0 0 0 0 1", "is infinite"),
+                      ("inf 0 0 0 0 0 0 1", "not a finite time"), ("1e400 0 0 0 0 0 0 1", "overflows")):
+        f.write_text("0 0 0 0 0 0 0 1\n" + bad + "\n")
+        with pytest.raises(qio.LogFormatError, match=rf"n\.tum:2: .*{what}"):
+            qio.read(str(f), "tum")
+    f.write_text("0 nan 0 0 nan 0 0 1\n")  # nan marks a missing value; a NaN quaternion is the pipeline's policy
+    log = qio.read(str(f), "tum")
+    assert np.isnan(log.q[0, 1]) and np.isnan(log.p[0, 0])
+
+
+def test_a_line_longer_than_a_block_is_an_error(tmp_path):
+    f = tmp_path / "long.tum"
+    f.write_text("1 0 0 0 0 0 0 1\n" + "2 " + "0" * 5000 + " 0 0 0 0 0 1\n")
+    with pytest.raises(qio.LogFormatError, match=r"long\.tum:2: the line is longer than 4096 bytes"):
+        qio.read(str(f), "tum", block_bytes=4096)
+
+
+def test_folders_and_missing_files(tmp_path):
+    with pytest.raises(qio.LogFormatError, match="is a folder"):
+        qio.read(str(tmp_path), "tum")
+    with pytest.raises(FileNotFoundError, match="nope.tum: No such file"):
+        qio.read(str(tmp_path / "nope.tum"), "tum")
+    with pytest.raises(qio.LogFormatError, match="is a folder"):
+        qio.write(str(tmp_path), "tum", qio.Log(t=np.zeros(1, np.int64), q=np.array([[1.0, 0, 0, 0]])))
+
+
+def test_empty_and_comment_only_files(tmp_path):
+    f = tmp_path / "e.tum"
+    for text in ("", "# only a comment\n", "\n\n"):
+        f.write_text(text)
+        log = qio.read(str(f), "tum")
+        assert len(log) == 0 and log.t.dtype == np.int64
+
+
+def test_floats_round_trip_bit_for_bit_in_python_repr_layout(tmp_path):
+    rng = np.random.default_rng(5)
+    bits = rng.integers(0, 2**63, 2000, dtype=np.int64).view(np.float64)
+    bits = bits[np.isfinite(bits)]
+    q = np.zeros((len(bits), 4))
+    q[:, 0] = bits
+    t = np.arange(len(bits), dtype=np.int64)
+    out = tmp_path / "b.csv"
+    qio.write(str(out), "euroc", qio.Log(t=t, q=q))
+    back = qio.read(str(out), "euroc")
+    assert back.q[:, 0].view(np.int64).tolist() == bits.view(np.int64).tolist()
+    col = [line.split(",")[4] for line in out.read_text().splitlines()[1:]]
+    assert col == [repr(float(x)) for x in bits]

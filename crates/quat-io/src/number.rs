@@ -1,7 +1,10 @@
 //! Floats in text: correctly rounded parsing (fast-float2) and shortest round-trip writing (ryu).
 //!
-//! `write_f64(x)` is the shortest decimal that `parse_f64` reads back as the same `x`, bit for bit
-//! (`0.1`, `1.0`, `1e-7`, `-0.0`); non-finite values are written `nan`, `inf`, `-inf`.
+//! `write_f64(x)` writes the shortest digits that read back as the same `x`, bit for bit (ryu),
+//! laid out as Python's and numpy's `repr` lays them out, so that files match what Python tools
+//! write: positional for `1e-4 <= |x| < 1e16` (`0.0001`, `1.0`, `1000000000000000.0`), scientific
+//! otherwise (`1e-05`, `1.5e+16`); `-0.0` keeps its sign; non-finite values are `nan`, `inf`,
+//! `-inf`.
 
 /// Parses a decimal float, correctly rounded (`nan`, `inf`, `infinity` accepted, any case).
 #[inline]
@@ -9,11 +12,12 @@ pub fn parse_f64(text: &[u8]) -> Option<f64> {
     fast_float2::parse(text).ok()
 }
 
-/// Appends the shortest round-trip decimal of `x`.
+/// Appends the shortest round-trip decimal of `x`, in Python's `repr` layout.
 #[inline]
 pub fn write_f64(x: f64, out: &mut Vec<u8>) {
     if x.is_finite() {
-        out.extend_from_slice(ryu::Buffer::new().format_finite(x).as_bytes());
+        let mut b = ryu::Buffer::new();
+        layout(b.format_finite(x).as_bytes(), out);
     } else if x.is_nan() {
         out.extend_from_slice(b"nan");
     } else if x > 0.0 {
@@ -21,6 +25,71 @@ pub fn write_f64(x: f64, out: &mut Vec<u8>) {
     } else {
         out.extend_from_slice(b"-inf");
     }
+}
+
+/// Re-lays ryu's output (`[-]int[.frac][e[-]exp]`) as Python's `repr`: the digits `d` and the
+/// decimal point position `k` (value `0.d * 10^k`); positional when `-4 < k <= 16`.
+fn layout(s: &[u8], out: &mut Vec<u8>) {
+    let (neg, s) = match s.split_first() {
+        Some((b'-', rest)) => (true, rest),
+        _ => (false, s),
+    };
+    let (mant, exp) = match s.iter().position(|&c| c == b'e') {
+        Some(k) => {
+            let e = std::str::from_utf8(&s[k + 1..])
+                .ok()
+                .and_then(|e| e.parse::<i32>().ok());
+            (&s[..k], e.unwrap_or(0))
+        }
+        None => (s, 0),
+    };
+    let (int, frac) = match mant.iter().position(|&c| c == b'.') {
+        Some(k) => (&mant[..k], &mant[k + 1..]),
+        None => (mant, &mant[..0]),
+    };
+    let mut digits: Vec<u8> = int.iter().chain(frac).copied().collect();
+    let lead = digits.iter().take_while(|&&c| c == b'0').count();
+    let mut k = int.len() as i32 + exp - lead as i32;
+    digits.drain(..lead);
+    while digits.last() == Some(&b'0') {
+        digits.pop();
+    }
+    if neg {
+        out.push(b'-');
+    }
+    if digits.is_empty() {
+        out.extend_from_slice(b"0.0");
+        return;
+    }
+    let n = digits.len() as i32;
+    if -4 < k && k <= 16 {
+        if k <= 0 {
+            out.extend_from_slice(b"0.");
+            out.extend(std::iter::repeat_n(b'0', (-k) as usize));
+            out.extend_from_slice(&digits);
+        } else if k >= n {
+            out.extend_from_slice(&digits);
+            out.extend(std::iter::repeat_n(b'0', (k - n) as usize));
+            out.extend_from_slice(b".0");
+        } else {
+            out.extend_from_slice(&digits[..k as usize]);
+            out.push(b'.');
+            out.extend_from_slice(&digits[k as usize..]);
+        }
+        return;
+    }
+    out.push(digits[0]);
+    if n > 1 {
+        out.push(b'.');
+        out.extend_from_slice(&digits[1..]);
+    }
+    k -= 1;
+    out.push(b'e');
+    out.push(if k < 0 { b'-' } else { b'+' });
+    if k.abs() < 10 {
+        out.push(b'0');
+    }
+    out.extend_from_slice(itoa::Buffer::new().format(k.abs()).as_bytes());
 }
 
 #[cfg(test)]
@@ -36,6 +105,34 @@ mod tests {
             write_f64(x, &mut s);
             let y = parse_f64(&s).unwrap();
             prop_assert!(y.to_bits() == x.to_bits() || (x.is_nan() && y.is_nan()));
+        }
+    }
+
+    #[test]
+    fn lays_out_as_python_repr() {
+        // Python's repr() of each value.
+        let cases: [(f64, &str); 16] = [
+            (1e-5, "1e-05"),
+            (1e-7, "1e-07"),
+            (1.5e-10, "1.5e-10"),
+            (1e16, "1e+16"),
+            (1e22, "1e+22"),
+            (1e15, "1000000000000000.0"),
+            (123456789012345680.0, "1.2345678901234568e+17"),
+            (0.1 + 0.2, "0.30000000000000004"),
+            (5e-324, "5e-324"),
+            (1.0, "1.0"),
+            (100.0, "100.0"),
+            (-0.0, "-0.0"),
+            (0.0001, "0.0001"),
+            (0.00012, "0.00012"),
+            (-3.2e-05, "-3.2e-05"),
+            (1.7976931348623157e308, "1.7976931348623157e+308"),
+        ];
+        for (x, want) in cases {
+            let mut s = Vec::new();
+            write_f64(x, &mut s);
+            assert_eq!(std::str::from_utf8(&s).unwrap(), want);
         }
     }
 

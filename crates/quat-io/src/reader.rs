@@ -308,7 +308,7 @@ impl Reader {
         drop(block);
         let mut c = build(table, self.spec.cols.len(), self.shape);
         if let Some(times) = &mut self.times {
-            c.t = times.take(c.len(), &self.path)?;
+            c.t = times.take(c.line.len(), &self.path)?;
         }
         Ok(Some(c))
     }

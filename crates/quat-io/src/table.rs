@@ -37,8 +37,9 @@ pub enum OnError {
 pub struct Col {
     /// Field index in the line (0-based).
     pub index: usize,
-    /// Whether a non-finite value is an error (positions; not quaternions, whose policy is
-    /// the pipeline's).
+    /// Whether an infinite value (or one too large for a float) is an error: positions. `nan`
+    /// stays allowed, as the mark of a missing value. Quaternions take any value: invalid rows
+    /// are the pipeline's policy.
     pub finite: bool,
 }
 
@@ -272,11 +273,11 @@ fn parse_row(
     for (j, c) in spec.cols.iter().enumerate() {
         let f = taken[1 + j];
         match parse_f64(f) {
-            Some(x) if x.is_finite() || !c.finite => out.v.push(x),
+            Some(x) if !x.is_infinite() || !c.finite => out.v.push(x),
             res => {
                 out.v.truncate(start);
                 let what = if res.is_some() {
-                    "is not finite"
+                    "is infinite"
                 } else {
                     "is not a number"
                 };
@@ -336,7 +337,7 @@ mod tests {
         let e = parse_block(b"1 inf 3\n", &tum(), 7, OnError::Error, "f").unwrap_err();
         assert_eq!(
             e.to_string(),
-            "f:7: field 2 \"inf\" is not finite: \"1 inf 3\""
+            "f:7: field 2 \"inf\" is infinite: \"1 inf 3\""
         );
         let t = parse_block(b"1 2 nan\nx 1 1\n2 2 2\n", &tum(), 1, OnError::Skip, "f").unwrap();
         assert_eq!((t.t.len(), t.skipped), (2, 1));

@@ -1,22 +1,36 @@
-"""Reading and writing orientation logs exactly, in bounded memory.
+"""Reading and writing orientation logs exactly, in bounded memory (over the Rust crate quat-io).
 
 Formats: ``tum``, ``euroc``, ``kitti`` (+ a times file), ``px4`` (ulog2csv ``vehicle_attitude``),
-``ulog`` (through pyulog, optional), ``csv`` (any header, columns mapped by name). Times are int64
-nanoseconds end to end, parsed from their decimal strings without a float round trip and written
-back as the shortest exact decimal; floats are written as the shortest string that round-trips.
+``ulog`` (through pyulog, the optional ``quatkit[ulog]``), ``csv`` (any header, columns mapped by
+name). Times are int64 nanoseconds end to end, parsed from their decimal text without a float
+round trip and written back as the shortest exact decimal; floats are parsed correctly rounded and
+written as the shortest string that reads back to the same number. Files are read in blocks of
+8 MiB (a longer line is an error naming it) and written atomically.
 
 >>> import quatkit.io as qio
 >>> log = qio.read(qio.sample_path(), "tum")            # the bundled sample log
 >>> log.t.dtype, log.q.shape                             # int64 ns; q as w, x, y, z
 (dtype('int64'), (2000, 4))
->>> for chunk in qio.iter_chunks(qio.sample_path(), "tum"):   # streaming, constant memory
+>>> for chunk in qio.iter_chunks(qio.sample_path(), "tum"):   # streaming, bounded memory
 ...     pass
 """
 
-from ._text import LogFormatError, TableWriter, format_time_scalar, parse_time_scalar, format_times
 from .formats import (
-    FORMAT_DEFAULTS, FORMATS, TIME_DIGITS, Chunk, FormatWriter, Log, collect, iter_chunks,
-    parse_columns, read, write,
+    FORMAT_DEFAULTS,
+    FORMATS,
+    TIME_DIGITS,
+    Chunk,
+    FormatWriter,
+    Log,
+    LogFormatError,
+    collect,
+    format_time_scalar,
+    format_times,
+    iter_chunks,
+    parse_columns,
+    parse_time_scalar,
+    read,
+    write,
 )
 
 
@@ -28,7 +42,20 @@ def sample_path() -> str:
 
 
 __all__ = [
-    "Chunk", "FORMATS", "FORMAT_DEFAULTS", "FormatWriter", "Log", "LogFormatError", "TIME_DIGITS",
-    "TableWriter", "collect", "format_time_scalar", "format_times", "iter_chunks", "parse_columns",
-    "parse_time_scalar", "read", "sample_path", "write",
+    "Chunk",
+    "FORMATS",
+    "FORMAT_DEFAULTS",
+    "FormatWriter",
+    "Log",
+    "LogFormatError",
+    "TIME_DIGITS",
+    "collect",
+    "format_time_scalar",
+    "format_times",
+    "iter_chunks",
+    "parse_columns",
+    "parse_time_scalar",
+    "read",
+    "sample_path",
+    "write",
 ]

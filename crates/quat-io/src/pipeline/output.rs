@@ -14,11 +14,15 @@ use quat_core::batch::{self, Order};
 /// Degrees per radian as numpy's `degrees` computes it (`180 / pi` rounded once).
 const DEG: f64 = 180.0 / std::f64::consts::PI;
 
-/// Unwrapping of angle columns over time, as `numpy.unwrap` applied to each chunk preceded by
-/// the last unwrapped row (NaN rows are passed over instead of spoiling every later row).
+/// Unwrapping of angle columns over time, as `numpy.unwrap` over the whole log: the corrections
+/// accumulate across chunks, so the result does not depend on the block size (NaN rows are
+/// passed over instead of spoiling every later row).
 #[derive(Default)]
 struct Unwrap {
-    last: Option<[f64; 3]>,
+    /// The previous finite row as computed, before unwrapping.
+    prev: Option<[f64; 3]>,
+    /// The running sum of the corrections.
+    sum: [f64; 3],
 }
 
 /// `a mod b` with the sign of `b` (numpy's and Python's `%` on floats).
@@ -37,30 +41,26 @@ impl Unwrap {
     fn apply(&mut self, v: &mut [f64], period: f64) {
         let high = period / 2.0;
         let low = -high;
-        let mut prev = self.last;
-        let mut sum = [0.0f64; 3];
-        let mut raw_prev: Option<[f64; 3]> = None;
         for row in v.chunks_exact_mut(3) {
             let raw = [row[0], row[1], row[2]];
             if raw.iter().any(|x| x.is_nan()) {
                 continue;
             }
-            if let Some(p) = raw_prev.or(prev) {
+            if let Some(p) = self.prev {
                 for c in 0..3 {
                     let dd = raw[c] - p[c];
                     let mut m = floor_mod(dd - low, period) + low;
                     if m == low && dd > 0.0 {
                         m = high;
                     }
-                    let fix = if dd.abs() < high { 0.0 } else { m - dd };
-                    sum[c] += fix;
-                    row[c] = raw[c] + sum[c];
+                    if dd.abs() >= high {
+                        self.sum[c] += m - dd;
+                    }
+                    row[c] = raw[c] + self.sum[c];
                 }
             }
-            raw_prev = Some(raw);
-            prev = Some([row[0], row[1], row[2]]);
+            self.prev = Some(raw);
         }
-        self.last = prev;
     }
 }
 

@@ -1,0 +1,49 @@
+"""``quatkit`` command line: convert, check and plot orientation logs, exactly, at any size.
+
+Python parses the arguments and presents the results; each file is one call into the Rust
+pipeline (quat-io), which reads, converts and writes it block by block.
+"""
+
+from __future__ import annotations
+
+import signal
+import sys
+from typing import List, Optional
+
+from .. import io as qio
+from ._args import build_parser
+from ._common import CliError, err
+
+
+def _terminate(signum, frame):
+    raise KeyboardInterrupt
+
+
+def main(argv: Optional[List[str]] = None) -> int:
+    ap = build_parser()
+    args = ap.parse_args(argv)
+    if args.cmd is None:
+        ap.print_help()
+        return 2
+    from .convert import convert
+    from .info import info
+    from .plot import plot
+
+    # SIGTERM stops a conversion like Ctrl-C: the partial output is removed, not left behind.
+    previous = signal.signal(signal.SIGTERM, _terminate)
+    try:
+        return {"convert": convert, "info": info, "plot": plot}[args.cmd](args)
+    except KeyboardInterrupt:
+        err("interrupted; no output written")
+        return 130
+    except (CliError, qio.LogFormatError, ValueError, ImportError, OSError) as e:
+        if isinstance(e, BrokenPipeError):
+            return 1
+        err(str(e))
+        return 2
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

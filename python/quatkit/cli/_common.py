@@ -1,0 +1,65 @@
+"""What the commands share: errors, notes on stderr, progress, the input's format and options."""
+
+from __future__ import annotations
+
+import sys
+import time
+
+from ..io.formats import FORMATS, read_options
+
+
+class CliError(Exception):
+    """A usage error, printed as one line."""
+
+
+def err(msg: str) -> None:
+    print(f"quatkit: {msg}", file=sys.stderr)
+
+
+def note(args, msg: str) -> None:
+    if not getattr(args, "quiet", False):
+        print(msg, file=sys.stderr)
+
+
+def guess_format(path: str):
+    low = path.lower()
+    return "ulog" if low.endswith(".ulg") else "tum" if low.endswith(".tum") else None
+
+
+def src_format(args) -> str:
+    fmt = args.src or guess_format(args.input)
+    if fmt is None:
+        raise CliError(f"the format of {args.input} is ambiguous: give --from ({'|'.join(FORMATS)})")
+    return fmt
+
+
+def reader_kwargs(args) -> dict:
+    """The reader options of the input arguments, as ``quatkit.io.read`` takes them."""
+    return dict(times=args.times, columns=args.columns, time_unit=args.time_unit, sep=args.sep,
+                on_error=args.on_error, order=args.in_order, block_bytes=args.block_bytes)
+
+
+def reader_opts(args) -> dict:
+    """The same, as the Rust pipeline takes them."""
+    return read_options(**reader_kwargs(args))
+
+
+def meaning_opts(args) -> dict:
+    return dict(in_convention=args.in_convention, in_direction=args.in_direction,
+                frame_in=args.frame_in)
+
+
+class Progress:
+    """A one-line progress report on a terminal only (nothing when stderr is piped)."""
+
+    def __init__(self, enabled: bool):
+        self.on = enabled and sys.stderr.isatty()
+        self.t0 = time.time()
+
+    def __call__(self, rows: int) -> None:
+        if self.on:
+            print(f"\r  {rows:,} rows  {time.time() - self.t0:.1f} s", end="", file=sys.stderr, flush=True)
+
+    def done(self) -> None:
+        if self.on:
+            print("\r" + " " * 40 + "\r", end="", file=sys.stderr, flush=True)

@@ -1,0 +1,110 @@
+"""``quatkit convert``: one call per file into the Rust pipeline, then the summary."""
+
+from __future__ import annotations
+
+import os
+import sys
+
+from .. import _quatkit as _rs
+from ..io.formats import FORMAT_DEFAULTS, read, read_ulog
+from ._common import CliError, Progress, meaning_opts, note, reader_kwargs, reader_opts, src_format
+
+
+def _repr(args, dst: str) -> str:
+    if dst != "csv":
+        if args.repr != "quat":
+            raise CliError(f"--repr is for --to csv; {dst} has a fixed layout")
+        return "quat"
+    rep = args.repr
+    if args.out_order:
+        if rep.split(":")[0] != "quat":
+            raise CliError("--out-order applies to --repr quat")
+        rep = f"quat:{args.out_order}"
+    _rs.repr_columns(rep)  # checks the grammar before anything is read
+    return rep
+
+
+def _at_stamps(args, src: str):
+    if args.at is None:
+        return None
+    fmt = args.at_from or src
+    if fmt == "ulog":
+        return read_ulog(args.at, args.topic, args.instance)[0]
+    return read(args.at, fmt, **reader_kwargs(args)).t
+
+
+def _options(args, src: str, rep: str, times_out) -> dict:
+    if args.unflip and args.canonical:
+        raise CliError("--unflip and --canonical contradict each other: give one")
+    o = dict(reader_opts(args), **meaning_opts(args))
+    o.update(
+        to=args.dst, output=args.output, times_out=times_out, repr=rep,
+        out_time_unit=args.out_time_unit, out_convention=args.out_convention,
+        out_direction=args.out_direction, frame_out=args.frame_out, invalid=args.invalid,
+        duplicates=args.duplicates, unsorted=args.unsorted, renormalize=args.renormalize,
+        signs="unflip" if args.unflip else "canonical" if args.canonical else "keep",
+        resample=args.resample, at=_at_stamps(args, src), method=args.method,
+        max_gap=args.max_gap, gap_policy=args.gap_policy,
+    )
+    return o
+
+
+def _summary(args, s: dict, rep: str) -> str:
+    parts = [f"rows read {s['read']}", f"written {s['written']}", f"skipped (malformed) {s['skipped']}",
+             f"invalid {s['invalid']} ({args.invalid})"]
+    if args.renormalize is not None:
+        parts.append(f"renormalised {s['renormalised']} (beyond {args.renormalize:g}: {s['beyond_tolerance']})")
+    if args.duplicates == "keep":
+        hint = " kept: --duplicates first|last|mean to resolve" if s["duplicates"] else ""
+        parts.append(f"duplicate stamps {s['duplicates']}{hint}")
+    else:
+        parts.append(f"duplicate stamps {s['duplicates']} ({args.duplicates})")
+    if args.unsorted == "keep":
+        hint = " kept: --unsorted drop to remove" if s["unsorted"] else ""
+        parts.append(f"stamps going backwards {s['unsorted']}{hint}")
+    else:
+        parts.append(f"stamps going backwards {s['unsorted']} (dropped {s['unsorted_dropped']})")
+    if args.unflip:
+        parts.append(f"sign flips repaired {s['flipped']}")
+    if args.canonical:
+        parts.append(f"rows negated (canonical) {s['negated']}")
+    if rep.startswith("euler"):
+        parts.append(f"gimbal-lock rows {s['gimbal']}")
+    if args.resample or args.at:
+        parts.append(f"queries in gaps {s['in_gap']} ({args.gap_policy}), outside the log {s['outside']}")
+    return "quatkit: " + ", ".join(parts)
+
+
+def convert(args) -> int:
+    src = src_format(args)
+    dst = args.dst
+    rep = _repr(args, dst)
+    d = FORMAT_DEFAULTS[src]
+    frame_in = args.frame_in or d.get("frame")
+    note(args, f"quatkit: input {src}: order {args.in_order or d['order']}, convention "
+         f"{args.in_convention or d['convention']}, direction {args.in_direction or d['direction']}, "
+         f"frames {frame_in or 'as in the file (unnamed)'}, time {d['time']}")
+    note(args, f"quatkit: output {dst}: {rep if dst == 'csv' else 'native layout'}, convention "
+         f"{args.out_convention or 'hamilton'}, direction {args.out_direction or 'body->world'}, "
+         f"frames {args.frame_out or frame_in or 'unchanged'}")
+    times_out = args.times_out
+    if dst == "kitti" and times_out is None:
+        if args.output in (None, "-"):
+            raise CliError("--to kitti on stdout: give --times-out FILE for the stamps")
+        times_out = os.path.splitext(args.output)[0] + "_times.txt"
+    opts = _options(args, src, rep, times_out)
+    progress = Progress(not args.quiet and args.output not in (None, "-"))
+    try:
+        if src == "ulog":
+            t, q, reset = read_ulog(args.input, args.topic, args.instance)
+            s = _rs.io_convert_arrays(args.input, t, q, reset, frame_in, opts, progress)
+        else:
+            s = _rs.io_convert(args.input, src, opts, progress)
+    finally:
+        progress.done()
+    if s["read"] == 0:
+        print(f"quatkit: {args.input}: no data rows", file=sys.stderr)
+    if not args.quiet:
+        print(_summary(args, s, rep), file=sys.stderr)
+    return 0
+
