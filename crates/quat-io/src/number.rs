@@ -27,61 +27,53 @@ pub fn write_f64(x: f64, out: &mut Vec<u8>) {
     }
 }
 
-/// Re-lays ryu's output (`[-]int[.frac][e[-]exp]`) as Python's `repr`: the digits `d` and the
-/// decimal point position `k` (value `0.d * 10^k`); positional when `-4 < k <= 16`.
+/// Re-lays ryu's output (`[-]int[.frac][e[-]exp]`) as Python's `repr`. ryu's positional range
+/// (`1e-5 <= |x| < 1e16`) already is Python's but for `[1e-5, 1e-4)`, which Python writes in
+/// scientific notation; scientific output differs in the exponent's sign and width (`1e16` vs
+/// `1e+16`, `1e-7` vs `1e-07`).
 fn layout(s: &[u8], out: &mut Vec<u8>) {
-    let (neg, s) = match s.split_first() {
-        Some((b'-', rest)) => (true, rest),
-        _ => (false, s),
-    };
-    let (mant, exp) = match s.iter().position(|&c| c == b'e') {
+    let body = s.strip_prefix(b"-").unwrap_or(s);
+    if !body.contains(&b'e') && !body.starts_with(b"0.0000") {
+        out.extend_from_slice(s);
+        return;
+    }
+    // The digits `d` without leading and trailing zeros and the point position `k`
+    // (value `0.d * 10^k`).
+    let (mant, exp) = match body.iter().position(|&c| c == b'e') {
         Some(k) => {
-            let e = std::str::from_utf8(&s[k + 1..])
+            let e = std::str::from_utf8(&body[k + 1..])
                 .ok()
                 .and_then(|e| e.parse::<i32>().ok());
-            (&s[..k], e.unwrap_or(0))
+            (&body[..k], e.unwrap_or(0))
         }
-        None => (s, 0),
+        None => (body, 0),
     };
-    let (int, frac) = match mant.iter().position(|&c| c == b'.') {
-        Some(k) => (&mant[..k], &mant[k + 1..]),
-        None => (mant, &mant[..0]),
-    };
-    let mut digits: Vec<u8> = int.iter().chain(frac).copied().collect();
-    let lead = digits.iter().take_while(|&&c| c == b'0').count();
-    let mut k = int.len() as i32 + exp - lead as i32;
-    digits.drain(..lead);
-    while digits.last() == Some(&b'0') {
-        digits.pop();
+    let int_len = mant.iter().position(|&c| c == b'.').unwrap_or(mant.len());
+    let mut d = [0u8; 32];
+    let mut n = 0;
+    let mut k = int_len as i32 + exp;
+    for &c in mant.iter().filter(|c| c.is_ascii_digit()) {
+        if n == 0 && c == b'0' {
+            k -= 1;
+        } else if n < d.len() {
+            d[n] = c;
+            n += 1;
+        }
     }
-    if neg {
+    while n > 0 && d[n - 1] == b'0' {
+        n -= 1;
+    }
+    if s.len() > body.len() {
         out.push(b'-');
     }
-    if digits.is_empty() {
+    if n == 0 {
         out.extend_from_slice(b"0.0");
         return;
     }
-    let n = digits.len() as i32;
-    if -4 < k && k <= 16 {
-        if k <= 0 {
-            out.extend_from_slice(b"0.");
-            out.extend(std::iter::repeat_n(b'0', (-k) as usize));
-            out.extend_from_slice(&digits);
-        } else if k >= n {
-            out.extend_from_slice(&digits);
-            out.extend(std::iter::repeat_n(b'0', (k - n) as usize));
-            out.extend_from_slice(b".0");
-        } else {
-            out.extend_from_slice(&digits[..k as usize]);
-            out.push(b'.');
-            out.extend_from_slice(&digits[k as usize..]);
-        }
-        return;
-    }
-    out.push(digits[0]);
+    out.push(d[0]);
     if n > 1 {
         out.push(b'.');
-        out.extend_from_slice(&digits[1..]);
+        out.extend_from_slice(&d[1..n]);
     }
     k -= 1;
     out.push(b'e');

@@ -95,6 +95,65 @@ impl fmt::Display for TimeError {
 
 /// Parses a decimal (`[+-]digits[.digits][e[+-]digits]`) in `unit` into exact nanoseconds.
 pub fn parse_ns(text: &[u8], unit: TimeUnit) -> Result<i64, TimeError> {
+    plain(text, unit).unwrap_or_else(|| general(text, unit))
+}
+
+/// The common case in one pass: at most 18 digits, an optional point, no exponent; `None`
+/// sends anything else to [`general`].
+#[inline]
+fn plain(text: &[u8], unit: TimeUnit) -> Option<Result<i64, TimeError>> {
+    let (neg, body) = match text.first() {
+        Some(b'-') => (true, &text[1..]),
+        Some(b'+') => (false, &text[1..]),
+        _ => (false, text),
+    };
+    let (mut acc, mut digits, mut frac, mut dot) = (0u64, 0u32, 0u32, false);
+    for &c in body {
+        match c {
+            b'0'..=b'9' => {
+                acc = acc * 10 + u64::from(c - b'0');
+                digits += 1;
+                frac += u32::from(dot);
+            }
+            b'.' if !dot => dot = true,
+            _ => return None,
+        }
+    }
+    if digits == 0 || digits > 18 {
+        return None;
+    }
+    let d = unit.digits();
+    let v = if frac <= d {
+        u128::from(acc) * 10u128.pow(d - frac)
+    } else {
+        let drop = 10u64.pow(frac - d);
+        if acc % drop != 0 {
+            return Some(Err(TimeError::TooPrecise));
+        }
+        u128::from(acc / drop)
+    };
+    Some(signed(v, neg))
+}
+
+/// `v` with its sign, if it fits in `i64`.
+fn signed(v: u128, neg: bool) -> Result<i64, TimeError> {
+    let limit = if neg {
+        i64::MIN.unsigned_abs() as u128
+    } else {
+        i64::MAX as u128
+    };
+    if v > limit {
+        return Err(TimeError::Overflow);
+    }
+    Ok(if neg {
+        (v as i128).wrapping_neg() as i64
+    } else {
+        v as i64
+    })
+}
+
+/// Any decimal, exponents and long digit strings included.
+fn general(text: &[u8], unit: TimeUnit) -> Result<i64, TimeError> {
     let (neg, body) = match text.first() {
         Some(b'-') => (true, &text[1..]),
         Some(b'+') => (false, &text[1..]),
@@ -253,6 +312,29 @@ mod tests {
         assert_eq!(s(i64::MAX, TimeUnit::S), "9223372036.854775807");
         assert_eq!(s(i64::MIN, TimeUnit::S), "-9223372036.854775808");
         assert_eq!(s(i64::MIN, TimeUnit::Ns), "-9223372036854775808");
+    }
+
+    #[test]
+    fn both_paths_agree() {
+        let long = "000000000000000001.5"; // 19 digits: the general path only
+        assert!(plain(long.as_bytes(), TimeUnit::S).is_none());
+        assert_eq!(parse_ns(long.as_bytes(), TimeUnit::S), Ok(1_500_000_000));
+        for s in [
+            "1305031102.175304",
+            "-0.5",
+            "1.000000000",
+            "12",
+            "-9223372036",
+            "0.1234567891",
+        ] {
+            for u in TimeUnit::ALL {
+                assert_eq!(
+                    plain(s.as_bytes(), u).unwrap(),
+                    general(s.as_bytes(), u),
+                    "{s} {u}"
+                );
+            }
+        }
     }
 
     #[test]

@@ -64,7 +64,7 @@ fn tum_and_euroc_round_trip_exactly_at_any_block_size() {
 fn int64_edges_survive_every_unit() {
     let dir = tempfile::tempdir().unwrap();
     let t = vec![i64::MIN, -1, 0, 1, i64::MAX];
-    let q = vec![[1.0, 0.0, 0.0, 0.0]; 5];
+    let q = [[1.0, 0.0, 0.0, 0.0]; 5];
     for unit in TimeUnit::ALL {
         let path = file(&dir, unit.name(), b"");
         let layout = Layout::Csv {
