@@ -17,7 +17,13 @@ pub fn parse_f64(text: &[u8]) -> Option<f64> {
 pub fn write_f64(x: f64, out: &mut Vec<u8>) {
     if x.is_finite() {
         let mut b = ryu::Buffer::new();
-        layout(b.format_finite(x).as_bytes(), out);
+        let s = b.format_finite(x).as_bytes();
+        // ryu's positional layout is Python's in this range (see `layout`).
+        if (1e-4..1e16).contains(&x.abs()) || x == 0.0 {
+            out.extend_from_slice(s);
+        } else {
+            layout(s, out);
+        }
     } else if x.is_nan() {
         out.extend_from_slice(b"nan");
     } else if x > 0.0 {
@@ -33,10 +39,6 @@ pub fn write_f64(x: f64, out: &mut Vec<u8>) {
 /// `1e+16`, `1e-7` vs `1e-07`).
 fn layout(s: &[u8], out: &mut Vec<u8>) {
     let body = s.strip_prefix(b"-").unwrap_or(s);
-    if !body.contains(&b'e') && !body.starts_with(b"0.0000") {
-        out.extend_from_slice(s);
-        return;
-    }
     // The digits `d` without leading and trailing zeros and the point position `k`
     // (value `0.d * 10^k`).
     let (mant, exp) = match body.iter().position(|&c| c == b'e') {

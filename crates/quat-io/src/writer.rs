@@ -1,27 +1,90 @@
 //! Writers: text tables formatted on all cores, each file replaced atomically.
 //!
-//! A file is written to a temporary file beside it, flushed to disk, then renamed over the
-//! destination, so a failure (disk full, an interrupt) leaves the previous file as it was and no
+//! A file is written to a temporary file beside it, then renamed over the destination once
+//! complete, so a failure (disk full, an interrupt) leaves the previous file as it was and no
 //! partial output; dropping a writer without [`LogWriter::commit`] removes the temporary file.
-//! New files get the usual permissions (0666 less the umask).
+//! (The data are not forced to the disk before the rename, as with numpy, pandas or polars: after
+//! a power failure the new file may be empty.)
+//! New files get the usual permissions (0666 less the umask). A file is written by a thread of
+//! its own, so that the kernel's copy of one block overlaps the formatting of the next; at most
+//! [`IN_FLIGHT`] formatted parts wait for it (bounded memory).
 
 use crate::format::Format;
 use crate::number::write_f64;
 use crate::time::{write_ns, TimeUnit};
 use crate::{Error, Result};
 use rayon::prelude::*;
-use std::io::{BufWriter, Write};
+use std::io::Write;
 use std::path::Path;
+use std::sync::mpsc::{sync_channel, SyncSender};
+use std::thread::JoinHandle;
 
 /// Rows formatted by one task.
 const ROWS_PER_TASK: usize = 8192;
 
+/// Formatted parts waiting for the writing thread.
+const IN_FLIGHT: usize = 4;
+
+/// A temporary file written by a thread of its own: parts go in through a bounded channel; the
+/// thread hands the file back at the end, or its first error. Dropping this without
+/// [`Background::finish`] stops the thread, which removes the file, and waits for it.
+struct Background {
+    tx: Option<SyncSender<Vec<u8>>>,
+    thread: Option<JoinHandle<std::io::Result<tempfile::NamedTempFile>>>,
+}
+
+impl Background {
+    fn start(mut tmp: tempfile::NamedTempFile) -> Self {
+        let (tx, rx) = sync_channel::<Vec<u8>>(IN_FLIGHT);
+        let thread = std::thread::spawn(move || {
+            for part in rx {
+                tmp.as_file_mut().write_all(&part)?;
+            }
+            Ok(tmp)
+        });
+        Background {
+            tx: Some(tx),
+            thread: Some(thread),
+        }
+    }
+
+    /// The thread's error, once it has stopped.
+    fn failure(&mut self) -> std::io::Error {
+        self.tx = None;
+        match self.thread.take().map(JoinHandle::join) {
+            Some(Ok(Err(e))) => e,
+            _ => std::io::Error::other("the writing thread stopped"),
+        }
+    }
+
+    fn send(&mut self, part: Vec<u8>) -> std::io::Result<()> {
+        match self.tx.as_ref().map(|tx| tx.send(part)) {
+            Some(Ok(())) => Ok(()),
+            _ => Err(self.failure()),
+        }
+    }
+
+    fn finish(mut self) -> std::io::Result<tempfile::NamedTempFile> {
+        self.tx = None;
+        match self.thread.take().map(JoinHandle::join) {
+            Some(Ok(r)) => r,
+            _ => Err(std::io::Error::other("the writing thread stopped")),
+        }
+    }
+}
+
+impl Drop for Background {
+    fn drop(&mut self) {
+        self.tx = None;
+        if let Some(t) = self.thread.take() {
+            let _ = t.join();
+        }
+    }
+}
+
 enum Sink {
     Stdout(std::io::Stdout),
-    File {
-        w: BufWriter<tempfile::NamedTempFile>,
-        path: String,
-    },
+    File { w: Background, path: String },
 }
 
 /// One delimited text file being written.
@@ -58,7 +121,7 @@ impl Text {
                 }
                 let tmp = b.tempfile_in(dir).map_err(|e| Error::io(p, e))?;
                 Sink::File {
-                    w: BufWriter::with_capacity(1 << 20, tmp),
+                    w: Background::start(tmp),
                     path: p.to_owned(),
                 }
             }
@@ -68,15 +131,15 @@ impl Text {
             name: path.unwrap_or("-").to_owned(),
         };
         if let Some(h) = header {
-            t.put(format!("{h}\n").as_bytes())?;
+            t.put(format!("{h}\n").into_bytes())?;
         }
         Ok(t)
     }
 
-    fn put(&mut self, bytes: &[u8]) -> Result<()> {
+    fn put(&mut self, bytes: Vec<u8>) -> Result<()> {
         let r = match &mut self.sink {
-            Sink::Stdout(s) => s.write_all(bytes),
-            Sink::File { w, .. } => w.write_all(bytes),
+            Sink::Stdout(s) => s.write_all(&bytes),
+            Sink::File { w, .. } => w.send(bytes),
         };
         r.map_err(|e| Error::io(&self.name, e))
     }
@@ -94,17 +157,14 @@ impl Text {
                 s
             })
             .collect();
-        parts.iter().try_for_each(|p| self.put(p))
+        parts.into_iter().try_for_each(|p| self.put(p))
     }
 
     fn commit(self) -> Result<()> {
         match self.sink {
             Sink::Stdout(mut s) => s.flush().map_err(|e| Error::io("-", e)),
             Sink::File { w, path } => {
-                let tmp = w
-                    .into_inner()
-                    .map_err(|e| Error::io(&path, e.into_error()))?;
-                tmp.as_file().sync_all().map_err(|e| Error::io(&path, e))?;
+                let tmp = w.finish().map_err(|e| Error::io(&path, e))?;
                 tmp.persist(&path).map_err(|e| Error::io(&path, e.error))?;
                 Ok(())
             }
