@@ -5,7 +5,8 @@ vs np.loadtxt + scipy + np.savetxt, and vs evo's readers and writers when evo is
 median of --repeat runs each (evo: one run, it takes half a minute). Then a 1e7-row TUM -> KITTI
 conversion's peak memory (/usr/bin/time -v, or getrusage of the child).
 
-    python benches/cli_bench.py [--rows 1000000] [--big 10000000] [--repeat 5] [--skip-evo] [--skip-big]
+    python benches/cli_bench.py [--rows 1000000] [--big 10000000] [--repeat 5]
+                                [--skip-evo] [--skip-big]
 """
 
 from __future__ import annotations
@@ -25,8 +26,9 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 
 
 def make_tum(path, n, seed=1):
-    import quatkit.io as qio
     from scipy.spatial.transform import Rotation as Rot
+
+    import quatkit.io as qio
 
     rng = np.random.default_rng(seed)
     B = 1 << 20
@@ -58,7 +60,9 @@ def peak_rss_mb(argv):
     cmd = [sys.executable, "-m", "quatkit", *argv, "-q"]
     if os.path.exists("/usr/bin/time"):
         t0 = time.perf_counter()
-        r = subprocess.run(["/usr/bin/time", "-v", *cmd], capture_output=True, text=True, check=True)
+        r = subprocess.run(
+            ["/usr/bin/time", "-v", *cmd], capture_output=True, text=True, check=True
+        )
         dt = time.perf_counter() - t0
         for line in r.stderr.splitlines():
             if "Maximum resident set size" in line:
@@ -87,10 +91,29 @@ def main():
     size_mb = os.path.getsize(src) / 1e6
     res = {}
 
-    res["quatkit kitti"] = timed(lambda: run_cli(["convert", src, "--from", "tum", "--to", "kitti",
-                                                  "-o", os.path.join(d, "qk.kitti")]), a.repeat)
-    res["quatkit euler"] = timed(lambda: run_cli(["convert", src, "--from", "tum", "--to", "csv",
-                                                  "--repr", "euler:ZYX", "-o", os.path.join(d, "qk_euler.csv")]), a.repeat)
+    res["quatkit kitti"] = timed(
+        lambda: run_cli(
+            ["convert", src, "--from", "tum", "--to", "kitti", "-o", os.path.join(d, "qk.kitti")]
+        ),
+        a.repeat,
+    )
+    res["quatkit euler"] = timed(
+        lambda: run_cli(
+            [
+                "convert",
+                src,
+                "--from",
+                "tum",
+                "--to",
+                "csv",
+                "--repr",
+                "euler:ZYX",
+                "-o",
+                os.path.join(d, "qk_euler.csv"),
+            ]
+        ),
+        a.repeat,
+    )
     print(res, flush=True)
 
     def np_kitti():
@@ -123,7 +146,11 @@ def main():
             def evo_euler():
                 traj = file_interface.read_tum_trajectory_file(src)
                 e = traj.get_orientations_euler()
-                np.savetxt(os.path.join(d, "evo_euler.csv"), np.column_stack([traj.timestamps, e]), delimiter=",")
+                np.savetxt(
+                    os.path.join(d, "evo_euler.csv"),
+                    np.column_stack([traj.timestamps, e]),
+                    delimiter=",",
+                )
 
             res["evo kitti"] = timed(evo_kitti)
             res["evo euler"] = timed(evo_euler)
@@ -142,7 +169,9 @@ def main():
         print(f"generating {a.big} rows in {bsrc}", flush=True)
         make_tum(bsrc, a.big, seed=2)
         bsize = os.path.getsize(bsrc) / 1e9
-        rss, dt = peak_rss_mb(["convert", bsrc, "--from", "tum", "--to", "kitti", "-o", os.path.join(d, "big.kitti")])
+        rss, dt = peak_rss_mb(
+            ["convert", bsrc, "--from", "tum", "--to", "kitti", "-o", os.path.join(d, "big.kitti")]
+        )
         big = (a.big, bsize, rss, dt)
         for f in ("big.tum", "big.kitti", "big_times.txt"):
             try:
@@ -156,26 +185,40 @@ def main():
     lines = [
         "# quatkit convert: benchmark results",
         "",
-        f"One run of `python benches/cli_bench.py` on a {os.cpu_count()}-core VM ({platform.processor() or platform.machine()}), "
-        f"load average {load:.1f} at the end. quatkit {quatkit.__version__} from a bare `pip install .` (no extras), "
-        f"Python {platform.python_version()}, numpy {np.__version__}" + (f", evo {evo_ver}" if evo_ver else ", evo not installed") + ".",
-        f"{a.rows:,}-row TUM file ({size_mb:.0f} MB); quatkit timed as a `python -m quatkit convert` subprocess, "
-        f"process start included; medians of {a.repeat} runs (numpy + scipy: {max(1, a.repeat // 2)}, evo: 1).",
+        f"One run of `python benches/cli_bench.py` on a {os.cpu_count()}-core VM "
+        f"({platform.processor() or platform.machine()}), load average {load:.1f} at the end. "
+        f"quatkit {quatkit.__version__} from a bare `pip install .` (no extras), "
+        f"Python {platform.python_version()}, numpy {np.__version__}"
+        + (f", evo {evo_ver}" if evo_ver else ", evo not installed")
+        + ".",
+        f"{a.rows:,}-row TUM file ({size_mb:.0f} MB); quatkit timed as a "
+        "`python -m quatkit convert` subprocess, process start included; medians of "
+        f"{a.repeat} runs (numpy + scipy: {max(1, a.repeat // 2)}, evo: 1).",
         "",
-        "| task (1e6 rows) | quatkit | np.loadtxt + scipy + np.savetxt | speed-up (target 10x) | evo | speed-up (target 100x) |",
+        "| task (1e6 rows) | quatkit | np.loadtxt + scipy + np.savetxt | speed-up (target 10x) "
+        "| evo | speed-up (target 100x) |",
         "|---|---|---|---|---|---|",
     ]
     for task in ("kitti", "euler"):
         q = res[f"quatkit {task}"]
         n = res[f"numpy+scipy {task}"]
         e = res.get(f"evo {task}")
-        lines.append(f"| TUM -> {'KITTI' if task == 'kitti' else 'Euler ZYX CSV'} | {q:.2f} s | {n:.2f} s | "
-                     f"{n / q:.1f}x | " + (f"{e:.2f} s | {e / q:.0f}x |" if e else "- | - |"))
-    lines += ["", f"quatkit's KITTI matrices vs scipy's (first 10k rows): max abs difference {agree:.1e}.", ""]
+        lines.append(
+            f"| TUM -> {'KITTI' if task == 'kitti' else 'Euler ZYX CSV'} | {q:.2f} s | {n:.2f} s | "
+            f"{n / q:.1f}x | " + (f"{e:.2f} s | {e / q:.0f}x |" if e else "- | - |")
+        )
+    lines += [
+        "",
+        f"quatkit's KITTI matrices vs scipy's (first 10k rows): max abs difference {agree:.1e}.",
+        "",
+    ]
     if big:
         n, gb, rss, dt = big
-        lines += [f"1e7-row conversion: {n:,} rows ({gb:.2f} GB TUM) -> KITTI in {dt:.1f} s, "
-                  f"peak RSS {rss:.0f} MB (target < 150 MB).", ""]
+        lines += [
+            f"1e7-row conversion: {n:,} rows ({gb:.2f} GB TUM) -> KITTI in {dt:.1f} s, "
+            f"peak RSS {rss:.0f} MB (target < 150 MB).",
+            "",
+        ]
     out = os.path.join(HERE, "CLI_RESULTS.md")
     with open(out, "w") as f:
         f.write("\n".join(lines))

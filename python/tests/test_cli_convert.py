@@ -7,15 +7,18 @@ import sys
 
 import numpy as np
 import pytest
-from scipy.spatial.transform import Rotation as Rot, Slerp
+from scipy.spatial.transform import Rotation as Rot
+from scipy.spatial.transform import Slerp
 
 import quatkit as qk
 import quatkit.io as qio
 from quatkit.cli import main
 
 if not all(hasattr(qk, f) for f in ("from_matrix", "as_matrix", "unflip", "resample", "as_rotvec")):
-    pytest.skip("needs the conversion functions of branch py2 (from_matrix, unflip, resample, ...)",
-                allow_module_level=True)
+    pytest.skip(
+        "needs the conversion functions of branch py2 (from_matrix, unflip, resample, ...)",
+        allow_module_level=True,
+    )
 
 EPS = np.finfo(np.float64).eps
 SAMPLE = qio.sample_path()
@@ -54,8 +57,32 @@ def test_python_dash_m():
 
 def test_tum_euroc_tum_exact(tmp_path):
     t, q, p = synth_tum(tmp_path / "a.tum")
-    assert run("convert", tmp_path / "a.tum", "--from", "tum", "--to", "euroc", "-o", tmp_path / "b.csv") == 0
-    assert run("convert", tmp_path / "b.csv", "--from", "euroc", "--to", "tum", "-o", tmp_path / "c.tum") == 0
+    assert (
+        run(
+            "convert",
+            tmp_path / "a.tum",
+            "--from",
+            "tum",
+            "--to",
+            "euroc",
+            "-o",
+            tmp_path / "b.csv",
+        )
+        == 0
+    )
+    assert (
+        run(
+            "convert",
+            tmp_path / "b.csv",
+            "--from",
+            "euroc",
+            "--to",
+            "tum",
+            "-o",
+            tmp_path / "c.tum",
+        )
+        == 0
+    )
     assert (tmp_path / "a.tum").read_text() == (tmp_path / "c.tum").read_text()
     c = qio.read(str(tmp_path / "c.tum"), "tum")
     np.testing.assert_array_equal(c.t, t)
@@ -65,7 +92,9 @@ def test_tum_euroc_tum_exact(tmp_path):
 def _rot_err(R1, R2):
     """Angle of R1^T R2 per row (accurate for small angles)."""
     D = np.einsum("nji,njk->nik", R1, R2)
-    s = np.stack([D[:, 2, 1] - D[:, 1, 2], D[:, 0, 2] - D[:, 2, 0], D[:, 1, 0] - D[:, 0, 1]], axis=1)
+    s = np.stack(
+        [D[:, 2, 1] - D[:, 1, 2], D[:, 0, 2] - D[:, 2, 0], D[:, 1, 0] - D[:, 0, 1]], axis=1
+    )
     return np.linalg.norm(s, axis=1) / 2
 
 
@@ -79,11 +108,42 @@ def test_kitti_times_tum_kitti(tmp_path):
     R[2] = np.diag([-1.0, -1.0, 1.0])
     p = rng.normal(size=(n, 3))
     t = np.arange(n, dtype=np.int64) * 103_622_400
-    qio.write(str(tmp_path / "k.txt"), "kitti", qio.Log(t=t, R=R.reshape(-1, 9), p=p), times=str(tmp_path / "times.txt"))
-    assert run("convert", tmp_path / "k.txt", "--from", "kitti", "--times", tmp_path / "times.txt",
-               "--to", "tum", "-o", tmp_path / "k.tum") == 0
-    assert run("convert", tmp_path / "k.tum", "--from", "tum", "--to", "kitti", "-o", tmp_path / "k2.txt",
-               "--times-out", tmp_path / "t2.txt") == 0
+    qio.write(
+        str(tmp_path / "k.txt"),
+        "kitti",
+        qio.Log(t=t, R=R.reshape(-1, 9), p=p),
+        times=str(tmp_path / "times.txt"),
+    )
+    assert (
+        run(
+            "convert",
+            tmp_path / "k.txt",
+            "--from",
+            "kitti",
+            "--times",
+            tmp_path / "times.txt",
+            "--to",
+            "tum",
+            "-o",
+            tmp_path / "k.tum",
+        )
+        == 0
+    )
+    assert (
+        run(
+            "convert",
+            tmp_path / "k.tum",
+            "--from",
+            "tum",
+            "--to",
+            "kitti",
+            "-o",
+            tmp_path / "k2.txt",
+            "--times-out",
+            tmp_path / "t2.txt",
+        )
+        == 0
+    )
     assert (tmp_path / "times.txt").read_text() == (tmp_path / "t2.txt").read_text()
     back = qio.read(str(tmp_path / "k2.txt"), "kitti", times=str(tmp_path / "t2.txt"))
     np.testing.assert_array_equal(back.t, t)
@@ -106,8 +166,21 @@ def test_rounded_quaternions_give_rotation_matrices(tmp_path):
     t = np.arange(n, dtype=np.int64) * 10_000_000
     q = np.round(np.roll(Rot.random(n, rng=rng).as_quat(), 1, axis=1), 4)
     qio.write(str(tmp_path / "r.tum"), "tum", qio.Log(t=t, q=q, p=np.zeros((n, 3))))
-    assert run("convert", tmp_path / "r.tum", "--from", "tum", "--to", "kitti", "-o", tmp_path / "r.txt",
-               "--times-out", tmp_path / "rt.txt") == 0
+    assert (
+        run(
+            "convert",
+            tmp_path / "r.tum",
+            "--from",
+            "tum",
+            "--to",
+            "kitti",
+            "-o",
+            tmp_path / "r.txt",
+            "--times-out",
+            tmp_path / "rt.txt",
+        )
+        == 0
+    )
     back = qio.read(str(tmp_path / "r.txt"), "kitti", times=str(tmp_path / "rt.txt"))
     ref = Rot.from_quat(xyzw(q)).as_matrix().reshape(-1, 9)
     assert np.abs(back.R - ref).max() <= 8 * EPS
@@ -116,10 +189,28 @@ def test_rounded_quaternions_give_rotation_matrices(tmp_path):
 def test_euler_matrix_rotvec_against_scipy(tmp_path):
     t, q, p = synth_tum(tmp_path / "a.tum")
     r = Rot.from_quat(xyzw(q))
-    for rep, ref in (("euler:ZYX:deg", r.as_euler("ZYX", degrees=True)), ("euler:xyz", r.as_euler("xyz")),
-                     ("matrix", r.as_matrix().reshape(-1, 9)), ("rotvec", r.as_rotvec())):
+    for rep, ref in (
+        ("euler:ZYX:deg", r.as_euler("ZYX", degrees=True)),
+        ("euler:xyz", r.as_euler("xyz")),
+        ("matrix", r.as_matrix().reshape(-1, 9)),
+        ("rotvec", r.as_rotvec()),
+    ):
         out = tmp_path / "o.csv"
-        assert run("convert", tmp_path / "a.tum", "--from", "tum", "--to", "csv", "--repr", rep, "-o", out) == 0
+        assert (
+            run(
+                "convert",
+                tmp_path / "a.tum",
+                "--from",
+                "tum",
+                "--to",
+                "csv",
+                "--repr",
+                rep,
+                "-o",
+                out,
+            )
+            == 0
+        )
         header = out.read_text().split("\n", 1)[0].split(",")
         data = np.loadtxt(out, delimiter=",", skiprows=1, dtype=str)
         assert len(header) == data.shape[1]
@@ -135,8 +226,23 @@ def test_euler_unwrap(tmp_path):
     qio.write(str(tmp_path / "y.tum"), "tum", qio.Log(t=t, q=q))
     out = tmp_path / "e.csv"
     # small blocks: many chunks, the unwrap state is carried
-    assert run("convert", tmp_path / "y.tum", "--from", "tum", "--to", "csv", "--repr", "euler:ZYX:unwrap",
-               "--block-bytes", 2000, "-o", out) == 0
+    assert (
+        run(
+            "convert",
+            tmp_path / "y.tum",
+            "--from",
+            "tum",
+            "--to",
+            "csv",
+            "--repr",
+            "euler:ZYX:unwrap",
+            "--block-bytes",
+            2000,
+            "-o",
+            out,
+        )
+        == 0
+    )
     a = np.loadtxt(out, delimiter=",", skiprows=1)
     np.testing.assert_allclose(a[:, 1], yaw, atol=1e-12)
 
@@ -145,19 +251,54 @@ def test_frames_px4_ned_frd_to_enu_flu(tmp_path):
     # body yawed 90 degrees in NED (nose east): body forward maps to east
     q_ned = np.roll(Rot.from_euler("ZYX", [90, 10, 0], degrees=True).as_quat(), 1).tolist()
     f = tmp_path / "va.csv"
-    f.write_text("timestamp,q[0],q[1],q[2],q[3],quat_reset_counter\n"
-                 f"1000,{q_ned[0]!r},{q_ned[1]!r},{q_ned[2]!r},{q_ned[3]!r},0\n")
+    f.write_text(
+        "timestamp,q[0],q[1],q[2],q[3],quat_reset_counter\n"
+        f"1000,{q_ned[0]!r},{q_ned[1]!r},{q_ned[2]!r},{q_ned[3]!r},0\n"
+    )
     out = tmp_path / "enu.tum"
-    assert run("convert", f, "--from", "px4", "--to", "tum", "--frame-out", "ENU/FLU", "-o", out) == 0
+    assert (
+        run("convert", f, "--from", "px4", "--to", "tum", "--frame-out", "ENU/FLU", "-o", out) == 0
+    )
     q = qio.read(str(out), "tum").q[0]
     r = Rot.from_quat(xyzw(q))
-    np.testing.assert_allclose(r.apply([1, 0, 0]), [np.cos(np.radians(10)), 0, np.sin(np.radians(10))], atol=1e-12)
+    np.testing.assert_allclose(
+        r.apply([1, 0, 0]), [np.cos(np.radians(10)), 0, np.sin(np.radians(10))], atol=1e-12
+    )
     # nose up 10 degrees (NED pitch +10 = nose up): ENU z positive; FLU left -> ENU north
     np.testing.assert_allclose(r.apply([0, 1, 0]), [0, 1, 0], atol=1e-12)
     # the same through --frame-in on a format without a default, and the error without it
-    assert run("convert", out, "--from", "tum", "--to", "tum", "--frame-out", "NED/FRD", "-o", tmp_path / "x.tum") == 2
-    assert run("convert", out, "--from", "tum", "--frame-in", "ENU/FLU", "--to", "px4", "--frame-out", "NED/FRD",
-               "-o", tmp_path / "back.csv") == 0
+    assert (
+        run(
+            "convert",
+            out,
+            "--from",
+            "tum",
+            "--to",
+            "tum",
+            "--frame-out",
+            "NED/FRD",
+            "-o",
+            tmp_path / "x.tum",
+        )
+        == 2
+    )
+    assert (
+        run(
+            "convert",
+            out,
+            "--from",
+            "tum",
+            "--frame-in",
+            "ENU/FLU",
+            "--to",
+            "px4",
+            "--frame-out",
+            "NED/FRD",
+            "-o",
+            tmp_path / "back.csv",
+        )
+        == 0
+    )
     back = qio.read(str(tmp_path / "back.csv"), "px4").q[0]
     assert abs(abs(np.dot(back, q_ned)) - 1) < 1e-15
 
@@ -166,10 +307,28 @@ def test_jpl_and_direction(tmp_path):
     t, q, p = synth_tum(tmp_path / "a.tum", n=20)
     for flags in (["--out-convention", "jpl"], ["--out-direction", "world->body"]):
         out = tmp_path / "o.csv"
-        assert run("convert", tmp_path / "a.tum", "--from", "tum", "--to", "euroc", "-o", out, *flags) == 0
+        assert (
+            run("convert", tmp_path / "a.tum", "--from", "tum", "--to", "euroc", "-o", out, *flags)
+            == 0
+        )
         np.testing.assert_array_equal(qio.read(str(out), "euroc").q, q * [1, -1, -1, -1])
-    assert run("convert", tmp_path / "a.tum", "--from", "tum", "--to", "euroc", "-o", tmp_path / "o2.csv",
-               "--out-convention", "jpl", "--out-direction", "world->body") == 0
+    assert (
+        run(
+            "convert",
+            tmp_path / "a.tum",
+            "--from",
+            "tum",
+            "--to",
+            "euroc",
+            "-o",
+            tmp_path / "o2.csv",
+            "--out-convention",
+            "jpl",
+            "--out-direction",
+            "world->body",
+        )
+        == 0
+    )
     np.testing.assert_array_equal(qio.read(str(tmp_path / "o2.csv"), "euroc").q, q)
 
 
@@ -182,7 +341,21 @@ def test_malformed_line_error_and_atomic(tmp_path, capsys):
     assert run("convert", tmp_path / "bad.tum", "--from", "tum", "--to", "euroc", "-o", out) == 2
     assert "bad.tum:31:" in capsys.readouterr().err
     assert not out.exists() and sorted(os.listdir(tmp_path)) == ["a.tum", "bad.tum"]
-    assert run("convert", tmp_path / "bad.tum", "--from", "tum", "--to", "euroc", "-o", out, "--on-error", "skip") == 0
+    assert (
+        run(
+            "convert",
+            tmp_path / "bad.tum",
+            "--from",
+            "tum",
+            "--to",
+            "euroc",
+            "-o",
+            out,
+            "--on-error",
+            "skip",
+        )
+        == 0
+    )
     err = capsys.readouterr().err
     assert "skipped (malformed) 1" in err and "written 49" in err
 
@@ -197,14 +370,49 @@ def test_sample_policies(tmp_path, capsys):
     assert "stamps going backwards 1 kept: --unsorted drop" in err
     assert qio.read(str(out), "euroc").t.tolist() == qio.read(SAMPLE, "tum").t.tolist()
     # Resampling needs increasing time: the error names the policy and the line.
-    assert run("convert", SAMPLE, "--from", "tum", "--to", "euroc", "--resample", "50", "-o", out) == 2
+    assert (
+        run("convert", SAMPLE, "--from", "tum", "--to", "euroc", "--resample", "50", "-o", out) == 2
+    )
     err = capsys.readouterr().err
     assert "sample.tum:" in err and "--unsorted drop" in err
-    assert run("convert", SAMPLE, "--from", "tum", "--to", "euroc", "--resample", "50", "--unsorted", "drop",
-               "-o", out) == 2
+    assert (
+        run(
+            "convert",
+            SAMPLE,
+            "--from",
+            "tum",
+            "--to",
+            "euroc",
+            "--resample",
+            "50",
+            "--unsorted",
+            "drop",
+            "-o",
+            out,
+        )
+        == 2
+    )
     assert "--duplicates first|last|mean" in capsys.readouterr().err
-    assert run("convert", SAMPLE, "--from", "tum", "--to", "euroc", "-o", out, "--unsorted", "drop",
-               "--duplicates", "mean", "--renormalize", "1e-4", "--unflip") == 0
+    assert (
+        run(
+            "convert",
+            SAMPLE,
+            "--from",
+            "tum",
+            "--to",
+            "euroc",
+            "-o",
+            out,
+            "--unsorted",
+            "drop",
+            "--duplicates",
+            "mean",
+            "--renormalize",
+            "1e-4",
+            "--unflip",
+        )
+        == 0
+    )
     err = capsys.readouterr().err
     assert "rows read 2000" in err and "written 1998" in err and "duplicate stamps 1 (mean)" in err
     log = qio.read(str(out), "euroc")
@@ -218,10 +426,29 @@ def test_sample_policies(tmp_path, capsys):
 
 
 def test_duplicates_mean_changes_only_the_groups(tmp_path):
-    rows = ["1 0 0 0 0 0 0.6 0.8", "2 1 1 1 0 0 0.6 0.8", "2 3 3 3 0 0.6 0 0.8", "3 0 0 0 0.01 0 0.6 0.8"]
+    rows = [
+        "1 0 0 0 0 0 0.6 0.8",
+        "2 1 1 1 0 0 0.6 0.8",
+        "2 3 3 3 0 0.6 0 0.8",
+        "3 0 0 0 0.01 0 0.6 0.8",
+    ]
     (tmp_path / "d.tum").write_text("\n".join(rows) + "\n")
     out = tmp_path / "m.tum"
-    assert run("convert", tmp_path / "d.tum", "--from", "tum", "--to", "tum", "--duplicates", "mean", "-o", out) == 0
+    assert (
+        run(
+            "convert",
+            tmp_path / "d.tum",
+            "--from",
+            "tum",
+            "--to",
+            "tum",
+            "--duplicates",
+            "mean",
+            "-o",
+            out,
+        )
+        == 0
+    )
     lines = out.read_text().splitlines()[1:]
     assert lines[0] == "1 0.0 0.0 0.0 0.0 0.0 0.6 0.8"  # untouched, not renormalised
     assert lines[2] == "3 0.0 0.0 0.0 0.01 0.0 0.6 0.8"
@@ -234,7 +461,19 @@ def test_duplicates_mean_changes_only_the_groups(tmp_path):
 
 def test_empty_input_says_so(tmp_path, capsys):
     (tmp_path / "e.tum").write_text("# nothing here\n")
-    assert run("convert", tmp_path / "e.tum", "--from", "tum", "--to", "euroc", "-o", tmp_path / "o.csv") == 0
+    assert (
+        run(
+            "convert",
+            tmp_path / "e.tum",
+            "--from",
+            "tum",
+            "--to",
+            "euroc",
+            "-o",
+            tmp_path / "o.csv",
+        )
+        == 0
+    )
     assert "e.tum: no data rows" in capsys.readouterr().err
 
 
@@ -242,13 +481,29 @@ def test_unflip_across_chunks_equals_whole(tmp_path):
     n = 3000
     rng = np.random.default_rng(1)
     t = np.arange(n, dtype=np.int64) * 5_000_000
-    q = np.roll(Rot.from_rotvec(np.cumsum(rng.normal(0, 0.05, (n, 3)), axis=0)).as_quat(), 1, axis=1)
+    q = np.roll(
+        Rot.from_rotvec(np.cumsum(rng.normal(0, 0.05, (n, 3)), axis=0)).as_quat(), 1, axis=1
+    )
     q *= np.where(rng.random(n) < 0.3, -1.0, 1.0)[:, None]
     qio.write(str(tmp_path / "a.tum"), "tum", qio.Log(t=t, q=q))
     assert len(list(qio.iter_chunks(str(tmp_path / "a.tum"), "tum", block_bytes=4000))) > 20
     out = tmp_path / "u.csv"
-    assert run("convert", tmp_path / "a.tum", "--from", "tum", "--to", "euroc", "--unflip", "--block-bytes", 4000,
-               "-o", out) == 0
+    assert (
+        run(
+            "convert",
+            tmp_path / "a.tum",
+            "--from",
+            "tum",
+            "--to",
+            "euroc",
+            "--unflip",
+            "--block-bytes",
+            4000,
+            "-o",
+            out,
+        )
+        == 0
+    )
     np.testing.assert_array_equal(qio.read(str(out), "euroc").q, qk.unflip(q))
 
 
@@ -261,21 +516,68 @@ def test_resample_against_scipy_and_gaps(tmp_path, capsys):
     q = np.roll(r.as_quat(), 1, axis=1)
     qio.write(str(tmp_path / "a.tum"), "tum", qio.Log(t=t, q=q))
     out = tmp_path / "r.tum"
-    assert run("convert", tmp_path / "a.tum", "--from", "tum", "--to", "tum", "--resample", "33",
-               "--max-gap", "0.5", "-o", out) == 0
+    assert (
+        run(
+            "convert",
+            tmp_path / "a.tum",
+            "--from",
+            "tum",
+            "--to",
+            "tum",
+            "--resample",
+            "33",
+            "--max-gap",
+            "0.5",
+            "-o",
+            out,
+        )
+        == 0
+    )
     res = qio.read(str(out), "tum")
     assert not ((res.t > t[199]) & (res.t < t[200])).any()  # nothing inside the gap
     assert ((res.t[1:] - res.t[:-1]) > 0).all()
     ref = Slerp(t.astype(float), r)(res.t.astype(float))
     assert (ref.inv() * Rot.from_quat(xyzw(res.q))).magnitude().max() < 1e-12
-    assert run("convert", tmp_path / "a.tum", "--from", "tum", "--to", "tum", "--resample", "33",
-               "--max-gap", "0.5", "--gap-policy", "nan", "-o", out) == 0
+    assert (
+        run(
+            "convert",
+            tmp_path / "a.tum",
+            "--from",
+            "tum",
+            "--to",
+            "tum",
+            "--resample",
+            "33",
+            "--max-gap",
+            "0.5",
+            "--gap-policy",
+            "nan",
+            "-o",
+            out,
+        )
+        == 0
+    )
     res2 = qio.read(str(out), "tum")
     inside = (res2.t > t[199]) & (res2.t < t[200])
     assert inside.sum() > 50 and np.isnan(res2.q[inside]).all()
     # --at another file's stamps, nearest
-    assert run("convert", tmp_path / "a.tum", "--from", "tum", "--to", "tum", "--at", out, "--method", "nearest",
-               "-o", tmp_path / "n.tum") == 0
+    assert (
+        run(
+            "convert",
+            tmp_path / "a.tum",
+            "--from",
+            "tum",
+            "--to",
+            "tum",
+            "--at",
+            out,
+            "--method",
+            "nearest",
+            "-o",
+            tmp_path / "n.tum",
+        )
+        == 0
+    )
 
 
 def test_px4_reset_counter_not_interpolated(tmp_path):
@@ -290,17 +592,49 @@ def test_px4_reset_counter_not_interpolated(tmp_path):
     assert run("convert", f, "--from", "px4", "--to", "px4", "--resample", "200", "-o", out) == 0
     res = qio.read(str(out), "px4")
     assert not ((res.t > 40_000_000) & (res.t < 50_000_000)).any()
-    assert len(res) == 18  # 19 grid points at 200 Hz over 90 ms, less the one between the reset rows
+    assert (
+        len(res) == 18
+    )  # 19 grid points at 200 Hz over 90 ms, less the one between the reset rows
 
 
 def test_invalid_rows(tmp_path, capsys):
-    (tmp_path / "n.tum").write_text("1 0 0 0 0 0 0 1\n2 0 0 0 nan 0 0 1\n3 0 0 0 0 0 0 0\n4 0 0 0 0 0 0 1\n")
+    (tmp_path / "n.tum").write_text(
+        "1 0 0 0 0 0 0 1\n2 0 0 0 nan 0 0 1\n3 0 0 0 0 0 0 0\n4 0 0 0 0 0 0 1\n"
+    )
     out = tmp_path / "o.csv"
     assert run("convert", tmp_path / "n.tum", "--from", "tum", "--to", "euroc", "-o", out) == 2
     assert "--invalid" in capsys.readouterr().err and not out.exists()
-    assert run("convert", tmp_path / "n.tum", "--from", "tum", "--to", "euroc", "-o", out, "--invalid", "drop") == 0
+    assert (
+        run(
+            "convert",
+            tmp_path / "n.tum",
+            "--from",
+            "tum",
+            "--to",
+            "euroc",
+            "-o",
+            out,
+            "--invalid",
+            "drop",
+        )
+        == 0
+    )
     assert len(qio.read(str(out), "euroc")) == 2
-    assert run("convert", tmp_path / "n.tum", "--from", "tum", "--to", "euroc", "-o", out, "--invalid", "nan") == 0
+    assert (
+        run(
+            "convert",
+            tmp_path / "n.tum",
+            "--from",
+            "tum",
+            "--to",
+            "euroc",
+            "-o",
+            out,
+            "--invalid",
+            "nan",
+        )
+        == 0
+    )
     assert np.isnan(qio.read(str(out), "euroc").q[1:3]).all()
 
 
@@ -309,17 +643,47 @@ def test_ambiguous_inputs_name_the_option(tmp_path, capsys):
     assert run("convert", tmp_path / "x.txt", "--to", "euroc") == 2
     assert "--from" in capsys.readouterr().err
     (tmp_path / "c.csv").write_text("a,b,c,d,e\n1,1,0,0,0\n")
-    assert run("convert", tmp_path / "c.csv", "--from", "csv", "--to", "euroc", "-o", tmp_path / "o.csv") == 2
+    assert (
+        run(
+            "convert",
+            tmp_path / "c.csv",
+            "--from",
+            "csv",
+            "--to",
+            "euroc",
+            "-o",
+            tmp_path / "o.csv",
+        )
+        == 2
+    )
     assert "--columns" in capsys.readouterr().err
-    assert run("convert", tmp_path / "c.csv", "--from", "csv", "--columns", "t=a,w=b,x=c,y=d,z=e",
-               "--to", "euroc", "-o", tmp_path / "o.csv") == 2
+    assert (
+        run(
+            "convert",
+            tmp_path / "c.csv",
+            "--from",
+            "csv",
+            "--columns",
+            "t=a,w=b,x=c,y=d,z=e",
+            "--to",
+            "euroc",
+            "-o",
+            tmp_path / "o.csv",
+        )
+        == 2
+    )
     assert "--time-unit" in capsys.readouterr().err
 
 
 def test_info_on_sample(capsys):
     assert run("info", SAMPLE, "--from", "tum") == 0
     out = capsys.readouterr().out
-    for key in ("rows             2000", "gaps             1", "duplicates       1", "unsorted         1"):
+    for key in (
+        "rows             2000",
+        "gaps             1",
+        "duplicates       1",
+        "unsorted         1",
+    ):
         assert key in out
     assert "sign_flips" in out and "gimbal_rows" in out and "norm_error_max" in out
 
@@ -342,8 +706,25 @@ def test_ulog_to_euler_against_scipy(path, tmp_path):
     d = ds[0].data
     q = np.stack([d[f"q[{k}]"].astype(np.float64) for k in range(4)], axis=1)
     out = tmp_path / "e.csv"
-    assert run("convert", path, "--from", "ulog", "--to", "csv", "--repr", "euler:ZYX", "--renormalize", "1e-5",
-               "--duplicates", "last", "-o", out) == 0
+    assert (
+        run(
+            "convert",
+            path,
+            "--from",
+            "ulog",
+            "--to",
+            "csv",
+            "--repr",
+            "euler:ZYX",
+            "--renormalize",
+            "1e-5",
+            "--duplicates",
+            "last",
+            "-o",
+            out,
+        )
+        == 0
+    )
     a = np.loadtxt(out, delimiter=",", skiprows=1)
     t = d["timestamp"].astype(np.int64) * 1000
     keep = np.concatenate([t[1:] != t[:-1], [True]])

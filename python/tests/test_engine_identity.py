@@ -43,8 +43,10 @@ def first_difference(a: bytes, b: bytes) -> int:
 
 
 def same_rotations(got: bytes, want: bytes):
-    """EuRoC rows: the same stamps and positions, rotations within 8 eps, unit norms within 2 eps."""
-    g, w = (np.array([line.split(",") for line in f.decode().splitlines()[1:]]) for f in (got, want))
+    """EuRoC rows: the same stamps and positions, rotations within 8 eps, norms 1 within 2 eps."""
+    g, w = (
+        np.array([line.split(",") for line in f.decode().splitlines()[1:]]) for f in (got, want)
+    )
     assert g.shape == w.shape
     assert (g[:, :4] == w[:, :4]).all()
     qg, qw = g[:, 4:].astype(float), w[:, 4:].astype(float)

@@ -1,7 +1,7 @@
 """quatkit.io: exact parsing and formatting, every format, bad input (over the Rust quat-io)."""
 
-import os
 import glob
+import os
 
 import numpy as np
 import pytest
@@ -35,7 +35,16 @@ def test_time_parse_exact():
 
 
 def test_file_times_match_scalar_parse(tmp_path):
-    strs = ["1305031102.175304", "0.000000001", "-3.25", "42", "1.", "9223372036.854775807", "+7.5", "1.5e-3"]
+    strs = [
+        "1305031102.175304",
+        "0.000000001",
+        "-3.25",
+        "42",
+        "1.",
+        "9223372036.854775807",
+        "+7.5",
+        "1.5e-3",
+    ]
     f = tmp_path / "t.tum"
     f.write_text("\n".join(f"{s} 0 0 0 0 0 0 1" for s in strs) + "\n")
     assert qio.read(str(f), "tum").t.tolist() == [qio.parse_time_scalar(s, 9) for s in strs]
@@ -71,7 +80,9 @@ def test_kitti_times_round_trip(tmp_path):
     R = rng.normal(size=(n, 9))
     p = rng.normal(size=(n, 3))
     t = np.cumsum(rng.integers(1, 10**8, n)).astype(np.int64)
-    qio.write(str(tmp_path / "k.txt"), "kitti", qio.Log(t=t, R=R, p=p), times=str(tmp_path / "times.txt"))
+    qio.write(
+        str(tmp_path / "k.txt"), "kitti", qio.Log(t=t, R=R, p=p), times=str(tmp_path / "times.txt")
+    )
     lk = qio.read(str(tmp_path / "k.txt"), "kitti", times=str(tmp_path / "times.txt"))
     np.testing.assert_array_equal(lk.t, t)
     np.testing.assert_array_equal(lk.R, R)
@@ -109,7 +120,10 @@ def test_tum_lenient_whitespace_comments_headers(tmp_path):
 
 def test_malformed_line_names_file_and_line(tmp_path):
     f = tmp_path / "bad.tum"
-    f.write_text("# h\n1 0 0 0 0 0 0 1\n2 0 0 0 0 0 0 1\n3 0 0 0 0 0 oops 1\n4 0 0 0 0 0 0\n5 0 0 0 0 0 0 1\n")
+    f.write_text(
+        "# h\n1 0 0 0 0 0 0 1\n2 0 0 0 0 0 0 1\n3 0 0 0 0 0 oops 1\n"
+        "4 0 0 0 0 0 0\n5 0 0 0 0 0 0 1\n"
+    )
     with pytest.raises(qio.LogFormatError, match=r"bad\.tum:4:"):
         qio.read(str(f), "tum")
     log = qio.read(str(f), "tum", on_error="skip")
@@ -156,9 +170,11 @@ def test_atomic_output(tmp_path):
 
 def test_csv_column_mapping_reversed(tmp_path):
     f = tmp_path / "Orientation.csv"
-    f.write_text("time,seconds_elapsed,qz,qy,qx,qw,roll,pitch,yaw\n"
-                 "1700000000123456789,0.0,0.3,0.2,0.1,0.9,0,0,0\n"
-                 "1700000000133456789,0.01,0.31,0.21,0.11,0.89,0,0,0\n")
+    f.write_text(
+        "time,seconds_elapsed,qz,qy,qx,qw,roll,pitch,yaw\n"
+        "1700000000123456789,0.0,0.3,0.2,0.1,0.9,0,0,0\n"
+        "1700000000133456789,0.01,0.31,0.21,0.11,0.89,0,0,0\n"
+    )
     log = qio.read(str(f), "csv", columns="t=time,w=qw,x=qx,y=qy,z=qz", time_unit="ns")
     assert log.t.tolist() == [1700000000123456789, 1700000000133456789]
     np.testing.assert_array_equal(log.q[0], [0.9, 0.1, 0.2, 0.3])
@@ -179,10 +195,12 @@ def test_csv_time_units(tmp_path):
 
 def test_px4_csv(tmp_path):
     f = tmp_path / "log_vehicle_attitude_0.csv"
-    f.write_text("timestamp,timestamp_sample,q[0],q[1],q[2],q[3],delta_q_reset[0],delta_q_reset[1],"
-                 "delta_q_reset[2],delta_q_reset[3],quat_reset_counter\n"
-                 "1000004,1000000,0.7071068,0,0,0.7071068,0,0,0,0,0\n"
-                 "1004004,1004000,0.7071068,0,0,0.7071068,0,0,0,0,1\n")
+    f.write_text(
+        "timestamp,timestamp_sample,q[0],q[1],q[2],q[3],delta_q_reset[0],delta_q_reset[1],"
+        "delta_q_reset[2],delta_q_reset[3],quat_reset_counter\n"
+        "1000004,1000000,0.7071068,0,0,0.7071068,0,0,0,0,0\n"
+        "1004004,1004000,0.7071068,0,0,0.7071068,0,0,0,0,1\n"
+    )
     log = qio.read(str(f), "px4")
     assert log.t.tolist() == [1_000_004_000, 1_004_004_000]
     assert log.reset.tolist() == [0, 1]
@@ -246,12 +264,18 @@ def test_sample_generator_deterministic(tmp_path):
 
 def test_non_finite_positions_and_times_name_the_line(tmp_path):
     f = tmp_path / "n.tum"
-    for bad, what in (("1 inf 0 0 0 0 0 1", "is infinite"), ("1 " + "9" * 400 + " 0 0 0 0 0 1", "is infinite"),
-                      ("inf 0 0 0 0 0 0 1", "not a finite time"), ("1e400 0 0 0 0 0 0 1", "overflows")):
+    for bad, what in (
+        ("1 inf 0 0 0 0 0 1", "is infinite"),
+        ("1 " + "9" * 400 + " 0 0 0 0 0 1", "is infinite"),
+        ("inf 0 0 0 0 0 0 1", "not a finite time"),
+        ("1e400 0 0 0 0 0 0 1", "overflows"),
+    ):
         f.write_text("0 0 0 0 0 0 0 1\n" + bad + "\n")
         with pytest.raises(qio.LogFormatError, match=rf"n\.tum:2: .*{what}"):
             qio.read(str(f), "tum")
-    f.write_text("0 nan 0 0 nan 0 0 1\n")  # nan marks a missing value; a NaN quaternion is the pipeline's policy
+    f.write_text(
+        "0 nan 0 0 nan 0 0 1\n"
+    )  # nan marks a missing value; a NaN quaternion is the pipeline's policy
     log = qio.read(str(f), "tum")
     assert np.isnan(log.q[0, 1]) and np.isnan(log.p[0, 0])
 
@@ -259,7 +283,9 @@ def test_non_finite_positions_and_times_name_the_line(tmp_path):
 def test_a_line_longer_than_a_block_is_an_error(tmp_path):
     f = tmp_path / "long.tum"
     f.write_text("1 0 0 0 0 0 0 1\n" + "2 " + "0" * 5000 + " 0 0 0 0 0 1\n")
-    with pytest.raises(qio.LogFormatError, match=r"long\.tum:2: the line is longer than 4096 bytes"):
+    with pytest.raises(
+        qio.LogFormatError, match=r"long\.tum:2: the line is longer than 4096 bytes"
+    ):
         qio.read(str(f), "tum", block_bytes=4096)
 
 
@@ -269,7 +295,9 @@ def test_folders_and_missing_files(tmp_path):
     with pytest.raises(FileNotFoundError, match="nope.tum: No such file"):
         qio.read(str(tmp_path / "nope.tum"), "tum")
     with pytest.raises(qio.LogFormatError, match="is a folder"):
-        qio.write(str(tmp_path), "tum", qio.Log(t=np.zeros(1, np.int64), q=np.array([[1.0, 0, 0, 0]])))
+        qio.write(
+            str(tmp_path), "tum", qio.Log(t=np.zeros(1, np.int64), q=np.array([[1.0, 0, 0, 0]]))
+        )
 
 
 def test_empty_and_comment_only_files(tmp_path):

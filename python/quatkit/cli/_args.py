@@ -63,80 +63,185 @@ examples:
 
 def _add_input(p, with_times=True):
     p.add_argument("input", metavar="IN", help="input log")
-    p.add_argument("--from", dest="src", choices=FORMATS, help="input format (default: from the extension, .ulg/.tum)")
+    p.add_argument(
+        "--from",
+        dest="src",
+        choices=FORMATS,
+        help="input format (default: from the extension, .ulg/.tum)",
+    )
     if with_times:
         p.add_argument("--times", help="KITTI: the times file (seconds, one per line)")
-    p.add_argument("--topic", default="vehicle_attitude", help="ulog: topic (default vehicle_attitude)")
-    p.add_argument("--instance", type=int, default=0, help="ulog: topic instance (multi_id, default 0)")
-    p.add_argument("--columns", help="csv: mapping t=COL,w=COL,x=COL,y=COL,z=COL[,px=,py=,pz=,reset=]")
+    p.add_argument(
+        "--topic", default="vehicle_attitude", help="ulog: topic (default vehicle_attitude)"
+    )
+    p.add_argument(
+        "--instance", type=int, default=0, help="ulog: topic instance (multi_id, default 0)"
+    )
+    p.add_argument(
+        "--columns", help="csv: mapping t=COL,w=COL,x=COL,y=COL,z=COL[,px=,py=,pz=,reset=]"
+    )
     p.add_argument("--time-unit", choices=list(TIME_DIGITS), help="csv: unit of the time column")
     p.add_argument("--sep", default=",", help="csv: delimiter (default ,)")
-    p.add_argument("--block-bytes", type=int, metavar="N",
-                   help="bytes read per block (default 8 MiB): the memory per stage and the longest line accepted")
-    p.add_argument("--on-error", choices=["error", "skip"], default="error",
-                   help="a malformed line: error naming file:line (default), or skip and count it")
-    p.add_argument("--in-order", choices=["wxyz", "xyzw"], help="override the format's quaternion column order")
-    p.add_argument("--in-convention", choices=CONVENTIONS, help="input quaternion convention (default hamilton)")
-    p.add_argument("--in-direction", choices=DIRECTIONS, help="input direction (default body->world)")
+    p.add_argument(
+        "--block-bytes",
+        type=int,
+        metavar="N",
+        help="bytes read per block (default 8 MiB): the memory per stage, and the longest line",
+    )
+    p.add_argument(
+        "--on-error",
+        choices=["error", "skip"],
+        default="error",
+        help="a malformed line: error naming file:line (default), or skip and count it",
+    )
+    p.add_argument(
+        "--in-order", choices=["wxyz", "xyzw"], help="override the format's quaternion column order"
+    )
+    p.add_argument(
+        "--in-convention",
+        choices=CONVENTIONS,
+        help="input quaternion convention (default hamilton)",
+    )
+    p.add_argument(
+        "--in-direction", choices=DIRECTIONS, help="input direction (default body->world)"
+    )
     p.add_argument("--frame-in", help="input frames WORLD/BODY (px4/ulog default NED/FRD)")
 
 
 def build_parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(
-        prog="quatkit", description="Convert, check and plot orientation logs exactly (int64 ns times, "
-        "shortest round-trip numbers), in constant memory.", epilog=EPILOG_MAIN,
-        formatter_class=argparse.RawDescriptionHelpFormatter)
+        prog="quatkit",
+        description="Convert, check and plot orientation logs exactly (int64 ns times, "
+        "shortest round-trip numbers), in constant memory.",
+        epilog=EPILOG_MAIN,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
     from .. import __version__
 
     ap.add_argument("--version", action="version", version=f"quatkit {__version__}")
     sub = ap.add_subparsers(dest="cmd", metavar="COMMAND")
 
-    c = sub.add_parser("convert", help="convert a log between formats, conventions and representations",
-                       epilog=EPILOG_CONVERT, formatter_class=argparse.RawDescriptionHelpFormatter)
+    c = sub.add_parser(
+        "convert",
+        help="convert a log between formats, conventions and representations",
+        epilog=EPILOG_CONVERT,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
     _add_input(c)
     c.add_argument("-o", "--output", help="output file (default: stdout); written atomically")
-    c.add_argument("--to", dest="dst", choices=[f for f in FORMATS if f != "ulog"], required=True, help="output format")
+    c.add_argument(
+        "--to",
+        dest="dst",
+        choices=[f for f in FORMATS if f != "ulog"],
+        required=True,
+        help="output format",
+    )
     c.add_argument("--times-out", help="kitti output: the times file (default OUT with _times.txt)")
-    c.add_argument("--repr", default="quat", help="csv output representation (see below; default quat)")
-    c.add_argument("--out-order", choices=["wxyz", "xyzw"], help="csv quaternion order (default wxyz)")
-    c.add_argument("--out-time-unit", choices=list(TIME_DIGITS), default=None, help="csv output time unit (default s)")
-    c.add_argument("--out-convention", choices=CONVENTIONS, help="output quaternion convention (default hamilton)")
-    c.add_argument("--out-direction", choices=DIRECTIONS, help="output direction (default body->world)")
-    c.add_argument("--frame-out", help="output frames WORLD/BODY, e.g. ENU/FLU (needs known input frames)")
-    c.add_argument("--unflip", action="store_true", help="sign continuity (q.q_prev >= 0), across chunks")
-    c.add_argument("--canonical", action="store_true", help="w >= 0 on every row (scipy's canonical form)")
-    c.add_argument("--renormalize", type=float, metavar="TOL",
-                   help="normalise every quaternion; count the rows with ||q|-1| > TOL")
-    c.add_argument("--invalid", choices=["error", "drop", "nan"], default="error",
-                   help="NaN/inf/all-zero quaternions: error (default), drop the row, or write NaN")
-    c.add_argument("--duplicates", choices=["keep", "error", "first", "last", "mean"], default="keep",
-                   help="rows with the same stamp: keep and count them (default), error, or keep the "
-                   "first, the last or the mean (Markley) of each group")
-    c.add_argument("--unsorted", choices=["keep", "error", "drop"], default="keep",
-                   help="a stamp earlier than an earlier one: keep and count it (default), error, or drop the row")
-    c.add_argument("--resample", metavar="RATE", help="resample at RATE Hz, a decimal (an exact grid from the first stamp)")
+    c.add_argument(
+        "--repr", default="quat", help="csv output representation (see below; default quat)"
+    )
+    c.add_argument(
+        "--out-order", choices=["wxyz", "xyzw"], help="csv quaternion order (default wxyz)"
+    )
+    c.add_argument(
+        "--out-time-unit",
+        choices=list(TIME_DIGITS),
+        default=None,
+        help="csv output time unit (default s)",
+    )
+    c.add_argument(
+        "--out-convention",
+        choices=CONVENTIONS,
+        help="output quaternion convention (default hamilton)",
+    )
+    c.add_argument(
+        "--out-direction", choices=DIRECTIONS, help="output direction (default body->world)"
+    )
+    c.add_argument(
+        "--frame-out", help="output frames WORLD/BODY, e.g. ENU/FLU (needs known input frames)"
+    )
+    c.add_argument(
+        "--unflip", action="store_true", help="sign continuity (q.q_prev >= 0), across chunks"
+    )
+    c.add_argument(
+        "--canonical", action="store_true", help="w >= 0 on every row (scipy's canonical form)"
+    )
+    c.add_argument(
+        "--renormalize",
+        type=float,
+        metavar="TOL",
+        help="normalise every quaternion; count the rows with ||q|-1| > TOL",
+    )
+    c.add_argument(
+        "--invalid",
+        choices=["error", "drop", "nan"],
+        default="error",
+        help="NaN/inf/all-zero quaternions: error (default), drop the row, or write NaN",
+    )
+    c.add_argument(
+        "--duplicates",
+        choices=["keep", "error", "first", "last", "mean"],
+        default="keep",
+        help="rows with the same stamp: keep and count them (default), error, or keep the "
+        "first, the last or the mean (Markley) of each group",
+    )
+    c.add_argument(
+        "--unsorted",
+        choices=["keep", "error", "drop"],
+        default="keep",
+        help="a stamp earlier than an earlier one: keep and count it (default), error, or drop it",
+    )
+    c.add_argument(
+        "--resample",
+        metavar="RATE",
+        help="resample at RATE Hz, a decimal (an exact grid from the first stamp)",
+    )
     c.add_argument("--at", metavar="OTHER_FILE", help="resample at the stamps of another log")
     c.add_argument("--at-from", choices=FORMATS, help="format of --at (default: the input format)")
-    c.add_argument("--method", choices=["slerp", "nlerp", "nearest"], default="slerp", help="interpolation")
-    c.add_argument("--max-gap", metavar="SECONDS",
-                   help="no interpolation across a gap longer than this (or a PX4 reset)")
-    c.add_argument("--gap-policy", choices=["split", "nan"], default="split",
-                   help="queries inside a gap: no rows (split, default) or NaN rows")
+    c.add_argument(
+        "--method", choices=["slerp", "nlerp", "nearest"], default="slerp", help="interpolation"
+    )
+    c.add_argument(
+        "--max-gap",
+        metavar="SECONDS",
+        help="no interpolation across a gap longer than this (or a PX4 reset)",
+    )
+    c.add_argument(
+        "--gap-policy",
+        choices=["split", "nan"],
+        default="split",
+        help="queries inside a gap: no rows (split, default) or NaN rows",
+    )
     c.add_argument("--quiet", "-q", action="store_true", help="no defaults/summary on stderr")
 
-    i = sub.add_parser("info", help="rows, duration, rate, gaps, duplicates, flips, norm error, NaN and gimbal rows",
-                       epilog=EPILOG_INFO, formatter_class=argparse.RawDescriptionHelpFormatter)
+    i = sub.add_parser(
+        "info",
+        help="rows, duration, rate, gaps, duplicates, flips, norm error, NaN and gimbal rows",
+        epilog=EPILOG_INFO,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
     _add_input(i)
-    i.add_argument("--gap", type=float, metavar="SECONDS", help="gap threshold (default 5 x median dt)")
-    i.add_argument("--gimbal-deg", type=float, default=0.5, help="gimbal-lock band around ZYX pitch +-90 (degrees)")
+    i.add_argument(
+        "--gap", type=float, metavar="SECONDS", help="gap threshold (default 5 x median dt)"
+    )
+    i.add_argument(
+        "--gimbal-deg",
+        type=float,
+        default=0.5,
+        help="gimbal-lock band around ZYX pitch +-90 (degrees)",
+    )
 
-    p = sub.add_parser("plot", help="Euler angles and quaternion components over time (matplotlib)",
-                       epilog=EPILOG_PLOT, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p = sub.add_parser(
+        "plot",
+        help="Euler angles and quaternion components over time (matplotlib)",
+        epilog=EPILOG_PLOT,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
     _add_input(p)
     p.add_argument("-o", "--output", required=True, help="figure file (png, pdf, svg)")
     p.add_argument("--euler", default="ZYX", help="Euler sequence (default ZYX: yaw, pitch, roll)")
-    p.add_argument("--gap", type=float, metavar="SECONDS", help="gap threshold (default 5 x median dt)")
+    p.add_argument(
+        "--gap", type=float, metavar="SECONDS", help="gap threshold (default 5 x median dt)"
+    )
     p.add_argument("--gimbal-deg", type=float, default=0.5, help="gimbal band (degrees)")
     return ap
-
-

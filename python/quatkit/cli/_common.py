@@ -29,14 +29,23 @@ def guess_format(path: str):
 def src_format(args) -> str:
     fmt = args.src or guess_format(args.input)
     if fmt is None:
-        raise CliError(f"the format of {args.input} is ambiguous: give --from ({'|'.join(FORMATS)})")
+        raise CliError(
+            f"the format of {args.input} is ambiguous: give --from ({'|'.join(FORMATS)})"
+        )
     return fmt
 
 
 def reader_kwargs(args) -> dict:
     """The reader options of the input arguments, as ``quatkit.io.read`` takes them."""
-    return dict(times=args.times, columns=args.columns, time_unit=args.time_unit, sep=args.sep,
-                on_error=args.on_error, order=args.in_order, block_bytes=args.block_bytes)
+    return dict(
+        times=args.times,
+        columns=args.columns,
+        time_unit=args.time_unit,
+        sep=args.sep,
+        on_error=args.on_error,
+        order=args.in_order,
+        block_bytes=args.block_bytes,
+    )
 
 
 def reader_opts(args) -> dict:
@@ -45,8 +54,9 @@ def reader_opts(args) -> dict:
 
 
 def meaning_opts(args) -> dict:
-    return dict(in_convention=args.in_convention, in_direction=args.in_direction,
-                frame_in=args.frame_in)
+    return dict(
+        in_convention=args.in_convention, in_direction=args.in_direction, frame_in=args.frame_in
+    )
 
 
 class Progress:
@@ -58,7 +68,12 @@ class Progress:
 
     def __call__(self, rows: int) -> None:
         if self.on:
-            print(f"\r  {rows:,} rows  {time.time() - self.t0:.1f} s", end="", file=sys.stderr, flush=True)
+            print(
+                f"\r  {rows:,} rows  {time.time() - self.t0:.1f} s",
+                end="",
+                file=sys.stderr,
+                flush=True,
+            )
 
     def done(self) -> None:
         if self.on:

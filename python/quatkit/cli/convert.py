@@ -38,22 +38,40 @@ def _options(args, src: str, rep: str, times_out) -> dict:
         raise CliError("--unflip and --canonical contradict each other: give one")
     o = dict(reader_opts(args), **meaning_opts(args))
     o.update(
-        to=args.dst, output=args.output, times_out=times_out, repr=rep,
-        out_time_unit=args.out_time_unit, out_convention=args.out_convention,
-        out_direction=args.out_direction, frame_out=args.frame_out, invalid=args.invalid,
-        duplicates=args.duplicates, unsorted=args.unsorted, renormalize=args.renormalize,
+        to=args.dst,
+        output=args.output,
+        times_out=times_out,
+        repr=rep,
+        out_time_unit=args.out_time_unit,
+        out_convention=args.out_convention,
+        out_direction=args.out_direction,
+        frame_out=args.frame_out,
+        invalid=args.invalid,
+        duplicates=args.duplicates,
+        unsorted=args.unsorted,
+        renormalize=args.renormalize,
         signs="unflip" if args.unflip else "canonical" if args.canonical else "keep",
-        resample=args.resample, at=_at_stamps(args, src), method=args.method,
-        max_gap=args.max_gap, gap_policy=args.gap_policy,
+        resample=args.resample,
+        at=_at_stamps(args, src),
+        method=args.method,
+        max_gap=args.max_gap,
+        gap_policy=args.gap_policy,
     )
     return o
 
 
 def _summary(args, s: dict, rep: str) -> str:
-    parts = [f"rows read {s['read']}", f"written {s['written']}", f"skipped (malformed) {s['skipped']}",
-             f"invalid {s['invalid']} ({args.invalid})"]
+    parts = [
+        f"rows read {s['read']}",
+        f"written {s['written']}",
+        f"skipped (malformed) {s['skipped']}",
+        f"invalid {s['invalid']} ({args.invalid})",
+    ]
     if args.renormalize is not None:
-        parts.append(f"renormalised {s['renormalised']} (beyond {args.renormalize:g}: {s['beyond_tolerance']})")
+        parts.append(
+            f"renormalised {s['renormalised']} "
+            f"(beyond {args.renormalize:g}: {s['beyond_tolerance']})"
+        )
     if args.duplicates == "keep":
         hint = " kept: --duplicates first|last|mean to resolve" if s["duplicates"] else ""
         parts.append(f"duplicate stamps {s['duplicates']}{hint}")
@@ -71,7 +89,9 @@ def _summary(args, s: dict, rep: str) -> str:
     if rep.startswith("euler"):
         parts.append(f"gimbal-lock rows {s['gimbal']}")
     if args.resample or args.at:
-        parts.append(f"queries in gaps {s['in_gap']} ({args.gap_policy}), outside the log {s['outside']}")
+        parts.append(
+            f"queries in gaps {s['in_gap']} ({args.gap_policy}), outside the log {s['outside']}"
+        )
     return "quatkit: " + ", ".join(parts)
 
 
@@ -81,12 +101,19 @@ def convert(args) -> int:
     rep = _repr(args, dst)
     d = FORMAT_DEFAULTS[src]
     frame_in = args.frame_in or d.get("frame")
-    note(args, f"quatkit: input {src}: order {args.in_order or d['order']}, convention "
-         f"{args.in_convention or d['convention']}, direction {args.in_direction or d['direction']}, "
-         f"frames {frame_in or 'as in the file (unnamed)'}, time {d['time']}")
-    note(args, f"quatkit: output {dst}: {rep if dst == 'csv' else 'native layout'}, convention "
-         f"{args.out_convention or 'hamilton'}, direction {args.out_direction or 'body->world'}, "
-         f"frames {args.frame_out or frame_in or 'unchanged'}")
+    note(
+        args,
+        f"quatkit: input {src}: order {args.in_order or d['order']}, convention "
+        f"{args.in_convention or d['convention']}, "
+        f"direction {args.in_direction or d['direction']}, "
+        f"frames {frame_in or 'as in the file (unnamed)'}, time {d['time']}",
+    )
+    note(
+        args,
+        f"quatkit: output {dst}: {rep if dst == 'csv' else 'native layout'}, convention "
+        f"{args.out_convention or 'hamilton'}, direction {args.out_direction or 'body->world'}, "
+        f"frames {args.frame_out or frame_in or 'unchanged'}",
+    )
     times_out = args.times_out
     if dst == "kitti" and times_out is None:
         if args.output in (None, "-"):
@@ -107,4 +134,3 @@ def convert(args) -> int:
     if not args.quiet:
         print(_summary(args, s, rep), file=sys.stderr)
     return 0
-

@@ -35,8 +35,17 @@ def report(r: dict, fmt: str) -> dict:
             gaps=r["gaps"],
             longest_gap_s=r["longest_gap"] / 1e9,
         )
-        for k in ("duplicates", "unsorted", "nan_rows", "zero_rows", "norm_error_max", "norm_error_rms",
-                  "sign_flips", "w_negative_rows", "gimbal_rows"):
+        for k in (
+            "duplicates",
+            "unsorted",
+            "nan_rows",
+            "zero_rows",
+            "norm_error_max",
+            "norm_error_rms",
+            "sign_flips",
+            "w_negative_rows",
+            "gimbal_rows",
+        ):
             out[k] = r[k]
         if r["quat_resets"] is not None:
             out["quat_resets"] = r["quat_resets"]

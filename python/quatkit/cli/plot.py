@@ -63,8 +63,10 @@ def plot(args) -> int:
             ax.axvspan(t[s], t[min(e, len(t) - 1)], color="orange", alpha=0.3, lw=0)
         ax.legend(loc="upper right", fontsize=8)
         ax.grid(alpha=0.3)
-    a1.set_title(f"{os.path.basename(args.input)}: {stats['rows']} rows, {stats['gaps']} gaps (red), "
-                 f"{stats['gimbal_rows']} gimbal-lock rows (orange), {stats['sign_flips']} sign flips")
+    a1.set_title(
+        f"{os.path.basename(args.input)}: {stats['rows']} rows, {stats['gaps']} gaps (red), "
+        f"{stats['gimbal_rows']} gimbal-lock rows (orange), {stats['sign_flips']} sign flips"
+    )
     fig.tight_layout()
     out = os.path.abspath(args.output)
     ext = os.path.splitext(out)[1] or ".png"

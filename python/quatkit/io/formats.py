@@ -60,7 +60,9 @@ def _unit(digits: int) -> str:
     try:
         return _UNIT_OF_DIGITS[digits]
     except KeyError:
-        raise ValueError(f"digits must be one of 9 (s), 6 (ms), 3 (us), 0 (ns), not {digits!r}") from None
+        raise ValueError(
+            f"digits must be one of 9 (s), 6 (ms), 3 (us), 0 (ns), not {digits!r}"
+        ) from None
 
 
 def parse_time_scalar(s: str, digits: int) -> int:
@@ -145,18 +147,39 @@ def parse_columns(spec: Optional[str]) -> Dict[str, str]:
     return out
 
 
-def read_options(times=None, columns=None, time_unit=None, sep=",", on_error="error",
-                 block_bytes=None, order=None) -> dict:
+def read_options(
+    times=None,
+    columns=None,
+    time_unit=None,
+    sep=",",
+    on_error="error",
+    block_bytes=None,
+    order=None,
+) -> dict:
     """The reader options as quat-io takes them (``columns`` as a string or a mapping)."""
     if isinstance(columns, dict):
         columns = ",".join(f"{k}={v}" for k, v in columns.items())
-    return dict(times=times, columns=columns, time_unit=time_unit, sep=sep, on_error=on_error,
-                block_bytes=block_bytes, in_order=order)
+    return dict(
+        times=times,
+        columns=columns,
+        time_unit=time_unit,
+        sep=sep,
+        on_error=on_error,
+        block_bytes=block_bytes,
+        in_order=order,
+    )
 
 
 def _chunk(d: dict) -> Chunk:
-    return Chunk(t=d["t"], q=d.get("q"), R=d.get("R"), p=d.get("p"), reset=d.get("reset"),
-                 first_line=d["first_line"], skipped=d["skipped"])
+    return Chunk(
+        t=d["t"],
+        q=d.get("q"),
+        R=d.get("R"),
+        p=d.get("p"),
+        reset=d.get("reset"),
+        first_line=d["first_line"],
+        skipped=d["skipped"],
+    )
 
 
 def read_ulog(path, topic="vehicle_attitude", instance=0):
@@ -172,7 +195,8 @@ def read_ulog(path, topic="vehicle_attitude", instance=0):
     by_inst = {d.multi_id: d for d in ds}
     if instance not in by_inst:
         raise LogFormatError(
-            f"{path}: topic {topic!r} has instances {sorted(by_inst)}, not {instance} (--instance)")
+            f"{path}: topic {topic!r} has instances {sorted(by_inst)}, not {instance} (--instance)"
+        )
     d = by_inst[instance].data
     if "q[0]" not in d:
         raise LogFormatError(f"{path}: topic {topic!r} has no q[0..3] fields")
@@ -186,10 +210,14 @@ def _iter_ulog(path, topic="vehicle_attitude", instance=0, chunk_rows=1 << 20):
     t, q, reset = read_ulog(path, topic, instance)
     for a in range(0, len(t), chunk_rows):
         b = a + chunk_rows
-        yield Chunk(t=t[a:b], q=q[a:b], reset=None if reset is None else reset[a:b], first_line=a + 1)
+        yield Chunk(
+            t=t[a:b], q=q[a:b], reset=None if reset is None else reset[a:b], first_line=a + 1
+        )
 
 
-def iter_chunks(path: str, fmt: str, *, topic="vehicle_attitude", instance=0, **opts) -> Iterator[Chunk]:
+def iter_chunks(
+    path: str, fmt: str, *, topic="vehicle_attitude", instance=0, **opts
+) -> Iterator[Chunk]:
     """Stream a log in chunks of bounded size (one block of about 8 MiB of text each).
 
     Options: ``times`` (KITTI), ``columns``, ``time_unit``, ``sep`` (csv), ``on_error``
@@ -222,8 +250,9 @@ class FormatWriter:
         if sep != ",":
             raise ValueError("the writers use ',' (csv) or the format's own separator")
         self.fmt = fmt
-        self._w = _rs.io_writer(path, fmt, times=times, columns=list(columns) if columns else None,
-                                time_unit=time_unit)
+        self._w = _rs.io_writer(
+            path, fmt, times=times, columns=list(columns) if columns else None, time_unit=time_unit
+        )
 
     @property
     def rows(self) -> int:
@@ -237,8 +266,14 @@ class FormatWriter:
             reset = np.ascontiguousarray(reset, dtype=np.int64)
         if values is not None:
             values = np.ascontiguousarray(values, dtype=np.float64).reshape(len(t), -1)
-        self._w.write(t, q=_f64(q, 4) if R is None else None, r=_f64(R, 9), p=_f64(p, 3),
-                      reset=reset, values=values)
+        self._w.write(
+            t,
+            q=_f64(q, 4) if R is None else None,
+            r=_f64(R, 9),
+            p=_f64(p, 3),
+            reset=reset,
+            values=values,
+        )
 
     def write_chunk(self, c: Chunk):
         self.write(c.t, q=c.q, R=c.R, p=c.p, reset=c.reset)
