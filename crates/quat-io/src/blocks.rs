@@ -39,6 +39,12 @@ impl<R: Read> Blocks<R> {
         }
     }
 
+    /// Starts with `bytes` already read from the source (the data after a scanned preamble).
+    pub fn starting_with(mut self, bytes: Vec<u8>) -> Self {
+        self.carry = bytes;
+        self
+    }
+
     /// The next block and the number of its first line, or `None` at the end. The last line of
     /// a file gets a line end if it lacks one.
     pub fn next_block(&mut self) -> Result<Option<(u64, Vec<u8>)>> {

@@ -19,7 +19,7 @@ use crate::{Error, Result};
 use quat_core::batch::Order;
 use std::collections::VecDeque;
 use std::fs::File;
-use std::io::{Read, Seek, SeekFrom};
+use std::io::Read;
 
 /// Where each part of a parsed row lands in a [`Chunk`].
 #[derive(Clone, Copy, Debug)]
@@ -51,18 +51,21 @@ pub(crate) fn open_file(path: &str) -> Result<File> {
     Ok(f)
 }
 
-/// The first block's leading lines, then the file positioned at the first data line.
-fn preamble(path: &str, delim: Delim, block: usize) -> Result<(File, Preamble)> {
+/// Bytes scanned for the leading lines.
+const HEAD: u64 = 64 << 10;
+
+/// The leading lines, and the blocks of the data from the first data line on. Nothing is read
+/// twice and nothing seeks, so a pipe works as well as a file.
+fn open_blocks(path: &str, delim: Delim, block: usize) -> Result<(Blocks<File>, Preamble)> {
     let mut f = open_file(path)?;
     let mut head = Vec::new();
     (&mut f)
-        .take(block.min(1 << 20) as u64)
+        .take(HEAD.min(block as u64))
         .read_to_end(&mut head)
         .map_err(|e| Error::io(path, e))?;
     let p = scan(&head, delim);
-    f.seek(SeekFrom::Start(p.offset as u64))
-        .map_err(|e| Error::io(path, e))?;
-    Ok((f, p))
+    head.drain(..p.offset);
+    Ok((Blocks::new(f, path, block, p.line).starting_with(head), p))
 }
 
 /// Quaternion columns `first..first + 4` as stored in `order`, listed as w, x, y, z.
@@ -114,7 +117,7 @@ impl Reader {
             Format::Euroc | Format::Px4 => Delim::Byte(b','),
             Format::Csv => opts.delim,
         };
-        let (file, pre) = preamble(path, delim, opts.block_bytes)?;
+        let (blocks, pre) = open_blocks(path, delim, opts.block_bytes)?;
         let (spec, shape) = match fmt {
             Format::Tum => {
                 let mut idx = vec![1, 2, 3];
@@ -213,7 +216,7 @@ impl Reader {
         };
         Ok(Reader {
             path: path.to_owned(),
-            blocks: Blocks::new(file, path, opts.block_bytes, pre.line),
+            blocks,
             spec,
             shape,
             on_error: opts.on_error,
@@ -388,7 +391,7 @@ struct TimesFeed {
 
 impl TimesFeed {
     fn open(path: &str, block: usize) -> Result<Self> {
-        let (file, pre) = preamble(path, Delim::Whitespace, block)?;
+        let (blocks, _) = open_blocks(path, Delim::Whitespace, block)?;
         let spec = TableSpec {
             delim: Delim::Whitespace,
             fields: Some(1),
@@ -397,7 +400,7 @@ impl TimesFeed {
         };
         Ok(TimesFeed {
             path: path.to_owned(),
-            blocks: Blocks::new(file, path, block, pre.line),
+            blocks,
             spec,
             buf: VecDeque::new(),
         })

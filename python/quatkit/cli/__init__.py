@@ -15,8 +15,12 @@ from ._args import build_parser
 from ._common import CliError, err
 
 
+class _Terminated(KeyboardInterrupt):
+    """SIGTERM, raised where Ctrl-C would be, so that it stops a conversion the same way."""
+
+
 def _terminate(signum, frame):
-    raise KeyboardInterrupt
+    raise _Terminated
 
 
 def main(argv: Optional[List[str]] = None) -> int:
@@ -33,6 +37,9 @@ def main(argv: Optional[List[str]] = None) -> int:
     previous = signal.signal(signal.SIGTERM, _terminate)
     try:
         return {"convert": convert, "info": info, "plot": plot}[args.cmd](args)
+    except _Terminated:
+        err("terminated; no output written")
+        return 143
     except KeyboardInterrupt:
         err("interrupted; no output written")
         return 130
