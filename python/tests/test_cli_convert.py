@@ -691,8 +691,13 @@ def test_info_on_sample(capsys):
 def test_plot(tmp_path):
     pytest.importorskip("matplotlib")
     out = tmp_path / "s.png"
-    assert run("plot", SAMPLE, "--from", "tum", "-o", out) == 0
+    old = os.umask(0o022)
+    try:
+        assert run("plot", SAMPLE, "--from", "tum", "-o", out) == 0
+    finally:
+        os.umask(old)
     assert out.stat().st_size > 10_000
+    assert out.stat().st_mode & 0o777 == 0o644  # the usual permissions, not mkstemp's 0600
 
 
 @pytest.mark.skipif(not ULOGS, reason="../shared/data/ulog is absent (PX4 sample logs)")

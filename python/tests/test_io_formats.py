@@ -165,7 +165,12 @@ def test_atomic_output(tmp_path):
     with qio.FormatWriter(str(out), "tum") as w:
         w.write(t, q=q, p=p)
     assert qio.read(str(out), "tum").t.tolist() == t.tolist()
-    assert oct(os.stat(out).st_mode & 0o777) != oct(0o600) or os.umask(0o022) == 0o077
+    mask = os.umask(0o027)
+    try:
+        qio.write(str(out), "tum", qio.Log(t=t, q=q, p=p))
+    finally:
+        os.umask(mask)
+    assert os.stat(out).st_mode & 0o777 == 0o640  # 0666 less the umask, as for any new file
 
 
 def test_csv_column_mapping_reversed(tmp_path):

@@ -110,6 +110,7 @@ fn plain(text: &[u8], unit: TimeUnit) -> Option<Result<i64, TimeError>> {
     let (mut acc, mut digits, mut frac, mut dot) = (0u64, 0u32, 0u32, false);
     for &c in body {
         match c {
+            b'0'..=b'9' if digits == 18 => return None,
             b'0'..=b'9' => {
                 acc = acc * 10 + u64::from(c - b'0');
                 digits += 1;
@@ -119,7 +120,7 @@ fn plain(text: &[u8], unit: TimeUnit) -> Option<Result<i64, TimeError>> {
             _ => return None,
         }
     }
-    if digits == 0 || digits > 18 {
+    if digits == 0 {
         return None;
     }
     let d = unit.digits();
@@ -316,6 +317,10 @@ mod tests {
 
     #[test]
     fn both_paths_agree() {
+        // Found by fuzzing: more than 19 digits overflowed the one-pass accumulator.
+        assert_eq!(parse_ns(b"-9223372036.854775037208", TimeUnit::S), Err(TimeError::TooPrecise));
+        assert_eq!(parse_ns(b"-92233723372036.854775808", TimeUnit::Ms), Err(TimeError::TooPrecise));
+        assert_eq!(parse_ns(b"99999999999999999999999", TimeUnit::Ns), Err(TimeError::Overflow));
         let long = "000000000000000001.5"; // 19 digits: the general path only
         assert!(plain(long.as_bytes(), TimeUnit::S).is_none());
         assert_eq!(parse_ns(long.as_bytes(), TimeUnit::S), Ok(1_500_000_000));
