@@ -91,7 +91,7 @@ pub fn parse_block(
     let pieces = split_lines(block, PIECE);
     let parsed: Vec<(PieceResult, u64)> = pieces
         .par_iter()
-        .map(|p| (parse_piece(p, spec, on_error), count_lines(p)))
+        .map(|p| parse_piece(p, spec, on_error))
         .collect();
     let mut out = Table::default();
     let mut line0 = first_line;
@@ -132,6 +132,7 @@ pub(crate) fn split_lines(block: &[u8], size: usize) -> Vec<&[u8]> {
 }
 
 /// Line breaks in `piece` (the last line may lack one).
+#[cfg(test)]
 fn count_lines(piece: &[u8]) -> u64 {
     memchr::memchr_iter(b'\n', piece).count() as u64
 }
@@ -144,9 +145,9 @@ pub(crate) fn lines(block: &[u8]) -> impl Iterator<Item = &[u8]> {
         .map(|l| l.strip_suffix(b"\r").unwrap_or(l))
 }
 
-/// `line` without leading and trailing spaces and tabs.
+/// `line` without leading and trailing spaces, tabs and carriage returns.
 pub(crate) fn trim(line: &[u8]) -> &[u8] {
-    let blank = |c: &u8| *c == b' ' || *c == b'\t';
+    let blank = |c: &u8| matches!(*c, b' ' | b'\t' | b'\r');
     let a = line.iter().position(|c| !blank(c)).unwrap_or(line.len());
     let b = line.iter().rposition(|c| !blank(c)).map_or(a, |k| k + 1);
     &line[a..b]
@@ -203,14 +204,14 @@ fn quoted(line: &[u8]) -> String {
 /// A piece's rows, or its first error: the line's offset within the piece and the message.
 type PieceResult = std::result::Result<Table, (u64, String)>;
 
-/// Parses one piece.
-fn parse_piece(piece: &[u8], spec: &TableSpec, on_error: OnError) -> PieceResult {
+/// Parses one piece in one pass over its bytes; also returns its number of line ends.
+fn parse_piece(b: &[u8], spec: &TableSpec, on_error: OnError) -> (PieceResult, u64) {
     let k = spec.cols.len();
-    let rows = memchr::memchr_iter(b'\n', piece).count() + 1;
+    let guess = b.len() / 48 + 1;
     let mut out = Table {
-        t: Vec::with_capacity(if spec.time.is_some() { rows } else { 0 }),
-        v: Vec::with_capacity(rows * k),
-        line: Vec::with_capacity(rows),
+        t: Vec::with_capacity(if spec.time.is_some() { guess } else { 0 }),
+        v: Vec::with_capacity(guess * k),
+        line: Vec::with_capacity(guess),
         skipped: 0,
     };
     // slot[i]: where field i goes (0 = the time, 1 + j = float column j).
@@ -223,27 +224,76 @@ fn parse_piece(piece: &[u8], spec: &TableSpec, on_error: OnError) -> PieceResult
         slot[c.index] = 1 + j;
     }
     let mut taken: Vec<&[u8]> = vec![&[]; k + 1];
-    for (rel, raw) in lines(piece).enumerate() {
-        let line = trim(raw);
-        if line.is_empty() || line[0] == b'#' {
+    let n = b.len();
+    let (mut i, mut rel) = (0usize, 0u64);
+    while i < n {
+        let start = i;
+        while i < n && matches!(b[i], b' ' | b'\t' | b'\r') {
+            i += 1;
+        }
+        if i == n {
+            break;
+        }
+        if b[i] == b'\n' || b[i] == b'#' {
+            i = memchr::memchr(b'\n', &b[i..]).map_or(n, |e| i + e + 1);
+            rel += 1;
             continue;
         }
-        let n = fields(line, spec.delim, |i, f| {
-            if let Some(&s) = slot.get(i) {
-                if s != usize::MAX {
-                    taken[s] = f;
+        let mut nf = 0usize;
+        match spec.delim {
+            Delim::Whitespace => loop {
+                let s = i;
+                while i < n && !matches!(b[i], b' ' | b'\t' | b'\r' | b'\n') {
+                    i += 1;
                 }
-            }
-        });
-        match parse_row(&taken, n, spec, width, &mut out) {
-            Ok(()) => out.line.push(rel as u64),
-            Err(msg) => match on_error {
-                OnError::Skip => out.skipped += 1,
-                OnError::Error => return Err((rel as u64, format!("{msg}: {}", quoted(raw)))),
+                put(&slot, &mut taken, nf, &b[s..i]);
+                nf += 1;
+                while i < n && matches!(b[i], b' ' | b'\t' | b'\r') {
+                    i += 1;
+                }
+                if i >= n || b[i] == b'\n' {
+                    break;
+                }
+            },
+            Delim::Byte(d) => loop {
+                let s = i;
+                while i < n && b[i] != d && b[i] != b'\n' {
+                    i += 1;
+                }
+                put(&slot, &mut taken, nf, unquote(&b[s..i]));
+                nf += 1;
+                if i >= n || b[i] == b'\n' {
+                    break;
+                }
+                i += 1;
             },
         }
+        let end = i;
+        i = (i + 1).min(n);
+        match parse_row(&taken, nf, spec, width, &mut out) {
+            Ok(()) => out.line.push(rel),
+            Err(msg) => match on_error {
+                OnError::Skip => out.skipped += 1,
+                OnError::Error => {
+                    let raw = &b[start..end];
+                    let raw = raw.strip_suffix(b"\r").unwrap_or(raw);
+                    return (Err((rel, format!("{msg}: {}", quoted(raw)))), 0);
+                }
+            },
+        }
+        rel += 1;
     }
-    Ok(out)
+    (Ok(out), rel)
+}
+
+/// Keeps field `f` if the spec wants it.
+#[inline(always)]
+fn put<'a>(slot: &[usize], taken: &mut [&'a [u8]], f: usize, field: &'a [u8]) {
+    if let Some(&s) = slot.get(f) {
+        if s != usize::MAX {
+            taken[s] = field;
+        }
+    }
 }
 
 /// Checks the field count, parses the taken fields and appends the row (nothing on error).

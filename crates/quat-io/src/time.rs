@@ -318,9 +318,18 @@ mod tests {
     #[test]
     fn both_paths_agree() {
         // Found by fuzzing: more than 19 digits overflowed the one-pass accumulator.
-        assert_eq!(parse_ns(b"-9223372036.854775037208", TimeUnit::S), Err(TimeError::TooPrecise));
-        assert_eq!(parse_ns(b"-92233723372036.854775808", TimeUnit::Ms), Err(TimeError::TooPrecise));
-        assert_eq!(parse_ns(b"99999999999999999999999", TimeUnit::Ns), Err(TimeError::Overflow));
+        assert_eq!(
+            parse_ns(b"-9223372036.854775037208", TimeUnit::S),
+            Err(TimeError::TooPrecise)
+        );
+        assert_eq!(
+            parse_ns(b"-92233723372036.854775808", TimeUnit::Ms),
+            Err(TimeError::TooPrecise)
+        );
+        assert_eq!(
+            parse_ns(b"99999999999999999999999", TimeUnit::Ns),
+            Err(TimeError::Overflow)
+        );
         let long = "000000000000000001.5"; // 19 digits: the general path only
         assert!(plain(long.as_bytes(), TimeUnit::S).is_none());
         assert_eq!(parse_ns(long.as_bytes(), TimeUnit::S), Ok(1_500_000_000));
