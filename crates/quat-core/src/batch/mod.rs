@@ -19,6 +19,7 @@ mod dispatch;
 mod euler;
 mod interp;
 mod matrix;
+mod matrix_checked;
 mod mrp;
 mod rotvec;
 mod series;
@@ -37,6 +38,7 @@ pub use dispatch::{active_path, best_path, SimdPath, UnsupportedPath};
 pub use euler::{euler_to_quat, quat_to_euler};
 pub use interp::{slerp, slerp_scalar_t};
 pub use matrix::{matrix_to_quat, matrix_to_quat_nearest, quat_to_matrix};
+pub use matrix_checked::{matrix_to_quat_checked, MatrixCheck};
 pub use mrp::{mrp_to_quat, quat_to_mrp};
 pub use rotvec::{axis_angle_to_quat, quat_to_axis_angle, quat_to_rotvec, rotvec_to_quat};
 pub use series::{resample, unflip, ResampleMethod, UnflipState};
@@ -51,6 +53,12 @@ use core::fmt;
 /// it is as fast or faster for every kernel but `euler_to_quat` (which keeps 8), e.g. quat ->
 /// rotvec on AVX2 21 -> 9 ns and quat -> Euler f32 on AVX-512 14.6 -> 10.9 ns per row.
 pub(crate) const LANES: usize = 16;
+
+/// The largest lane group of any kernel, in rows; every kernel's group divides it. A caller that
+/// splits a batch only at multiples of it gives every kernel the groups of one whole call, so the
+/// bits do not depend on the split.
+pub const MAX_GROUP_ROWS: usize = interp::GROUP;
+const _: () = assert!(MAX_GROUP_ROWS % LANES == 0 && MAX_GROUP_ROWS % interp::GROUP == 0);
 
 /// The storage order of the four components of a quaternion row.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
