@@ -2,9 +2,11 @@
 
 Every array argument must be a C-contiguous numpy array of one float dtype (float32 or float64;
 ``out`` and the inputs alike); quaternion arrays have shape ``(..., 4)`` in ``order``, vectors
-``(..., 3)``; ``out`` is written in place and must not overlap an input. The GIL is released while
-the kernel runs; calls of ``get_min_parallel_rows()`` rows and more run on ``get_num_threads()``
-threads.
+``(..., 3)``, matrices ``(..., 3, 3)``; ``out`` is written in place and must not overlap an input.
+Arguments come in one order: input arrays, output arrays, ``order``, then the other options. The
+GIL is released while the kernel runs; calls of ``get_min_parallel_rows()`` rows and more run on
+``get_num_threads()`` threads. The ``one_*`` functions take one float64 rotation and return a new
+array (a ``ValueError`` for anything else).
 """
 
 from typing import Literal, Optional, Tuple, Union
@@ -13,15 +15,19 @@ import numpy as np
 from numpy.typing import NDArray
 
 _F = NDArray[np.floating]
+_B = NDArray[np.bool_]
+_I = NDArray[np.int64]
 _Order = Literal["wxyz", "xyzw"]
+_State = Optional[Tuple[float, float, float, float]]
 
 DEFAULT_MIN_PARALLEL_ROWS: int
 
+# algebra
 def compose(p: _F, q: _F, out: _F, order: _Order) -> None:
     """``out = p * q`` row by row (Hamilton product); shapes (..., 4), equal."""
 
-def compose_one(p: _F, p_first: bool, q: _F, out: _F, order: _Order) -> None:
-    """``out = p * q[i]`` (``p_first=False``) or ``q[i] * p`` (``p_first=True``); ``p`` shape (4,)."""
+def compose_one(p: _F, q: _F, out: _F, order: _Order, p_first: bool) -> None:
+    """``out = p * q[i]`` (``p_first=False``) or ``q[i] * p``; ``p`` shape (4,)."""
 
 def rotate(q: _F, v: _F, out: _F, order: _Order) -> None:
     """``out[i] = q[i] v[i] q[i]*``; ``q`` (..., 4), ``v`` and ``out`` (..., 3), same rows."""
@@ -29,6 +35,10 @@ def rotate(q: _F, v: _F, out: _F, order: _Order) -> None:
 def rotate_by_one(q: _F, v: _F, out: _F, order: _Order) -> None:
     """``out[i] = R(q) v[i]`` for one ``q`` of shape (4,)."""
 
+def one_multiply(p: _F, q: _F, order: _Order) -> _F: ...
+def one_rotate(q: _F, v: _F, order: _Order) -> _F: ...
+
+# the one-in/one-out table
 def inverse(q: _F, out: _F, order: _Order) -> None:
     """``out = q* / |q|^2`` row by row."""
 
@@ -41,64 +51,73 @@ def canonical(q: _F, out: _F, order: _Order) -> None:
 def angle(q: _F, out: _F, order: _Order) -> None:
     """``out[i]`` = the angle of ``q[i]`` in [0, pi]; ``out`` has ``q.shape[:-1]``."""
 
-def parse_euler_seq(seq: str) -> str:
-    """The scipy spelling of an Euler sequence; ``ValueError`` if it is not one."""
-
-def quat_to_euler(
-    q: _F, seq: str, out: _F, order: _Order, gimbal: Optional[NDArray[np.bool_]] = None
-) -> int:
-    """Euler angles (radians) into ``out`` (..., 3); the gimbal mask into ``gimbal`` (...) if
-    given. Returns the number of rows at gimbal lock."""
-
 def quat_to_matrix(q: _F, out: _F, order: _Order) -> None:
     """Rotation matrices into ``out`` (..., 3, 3), row-major."""
-
-def matrix_to_quat(
-    m: _F, out: _F, order: _Order, mode: Literal["plain", "nearest", "checked", "validate"], tol: float
-) -> Tuple[int, int]:
-    """Matrices (..., 3, 3) to quaternions; ``"checked"``: rotations within ``tol`` by Shepperd, the
-    others the nearest rotation (NaN for non-finite or det <= 0); ``"validate"`` writes nothing.
-    Returns (invalid rows, first invalid row or -1)."""
-
-def validity(q: _F, tol: float, out: NDArray[np.bool_], order: _Order) -> int:
-    """Mask of finite unit quaternions within ``tol`` into ``out``; returns the invalid count."""
-
-def euler_to_quat(angles: _F, seq: str, out: _F, order: _Order) -> None:
-    """Quaternions of Euler angles (radians, (..., 3))."""
 
 def quat_to_rotvec(q: _F, out: _F, order: _Order) -> None: ...
 def rotvec_to_quat(v: _F, out: _F, order: _Order) -> None: ...
 def quat_to_mrp(q: _F, out: _F, order: _Order) -> None: ...
 def mrp_to_quat(p: _F, out: _F, order: _Order) -> None: ...
+def one_as_matrix(q: _F, order: _Order) -> _F: ...
+def one_as_rotvec(q: _F, order: _Order) -> _F: ...
+def one_from_rotvec(v: _F, order: _Order) -> _F: ...
+def one_as_mrp(q: _F, order: _Order) -> _F: ...
+def one_from_mrp(p: _F, order: _Order) -> _F: ...
+
+# conversions
+def parse_euler_seq(seq: str) -> str:
+    """The scipy spelling of an Euler sequence; ``ValueError`` if it is not one."""
+
+def quat_to_euler(q: _F, out: _F, order: _Order, seq: str, gimbal: Optional[_B] = None) -> int:
+    """Euler angles (radians) into ``out`` (..., 3); the gimbal mask into ``gimbal`` (...) if
+    given. Returns the number of rows at gimbal lock."""
+
+def euler_to_quat(angles: _F, out: _F, order: _Order, seq: str) -> None:
+    """Quaternions of Euler angles (radians, (..., 3))."""
+
+def one_euler(angles: _F, order: _Order, seq: str) -> _F: ...
+def one_as_euler(q: _F, order: _Order, seq: str) -> Tuple[_F, bool]: ...
+def matrix_to_quat(
+    m: _F, out: _F, order: _Order, mode: Literal["checked", "nearest"], tol: float
+) -> Tuple[int, int]:
+    """Matrices (..., 3, 3) to quaternions; ``"checked"``: rotations within ``tol`` by Shepperd,
+    the others the nearest rotation (NaN for non-finite or det <= 0). Returns (invalid rows,
+    first invalid row or -1)."""
+
+def one_from_matrix(m: _F, order: _Order, tol: float) -> _F: ...
+def matrix_validity(m: _F, tol: float) -> Tuple[int, int]:
+    """(rows that are not rotations within ``tol``, the first of them or -1); nothing written."""
+
+def validity(q: _F, out: _B, order: _Order, tol: float) -> int:
+    """Mask of finite unit quaternions within ``tol`` into ``out``; returns the invalid count."""
+
 def quat_to_axis_angle(q: _F, axis_out: _F, angle_out: _F, order: _Order) -> None: ...
 def axis_angle_to_quat(axis: _F, angle: _F, out: _F, order: _Order) -> None: ...
+
+# interpolation, series, statistics
 def slerp(a: _F, b: _F, t: Union[float, _F], out: _F, order: _Order) -> None:
     """Pairwise slerp; ``t`` one value per row or one float for all."""
 
+def one_slerp(a: _F, b: _F, t: float, order: _Order) -> _F: ...
 def resample(
-    times: NDArray[np.int64], q: _F, new_times: NDArray[np.int64], out: _F, order: _Order,
+    times: _I,
+    q: _F,
+    new_times: _I,
+    out: _F,
+    order: _Order,
     method: Literal["slerp", "nlerp", "nearest"],
 ) -> int:
     """Keyframe resampling (int64 times, sorted); returns the rows outside the key range (NaN)."""
 
-def unflip(
-    q: _F, out: _F, order: _Order, state: Optional[Tuple[float, float, float, float]] = None
-) -> Tuple[int, Optional[Tuple[float, float, float, float]]]:
+def unflip(q: _F, out: _F, order: _Order, state: _State = None) -> Tuple[int, _State]:
     """Sign continuity; ``state``: the last reference row (wxyz) or None. Returns (flips, state)."""
 
 def mean(q: _F, out: _F, order: _Order, weights: Optional[_F] = None) -> bool:
     """Weighted Markley mean of all rows into ``out`` (4,); False (NaN ``out``) when undefined."""
 
 def angle_between(p: _F, q: _F, out: _F, order: _Order) -> None: ...
-def one(op: str, x: _F, order: _Order, tol: float = 1e-12) -> _F:
-    """Single-rotation fast path (float64, C-contiguous): ``as_matrix``, ``from_matrix``,
-    ``from_rotvec``, ``as_rotvec``, ``from_mrp``, ``as_mrp``."""
 
-def one_euler(angles: _F, seq: str, order: _Order) -> _F: ...
-def one_as_euler(q: _F, seq: str, order: _Order) -> Tuple[_F, bool]: ...
-def one2(op: Literal["multiply", "rotate"], a: _F, b: _F, order: _Order) -> _F: ...
-def one_slerp(a: _F, b: _F, t: float, order: _Order) -> _F: ...
-
+# threads
 def set_num_threads(n: int) -> None:
     """Threads for large calls (0: all cores)."""
 

@@ -1,4 +1,4 @@
-"""multiply, conjugate, inverse, normalize, canonical, rotate, angle, angle_between against scipy."""
+"""multiply, conjugate, inverse, normalize, canonical, rotate, angle, angle_between vs scipy."""
 
 import numpy as np
 import pytest
@@ -57,7 +57,9 @@ def test_multiply_is_q_then_p():
     """multiply(p, q) applies q first: rotate(multiply(p, q), v) == rotate(p, rotate(q, v))."""
     p, q = random_quats(50, 3), random_quats(50, 4)
     v = np.random.default_rng(5).normal(size=(50, 3))
-    np.testing.assert_allclose(qk.rotate(qk.multiply(p, q), v), qk.rotate(p, qk.rotate(q, v)), atol=1e-13)
+    np.testing.assert_allclose(
+        qk.rotate(qk.multiply(p, q), v), qk.rotate(p, qk.rotate(q, v)), atol=1e-13
+    )
 
 
 @pytest.mark.parametrize("one_side", ["p", "q"])
@@ -67,7 +69,9 @@ def test_multiply_one_against_many(order, dtype, one_side):
     p, q = (one, many) if one_side == "p" else (many, one)
     got = qk.multiply(p, q, order=order)
     assert got.shape == (37, 1, 4) and got.dtype == dtype
-    want = qk.multiply(np.broadcast_to(p, (37, 1, 4)).copy(), np.broadcast_to(q, (37, 1, 4)).copy(), order=order)
+    want = qk.multiply(
+        np.broadcast_to(p, (37, 1, 4)).copy(), np.broadcast_to(q, (37, 1, 4)).copy(), order=order
+    )
     np.testing.assert_allclose(got, want, atol=4 * tol(dtype))
 
 
@@ -109,8 +113,12 @@ def test_normalize(order, dtype):
     q = random_quats(N, 9, order, dtype) * np.linspace(1e-3, 1e3, N, dtype=dtype)[:, None]
     n = qk.normalize(q, order=order)
     assert n.dtype == dtype
-    np.testing.assert_allclose(np.linalg.norm(n.astype(np.float64), axis=-1), 1, atol=4 * tol(dtype))
-    np.testing.assert_allclose(n, q / np.linalg.norm(q, axis=-1, keepdims=True), atol=4 * tol(dtype))
+    np.testing.assert_allclose(
+        np.linalg.norm(n.astype(np.float64), axis=-1), 1, atol=4 * tol(dtype)
+    )
+    np.testing.assert_allclose(
+        n, q / np.linalg.norm(q, axis=-1, keepdims=True), atol=4 * tol(dtype)
+    )
     # overflow-safe
     big = np.array([[1e300, 1e300, 0.0, 0.0]])
     np.testing.assert_allclose(qk.normalize(big), [[2**-0.5, 2**-0.5, 0, 0]], rtol=1e-15)
@@ -125,7 +133,9 @@ def test_canonical_vs_scipy(order, dtype):
     want = from_xyzw(rot(q, order).as_quat(canonical=True), order)
     np.testing.assert_allclose(got, want, atol=4 * tol(dtype))
     # w == 0: the first non-zero of x, y, z is positive (exact sign flips).
-    edge = np.array([[0.0, -1.0, 0, 0], [0.0, 0.0, -1.0, 0.0], [0.0, 0.0, 0.0, -1.0], [0.0, 0.0, 1.0, -1.0]])
+    edge = np.array(
+        [[0.0, -1.0, 0, 0], [0.0, 0.0, -1.0, 0.0], [0.0, 0.0, 0.0, -1.0], [0.0, 0.0, 1.0, -1.0]]
+    )
     want = [[0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1], [0, 0, 1, -1]]
     np.testing.assert_array_equal(qk.canonical(edge), want)
 
@@ -223,7 +233,14 @@ def test_random_is_uniform():
 
 def test_is_valid(dtype):
     q = np.array(
-        [[1, 0, 0, 0], [0, 0, 0, 0], [np.nan, 0, 0, 1], [np.inf, 0, 0, 0], [0.6, 0.8, 0, 0], [2, 0, 0, 0]],
+        [
+            [1, 0, 0, 0],
+            [0, 0, 0, 0],
+            [np.nan, 0, 0, 1],
+            [np.inf, 0, 0, 0],
+            [0.6, 0.8, 0, 0],
+            [2, 0, 0, 0],
+        ],
         dtype=dtype,
     )
     np.testing.assert_array_equal(qk.is_valid(q), [True, False, False, False, True, False])

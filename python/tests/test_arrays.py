@@ -7,6 +7,8 @@ from conftest import random_quats
 import quatkit as qk
 
 UNARY = [qk.inverse, qk.normalize, qk.canonical, qk.conjugate]
+
+
 def euler(q, **k):
     return qk.as_euler(q, "zyx", **k)
 
@@ -135,7 +137,8 @@ def layouts(q):
 
 @pytest.mark.parametrize("f", FUNCS)
 @pytest.mark.parametrize(
-    "layout", ["strided", "fortran", "negative", "negative_cols", "readonly", "transposed", "broadcast"]
+    "layout",
+    ["strided", "fortran", "negative", "negative_cols", "readonly", "transposed", "broadcast"],
 )
 def test_layouts(f, layout):
     q = random_quats(9, 4)
@@ -322,10 +325,10 @@ def test_private_core_checks():
     with pytest.raises(ValueError, match="overlap"):
         rs.normalize(q, q, "wxyz")
     with pytest.raises(ValueError, match="shape"):
-        rs.compose_one(np.ones(8), False, q, np.empty((4, 4)), "wxyz")
+        rs.compose_one(np.ones(8), q, np.empty((4, 4)), "wxyz", False)
     with pytest.raises(ValueError, match="rows"):
         rs.compose(q, q[:3].copy(), np.empty((4, 4)), "wxyz")
     with pytest.raises(ValueError, match="rows"):
-        rs.quat_to_euler(q, "xyz", np.empty((4, 3)), "wxyz", np.empty(3, bool))
+        rs.quat_to_euler(q, np.empty((4, 3)), "wxyz", "xyz", np.empty(3, bool))
     with pytest.raises(TypeError):
-        rs.quat_to_euler(q, "xyz", np.empty((4, 3)), "wxyz", np.empty(4, np.int8))
+        rs.quat_to_euler(q, np.empty((4, 3)), "wxyz", "xyz", np.empty(4, np.int8))

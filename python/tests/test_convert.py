@@ -6,7 +6,7 @@ import warnings
 
 import numpy as np
 import pytest
-from conftest import from_xyzw, random_quats, rot, rot_angle_err, same_up_to_sign, tol, to_xyzw
+from conftest import from_xyzw, random_quats, rot, rot_angle_err, same_up_to_sign, to_xyzw, tol
 from scipy.spatial.transform import Rotation, Slerp
 
 import quatkit as qk
@@ -33,7 +33,11 @@ def near_pi_quats(n, seed, order, dtype):
 
 @pytest.mark.parametrize("band", ["uniform", "near_pi"])
 def test_as_matrix_vs_scipy(order, dtype, band):
-    q = random_quats(3000, 1, order, dtype) if band == "uniform" else near_pi_quats(3000, 2, order, dtype)
+    q = (
+        random_quats(3000, 1, order, dtype)
+        if band == "uniform"
+        else near_pi_quats(3000, 2, order, dtype)
+    )
     m = qk.as_matrix(q, order=order)
     assert m.shape == (3000, 3, 3) and m.dtype == dtype
     np.testing.assert_allclose(m, rot(q, order).as_matrix(), atol=4 * tol(dtype))
@@ -41,7 +45,11 @@ def test_as_matrix_vs_scipy(order, dtype, band):
 
 @pytest.mark.parametrize("band", ["uniform", "near_pi"])
 def test_from_matrix_vs_scipy(order, dtype, band):
-    q = random_quats(3000, 3, order, dtype) if band == "uniform" else near_pi_quats(3000, 4, order, dtype)
+    q = (
+        random_quats(3000, 3, order, dtype)
+        if band == "uniform"
+        else near_pi_quats(3000, 4, order, dtype)
+    )
     m = rot(q, order).as_matrix().astype(dtype)
     got = qk.from_matrix(m, order=order)
     assert got.shape == (3000, 4) and got.dtype == dtype
@@ -110,7 +118,9 @@ def test_from_euler_vs_scipy(seq, order, dtype):
     want = from_xyzw(Rotation.from_euler(seq, a.astype(np.float64)).as_quat(), order)
     np.testing.assert_allclose(same_up_to_sign(want, got), want, atol=4 * tol(dtype))
     deg = qk.from_euler(np.degrees(a.astype(np.float64)), seq, degrees=True, order=order)
-    np.testing.assert_allclose(same_up_to_sign(want, deg), want, atol=4 * tol(np.float64) + 4 * tol(dtype))
+    np.testing.assert_allclose(
+        same_up_to_sign(want, deg), want, atol=4 * tol(np.float64) + 4 * tol(dtype)
+    )
 
 
 def test_from_euler_bad():
@@ -342,7 +352,9 @@ def test_angle_between_vs_scipy(order, dtype):
 
 
 def test_is_valid():
-    q = np.array([[1.0, 0, 0, 0], [0, 0, 0, 0], [np.nan, 0, 0, 1], [1 + 1e-7, 0, 0, 0], [1.1, 0, 0, 0]])
+    q = np.array(
+        [[1.0, 0, 0, 0], [0, 0, 0, 0], [np.nan, 0, 0, 1], [1 + 1e-7, 0, 0, 0], [1.1, 0, 0, 0]]
+    )
     np.testing.assert_array_equal(qk.is_valid(q), [True, False, False, True, False])
     np.testing.assert_array_equal(qk.is_valid(q, tol=1e-9), [True, False, False, False, False])
     assert qk.is_valid(q[0]) == np.True_
@@ -360,7 +372,9 @@ def test_convert_vs_scipy():
     np.testing.assert_allclose(qk.convert(q, "quat", "quat:xyzw"), to_xyzw(q, "wxyz"))
     np.testing.assert_allclose(qk.convert(to_xyzw(q, "wxyz"), "quat:xyzw", "quat:wxyz"), q)
     np.testing.assert_allclose(qk.convert(q, "quat", "matrix"), r.as_matrix(), atol=1e-14)
-    np.testing.assert_allclose(qk.convert(q, "quat", "rotvec:deg"), r.as_rotvec(degrees=True), atol=1e-11)
+    np.testing.assert_allclose(
+        qk.convert(q, "quat", "rotvec:deg"), r.as_rotvec(degrees=True), atol=1e-11
+    )
     np.testing.assert_allclose(qk.convert(q, "quat", "mrp"), r.as_mrp(), atol=1e-14)
     e = qk.convert(r.as_matrix(), "matrix", "euler:ZYX:deg")
     np.testing.assert_allclose(e, r.as_euler("ZYX", degrees=True), atol=1e-9)
@@ -375,7 +389,10 @@ def test_convert_vs_scipy():
     np.testing.assert_allclose(e, Rotation.from_rotvec(v).as_euler("xyz"), atol=1e-12)
 
 
-@pytest.mark.parametrize("bad", ["quaternion", "quat:zyxw", "euler", "euler:ABC", "euler:xyz:rad", "rotvec:rad", "matrix:4"])
+@pytest.mark.parametrize(
+    "bad",
+    ["quaternion", "quat:zyxw", "euler", "euler:ABC", "euler:xyz:rad", "rotvec:rad", "matrix:4"],
+)
 def test_convert_unknown(bad):
     with pytest.raises(ValueError, match="valid:.*quat:xyzw"):
         qk.convert(qk.identity(), bad, "quat")

@@ -1,13 +1,22 @@
 """The examples in the docstrings run and give what they show; every public name is documented."""
 
 import doctest
+import sys
 
 import quatkit as qk
 
 
 def test_docstring_examples():
-    res = doctest.testmod(qk, optionflags=doctest.NORMALIZE_WHITESPACE)
-    assert res.attempted > 10 and res.failed == 0
+    # The package docstring and every module that defines a public name.
+    names = {getattr(getattr(qk, name), "__module__", "") for name in qk.__all__}
+    modules = {qk} | {sys.modules[n] for n in names if n.startswith("quatkit.")}
+    assert len(modules) > 5
+    attempted = 0
+    for m in sorted(modules, key=lambda m: m.__name__):
+        res = doctest.testmod(m, optionflags=doctest.NORMALIZE_WHITESPACE)
+        assert res.failed == 0, m.__name__
+        attempted += res.attempted
+    assert attempted > 10
 
 
 def test_public_names_documented():

@@ -24,7 +24,9 @@ def scipy_euler(q, order, seq, degrees=False):
 
 def rotation_err(angles, seq, q, order, degrees=False):
     """Angle between the rotation of our Euler angles (built by scipy) and the quaternion."""
-    r = Rotation.from_euler(seq, np.asarray(angles, dtype=np.float64).reshape(-1, 3), degrees=degrees)
+    r = Rotation.from_euler(
+        seq, np.asarray(angles, dtype=np.float64).reshape(-1, 3), degrees=degrees
+    )
     return (r.inv() * rot(q, order)).magnitude()
 
 
@@ -70,7 +72,9 @@ def test_as_euler_gimbal(seq, order):
     rows = []
     for m in mids:
         for d in [0.0, 1e-12, -1e-9, 1e-6]:
-            ang = np.stack([first, np.full_like(first, m + d), rng.uniform(-np.pi, np.pi, 50)], axis=-1)
+            ang = np.stack(
+                [first, np.full_like(first, m + d), rng.uniform(-np.pi, np.pi, 50)], axis=-1
+            )
             rows.append(Rotation.from_euler(seq, ang).as_quat())
     q = from_xyzw(np.concatenate(rows), order)
     with warnings.catch_warnings():
@@ -114,7 +118,9 @@ def test_gimbal_warning_once_per_call():
 def test_as_euler_degrees(order):
     q = random_quats(100, 3, order)
     np.testing.assert_allclose(
-        qk.as_euler(q, "ZYX", degrees=True, order=order), scipy_euler(q, order, "ZYX", degrees=True), atol=1e-10
+        qk.as_euler(q, "ZYX", degrees=True, order=order),
+        scipy_euler(q, order, "ZYX", degrees=True),
+        atol=1e-10,
     )
 
 
@@ -148,7 +154,9 @@ def test_as_euler_single_and_nd(order):
     q = random_quats(24, 6, order).reshape(2, 3, 4, 4)
     got = qk.as_euler(q, "zxz", order=order)
     assert got.shape == (2, 3, 4, 3)
-    np.testing.assert_array_equal(got.reshape(-1, 3), qk.as_euler(q.reshape(-1, 4), "zxz", order=order))
+    np.testing.assert_array_equal(
+        got.reshape(-1, 3), qk.as_euler(q.reshape(-1, 4), "zxz", order=order)
+    )
     one = qk.as_euler(q[0, 0, 0], "zxz", order=order)
     assert one.shape == (3,)
     np.testing.assert_allclose(one, got[0, 0, 0], rtol=0, atol=1e-15)

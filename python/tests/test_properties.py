@@ -52,7 +52,11 @@ def test_rotate_preserves_norm_and_matches_scipy(q, order):
 def test_inverse_angle_canonical(q, order):
     qn = qk.normalize(q, order=order)
     np.testing.assert_allclose(qk.angle(qn, order=order), rot(q, order).magnitude(), atol=1e-13)
-    np.testing.assert_allclose(qk.angle(qk.inverse(qn, order=order), order=order), qk.angle(qn, order=order), atol=1e-15)
+    np.testing.assert_allclose(
+        qk.angle(qk.inverse(qn, order=order), order=order), qk.angle(qn, order=order), atol=1e-15
+    )
     c = qk.canonical(qn, order=order)
-    np.testing.assert_allclose(c, from_xyzw(rot(qn, order).as_quat(canonical=True), order), atol=1e-15)
+    np.testing.assert_allclose(
+        c, from_xyzw(rot(qn, order).as_quat(canonical=True), order), atol=1e-15
+    )
     np.testing.assert_array_equal(qk.canonical(-c, order=order), c)

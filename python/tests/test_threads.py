@@ -66,7 +66,9 @@ def test_threads_identical(small_threshold, n, dt):
 def test_default_threads_all_cores():
     code = "import quatkit as qk, os; print(qk.get_num_threads(), os.cpu_count())"
     env = {k: v for k, v in os.environ.items() if k != "QUATKIT_NUM_THREADS"}
-    out = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, check=True)
+    out = subprocess.run(
+        [sys.executable, "-c", code], env=env, capture_output=True, text=True, check=True
+    )
     got, cores = map(int, out.stdout.split())
     assert got == rs.default_num_threads() >= 1
     assert got == len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else got == cores
@@ -76,11 +78,17 @@ def test_default_threads_all_cores():
 def test_env_var():
     code = "import quatkit as qk; print(qk.get_num_threads())"
     env = dict(os.environ, QUATKIT_NUM_THREADS="3")
-    out = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, check=True)
+    out = subprocess.run(
+        [sys.executable, "-c", code], env=env, capture_output=True, text=True, check=True
+    )
     assert out.stdout.strip() == "3"
     env["QUATKIT_NUM_THREADS"] = "many"
     out = subprocess.run(
-        [sys.executable, "-W", "always", "-c", code], env=env, capture_output=True, text=True, check=True
+        [sys.executable, "-W", "always", "-c", code],
+        env=env,
+        capture_output=True,
+        text=True,
+        check=True,
     )
     assert out.stdout.strip() == str(rs.default_num_threads())
     assert "QUATKIT_NUM_THREADS" in out.stderr

@@ -1,9 +1,9 @@
 //! Borrowing numpy arrays as row slices, with the checks that keep the kernels safe: dtype,
-//! C-contiguity, the trailing shape, writability, no overlap between an output and the inputs.
+//! C-contiguity, whole rows, writability, no overlap between an output and the inputs.
 //!
-//! The Python layer (`quatkit/__init__.py`) already gives C-contiguous arrays of one float dtype
-//! with the right shapes; these checks are the last line, so a direct call of `_quatkit` with bad
-//! arguments is an exception, never undefined behaviour.
+//! These are the checks of the buffers, not of the user's arguments: `quatkit` has already
+//! broadcast, converted and shape-checked them, so they fail only on a direct call of
+//! `_quatkit`, and then as an exception, never as undefined behaviour.
 
 use numpy::{
     Element, PyArrayDyn, PyArrayMethods, PyReadonlyArrayDyn, PyReadwriteArrayDyn,
@@ -11,61 +11,76 @@ use numpy::{
 };
 use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
-use quat_core::batch::Order;
+use quat_core::Real;
 
-/// Parses `"wxyz"` / `"xyzw"`.
-pub fn order(s: &str) -> PyResult<Order> {
-    match s {
-        "wxyz" => Ok(Order::Wxyz),
-        "xyzw" => Ok(Order::Xyzw),
-        _ => Err(PyValueError::new_err(format!(
-            "order must be 'wxyz' or 'xyzw', got {s:?}"
-        ))),
+/// The float types the kernels run on: numpy's float32 and float64.
+pub trait Float: Real + Element {}
+impl Float for f32 {}
+impl Float for f64 {}
+
+/// The float dtype of the arrays of one call, read from its first array.
+pub enum Dtype {
+    F32,
+    F64,
+}
+
+/// The dtype of `a`: float32 or float64, else a `TypeError`.
+pub fn dtype(a: &Bound<'_, PyAny>, name: &str) -> PyResult<Dtype> {
+    if a.cast::<PyArrayDyn<f64>>().is_ok() {
+        Ok(Dtype::F64)
+    } else if a.cast::<PyArrayDyn<f32>>().is_ok() {
+        Ok(Dtype::F32)
+    } else {
+        Err(PyTypeError::new_err(format!(
+            "`{name}` must be a numpy array of float32 or float64"
+        )))
     }
 }
 
 fn shape_str(shape: &[usize]) -> String {
     match shape {
         [a] => format!("({a},)"),
-        _ => format!(
-            "({})",
-            shape
-                .iter()
-                .map(|d| d.to_string())
-                .collect::<Vec<_>>()
-                .join(", ")
-        ),
+        _ => {
+            let dims: Vec<String> = shape.iter().map(|d| d.to_string()).collect();
+            format!("({})", dims.join(", "))
+        }
     }
 }
 
-fn expected_str(last: usize) -> String {
-    if last == 1 {
-        "(...)".to_string()
-    } else {
-        format!("(..., {last})")
+/// The trailing dimensions of an array of rows of `n` values: `(3, 3)` for matrices, none for
+/// one value per row.
+fn row_shape(n: usize) -> &'static [usize] {
+    match n {
+        1 => &[],
+        3 => &[3],
+        4 => &[4],
+        9 => &[3, 3],
+        _ => unreachable!("no kernel has rows of {n}"),
     }
 }
 
-fn typed<'a, 'py, T: Element>(
+/// `a` as an array of `T` whose shape ends in the row shape of `N`, C-contiguous.
+fn typed<'a, 'py, T: Element, const N: usize>(
     a: &'a Bound<'py, PyAny>,
     name: &str,
 ) -> PyResult<&'a Bound<'py, PyArrayDyn<T>>> {
-    a.cast::<PyArrayDyn<T>>().map_err(|_| {
+    let a = a.cast::<PyArrayDyn<T>>().map_err(|_| {
         PyTypeError::new_err(format!(
             "`{name}` must be a numpy array of {}",
             std::any::type_name::<T>()
                 .replace("f64", "float64")
                 .replace("f32", "float32")
         ))
-    })
-}
-
-fn check<T: Element>(a: &Bound<'_, PyArrayDyn<T>>, name: &str, last: usize) -> PyResult<()> {
-    let shape = a.shape();
-    if last > 1 && shape.last() != Some(&last) {
+    })?;
+    let (shape, tail) = (a.shape(), row_shape(N));
+    if !shape.ends_with(tail) {
+        let dims: Vec<String> = tail.iter().map(|d| d.to_string()).collect();
+        let expected = match tail {
+            [] => "(...)".to_string(),
+            _ => format!("(..., {})", dims.join(", ")),
+        };
         return Err(PyValueError::new_err(format!(
-            "`{name}` must have shape {}, got {}",
-            expected_str(last),
+            "`{name}` must have shape {expected}, got {}",
             shape_str(shape)
         )));
     }
@@ -74,105 +89,55 @@ fn check<T: Element>(a: &Bound<'_, PyArrayDyn<T>>, name: &str, last: usize) -> P
             "`{name}` must be C-contiguous"
         )));
     }
-    Ok(())
+    Ok(a)
 }
 
-/// `a` borrowed read-only; its shape must end in `last` (any shape when `last == 1`).
-pub fn ro<'py, T: Element>(
+/// `a` borrowed read-only, rows of `N` values (see [`rows`]).
+pub fn read<'py, T: Element, const N: usize>(
     a: &Bound<'py, PyAny>,
     name: &str,
-    last: usize,
 ) -> PyResult<PyReadonlyArrayDyn<'py, T>> {
-    let a = typed::<T>(a, name)?;
-    check(a, name, last)?;
-    a.try_readonly()
+    typed::<T, N>(a, name)?
+        .try_readonly()
         .map_err(|e| PyValueError::new_err(format!("`{name}`: {e}")))
 }
 
-/// `a` borrowed writable (it must not be an input of the same call).
-pub fn rw<'py, T: Element>(
+/// `a` borrowed writable (it must not be an input of the same call), rows of `N` values.
+pub fn write<'py, T: Element, const N: usize>(
     a: &Bound<'py, PyAny>,
     name: &str,
-    last: usize,
 ) -> PyResult<PyReadwriteArrayDyn<'py, T>> {
-    let a = typed::<T>(a, name)?;
-    check(a, name, last)?;
-    a.try_readwrite().map_err(|e| {
+    typed::<T, N>(a, name)?.try_readwrite().map_err(|e| {
         PyValueError::new_err(format!(
             "`{name}` must be writable and must not overlap an input ({e})"
         ))
     })
 }
 
-/// The data of a checked read-only array as rows of `N`.
-pub fn rows<'a, T: Element, const N: usize>(
-    a: &'a PyReadonlyArrayDyn<'_, T>,
-    name: &str,
-) -> PyResult<&'a [[T; N]]> {
-    let s = a
-        .as_slice()
-        .map_err(|e| PyValueError::new_err(format!("`{name}`: {e}")))?;
-    let (r, rest) = s.as_chunks::<N>();
-    if !rest.is_empty() {
-        return Err(PyValueError::new_err(format!(
-            "`{name}` must have shape (..., {N})"
-        )));
-    }
-    Ok(r)
+/// The rows of a borrowed array; whole rows, as [`read`] checked the trailing shape.
+pub fn rows<'a, T: Element, const N: usize>(a: &'a PyReadonlyArrayDyn<'_, T>) -> &'a [[T; N]] {
+    let s = a.as_slice().expect("checked C-contiguous");
+    s.as_chunks::<N>().0
 }
 
-/// The data of a checked writable array as rows of `N`.
+/// The rows of a writable borrowed array (see [`rows`]).
 pub fn rows_mut<'a, T: Element, const N: usize>(
     a: &'a mut PyReadwriteArrayDyn<'_, T>,
+) -> &'a mut [[T; N]] {
+    let s = a.as_slice_mut().expect("checked C-contiguous");
+    s.as_chunks_mut::<N>().0
+}
+
+/// One row given as an array of `N` elements (shape `(N,)` or any other of `N` elements).
+pub fn one_row<T: Element + Copy, const N: usize>(
+    a: &PyReadonlyArrayDyn<'_, T>,
     name: &str,
-) -> PyResult<&'a mut [[T; N]]> {
-    let s = a
-        .as_slice_mut()
-        .map_err(|e| PyValueError::new_err(format!("`{name}`: {e}")))?;
-    let (r, rest) = s.as_chunks_mut::<N>();
-    if !rest.is_empty() {
-        return Err(PyValueError::new_err(format!(
-            "`{name}` must have shape (..., {N})"
-        )));
-    }
-    Ok(r)
-}
-
-/// The data of a checked read-only array as a flat slice.
-pub fn flat<'a, T: Element>(a: &'a PyReadonlyArrayDyn<'_, T>, name: &str) -> PyResult<&'a [T]> {
-    a.as_slice()
-        .map_err(|e| PyValueError::new_err(format!("`{name}`: {e}")))
-}
-
-/// The data of a checked writable array as a flat slice.
-pub fn flat_mut<'a, T: Element>(
-    a: &'a mut PyReadwriteArrayDyn<'_, T>,
-    name: &str,
-) -> PyResult<&'a mut [T]> {
-    a.as_slice_mut()
-        .map_err(|e| PyValueError::new_err(format!("`{name}`: {e}")))
-}
-
-/// One quaternion given as an array of shape `(4,)`.
-pub fn one_quat<T: Element + Copy>(a: &PyReadonlyArrayDyn<'_, T>, name: &str) -> PyResult<[T; 4]> {
-    let s = flat(a, name)?;
-    <[T; 4]>::try_from(s).map_err(|_| {
+) -> PyResult<[T; N]> {
+    let s = a.as_slice().expect("checked C-contiguous");
+    <[T; N]>::try_from(s).map_err(|_| {
         PyValueError::new_err(format!(
-            "`{name}` must have shape (4,), got {}",
+            "`{name}` must have shape ({N},), got {}",
             shape_str(a.shape())
         ))
     })
-}
-
-/// The float dtype of `a`: true for float64, false for float32, else a `TypeError`.
-pub fn is_f64(a: &Bound<'_, PyAny>, name: &str) -> PyResult<bool> {
-    if a.cast::<PyArrayDyn<f64>>().is_ok() {
-        Ok(true)
-    } else if a.cast::<PyArrayDyn<f32>>().is_ok() {
-        Ok(false)
-    } else {
-        Err(PyTypeError::new_err(format!(
-            "`{name}` must be a numpy array of float32 or float64"
-        )))
-    }
 }

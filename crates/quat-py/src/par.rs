@@ -9,13 +9,17 @@
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::sync::{Arc, Mutex, OnceLock};
 
-use pyo3::exceptions::{PyRuntimeError, PyValueError};
+use pyo3::exceptions::PyRuntimeError;
 use pyo3::prelude::*;
 use quat_core::batch::BatchError;
 use rayon::prelude::*;
 
-/// Chunk boundaries fall on multiples of this many rows (a multiple of every kernel's lane group).
+use crate::error::{batch_err, panic_err};
+
+/// Chunk boundaries fall on multiples of this many rows, so every kernel sees the lane groups of
+/// a one-thread call: the bits do not depend on the thread count.
 pub const ALIGN: usize = 64;
+const _: () = assert!(ALIGN.is_multiple_of(quat_core::batch::MAX_GROUP_ROWS));
 
 /// Rows below which a call stays on the calling thread (the default of the threshold).
 pub const DEFAULT_MIN_PARALLEL_ROWS: usize = 65_536;
@@ -195,20 +199,6 @@ fn chunk_rows(n: usize, threads: usize) -> usize {
     let pieces = (threads * 4).max(1);
     let c = n.div_ceil(pieces).max(MIN_CHUNK);
     c.div_ceil(ALIGN) * ALIGN
-}
-
-/// A batch error as a Python `ValueError`.
-pub fn batch_err(e: BatchError) -> PyErr {
-    PyValueError::new_err(e.to_string())
-}
-
-fn panic_err(p: Box<dyn std::any::Any + Send>) -> PyErr {
-    let msg = p
-        .downcast_ref::<&str>()
-        .map(|s| s.to_string())
-        .or_else(|| p.downcast_ref::<String>().cloned())
-        .unwrap_or_else(|| "unknown panic".to_string());
-    PyRuntimeError::new_err(format!("quatkit internal error (Rust panic): {msg}"))
 }
 
 /// Runs `f` once on the calling thread (for kernels that walk a whole series, such as `resample`,

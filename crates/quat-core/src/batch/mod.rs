@@ -58,7 +58,8 @@ pub(crate) const LANES: usize = 16;
 /// splits a batch only at multiples of it gives every kernel the groups of one whole call, so the
 /// bits do not depend on the split.
 pub const MAX_GROUP_ROWS: usize = interp::GROUP;
-const _: () = assert!(MAX_GROUP_ROWS % LANES == 0 && MAX_GROUP_ROWS % interp::GROUP == 0);
+const _: () =
+    assert!(MAX_GROUP_ROWS.is_multiple_of(LANES) && MAX_GROUP_ROWS.is_multiple_of(interp::GROUP));
 
 /// The storage order of the four components of a quaternion row.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]

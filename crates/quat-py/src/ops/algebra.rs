@@ -1,0 +1,131 @@
+//! Products and rotations of vectors: row by row, one quaternion against many rows, and one
+//! float64 pair.
+
+use pyo3::prelude::*;
+use quat_core::batch::{self, Order};
+use quat_core::Quat;
+
+use super::{map, map2, row, single};
+use crate::arrays::{dtype, one_row, read, Dtype, Float};
+use crate::conversion::OrderArg;
+
+/// `out = p * q` row by row (Hamilton product), all three in `order`.
+#[pyfunction]
+pub fn compose(
+    py: Python<'_>,
+    p: &Bound<'_, PyAny>,
+    q: &Bound<'_, PyAny>,
+    out: &Bound<'_, PyAny>,
+    order: OrderArg,
+) -> PyResult<()> {
+    let o = order.0;
+    let (p, q) = ((p, "p"), (q, "q"));
+    match dtype(p.0, "p")? {
+        Dtype::F64 => {
+            map2::<f64, 4, 4, 4>(py, p, q, out, |p, q, r| batch::compose(p, o, q, o, r, o))
+        }
+        Dtype::F32 => {
+            map2::<f32, 4, 4, 4>(py, p, q, out, |p, q, r| batch::compose(p, o, q, o, r, o))
+        }
+    }
+}
+
+/// The one quaternion of a `(4,)` array.
+fn one_quat<T: Float>(a: &Bound<'_, PyAny>, name: &str, o: Order) -> PyResult<Quat<T>> {
+    Ok(o.load(&one_row::<T, 4>(&read::<T, 4>(a, name)?, name)?))
+}
+
+fn compose_one_t<T: Float>(
+    py: Python<'_>,
+    (p, q, out): (&Bound<'_, PyAny>, &Bound<'_, PyAny>, &Bound<'_, PyAny>),
+    o: Order,
+    p_first: bool,
+) -> PyResult<()> {
+    let p1 = one_quat::<T>(p, "p", o)?;
+    map::<T, 4, 4>(py, (q, "q"), out, |q, r| {
+        batch::compose_one(p1, p_first, q, o, r, o)
+    })
+}
+
+/// `out = p * q[i]` (`p_first = false`) or `out = q[i] * p` (`p_first = true`) for one `p` of
+/// shape `(4,)`.
+#[pyfunction]
+pub fn compose_one(
+    py: Python<'_>,
+    p: &Bound<'_, PyAny>,
+    q: &Bound<'_, PyAny>,
+    out: &Bound<'_, PyAny>,
+    order: OrderArg,
+    p_first: bool,
+) -> PyResult<()> {
+    match dtype(q, "q")? {
+        Dtype::F64 => compose_one_t::<f64>(py, (p, q, out), order.0, p_first),
+        Dtype::F32 => compose_one_t::<f32>(py, (p, q, out), order.0, p_first),
+    }
+}
+
+/// `out[i] = q[i] v[i] q[i]*`.
+#[pyfunction]
+pub fn rotate(
+    py: Python<'_>,
+    q: &Bound<'_, PyAny>,
+    v: &Bound<'_, PyAny>,
+    out: &Bound<'_, PyAny>,
+    order: OrderArg,
+) -> PyResult<()> {
+    let o = order.0;
+    let (q, v) = ((q, "q"), (v, "v"));
+    match dtype(q.0, "q")? {
+        Dtype::F64 => map2::<f64, 4, 3, 3>(py, q, v, out, |q, v, r| batch::rotate(q, o, v, r)),
+        Dtype::F32 => map2::<f32, 4, 3, 3>(py, q, v, out, |q, v, r| batch::rotate(q, o, v, r)),
+    }
+}
+
+fn rotate_by_one_t<T: Float>(
+    py: Python<'_>,
+    (q, v, out): (&Bound<'_, PyAny>, &Bound<'_, PyAny>, &Bound<'_, PyAny>),
+    o: Order,
+) -> PyResult<()> {
+    let q1 = one_quat::<T>(q, "q", o)?;
+    map::<T, 3, 3>(py, (v, "v"), out, |v, r| batch::rotate_by_one(q1, v, r))
+}
+
+/// `out[i] = R v[i]` for one quaternion `q` of shape `(4,)`.
+#[pyfunction]
+pub fn rotate_by_one(
+    py: Python<'_>,
+    q: &Bound<'_, PyAny>,
+    v: &Bound<'_, PyAny>,
+    out: &Bound<'_, PyAny>,
+    order: OrderArg,
+) -> PyResult<()> {
+    match dtype(v, "v")? {
+        Dtype::F64 => rotate_by_one_t::<f64>(py, (q, v, out), order.0),
+        Dtype::F32 => rotate_by_one_t::<f32>(py, (q, v, out), order.0),
+    }
+}
+
+/// [`compose`] of one float64 pair.
+#[pyfunction]
+pub fn one_multiply<'py>(
+    py: Python<'py>,
+    p: &Bound<'py, PyAny>,
+    q: &Bound<'py, PyAny>,
+    order: OrderArg,
+) -> PyResult<Bound<'py, PyAny>> {
+    let o = order.0;
+    let (p, q) = (row::<4>(p, "p")?, row::<4>(q, "q")?);
+    single::<4>(py, &[4], |r| batch::compose(&[p], o, &[q], o, r, o))
+}
+
+/// [`rotate`] of one float64 quaternion and vector.
+#[pyfunction]
+pub fn one_rotate<'py>(
+    py: Python<'py>,
+    q: &Bound<'py, PyAny>,
+    v: &Bound<'py, PyAny>,
+    order: OrderArg,
+) -> PyResult<Bound<'py, PyAny>> {
+    let (q, v) = (row::<4>(q, "q")?, row::<3>(v, "v")?);
+    single::<3>(py, &[3], |r| batch::rotate(&[q], order.0, &[v], r))
+}

@@ -1,0 +1,276 @@
+//! Conversions that do not fit the one-in/one-out table: Euler angles (a sequence, a gimbal
+//! mask), matrices (the checked conversion), axis-angle (two arrays), and the validity masks.
+
+use pyo3::prelude::*;
+use quat_core::batch::{self, MatrixCheck, Order};
+use quat_core::EulerSeq;
+
+use super::{map, map2, new_array, row, single};
+use crate::arrays::{dtype, read, rows, rows_mut, write, Dtype, Float};
+use crate::conversion::{EulerSeqArg, MatrixMode, OrderArg};
+use crate::error::batch_err;
+use crate::par;
+
+/// The canonical (scipy) spelling of an Euler sequence; `ValueError` if it is not one.
+#[pyfunction]
+pub fn parse_euler_seq(seq: EulerSeqArg) -> String {
+    seq.0.to_string()
+}
+
+fn quat_to_euler_t<T: Float>(
+    py: Python<'_>,
+    (q, out, gimbal): (&Bound<'_, PyAny>, &Bound<'_, PyAny>, Option<&mut [bool]>),
+    o: Order,
+    s: EulerSeq,
+) -> PyResult<usize> {
+    let qa = read::<T, 4>(q, "q")?;
+    let mut oa = write::<T, 3>(out, "out")?;
+    let outs = (rows_mut(&mut oa), gimbal);
+    let counts = par::run(py, rows(&qa), outs, |q, (out, g)| {
+        batch::quat_to_euler(q, o, s, out, g)
+    })?;
+    Ok(counts.into_iter().sum())
+}
+
+/// `out[i]` = the Euler angles (radians) of `q[i]` in convention `seq`; `gimbal[i]` (a bool array,
+/// optional) whether row `i` is at gimbal lock. Returns the number of locked rows.
+#[pyfunction]
+#[pyo3(signature = (q, out, order, seq, gimbal=None))]
+pub fn quat_to_euler(
+    py: Python<'_>,
+    q: &Bound<'_, PyAny>,
+    out: &Bound<'_, PyAny>,
+    order: OrderArg,
+    seq: EulerSeqArg,
+    gimbal: Option<&Bound<'_, PyAny>>,
+) -> PyResult<usize> {
+    let mut ga = gimbal.map(|g| write::<bool, 1>(g, "gimbal")).transpose()?;
+    let g = ga
+        .as_mut()
+        .map(|g| rows_mut::<bool, 1>(g).as_flattened_mut());
+    match dtype(q, "q")? {
+        Dtype::F64 => quat_to_euler_t::<f64>(py, (q, out, g), order.0, seq.0),
+        Dtype::F32 => quat_to_euler_t::<f32>(py, (q, out, g), order.0, seq.0),
+    }
+}
+
+/// `out[i]` = the quaternion of the Euler angles `angles[i]` (radians) in convention `seq`.
+#[pyfunction]
+pub fn euler_to_quat(
+    py: Python<'_>,
+    angles: &Bound<'_, PyAny>,
+    out: &Bound<'_, PyAny>,
+    order: OrderArg,
+    seq: EulerSeqArg,
+) -> PyResult<()> {
+    let (o, s, a) = (order.0, seq.0, (angles, "angles"));
+    match dtype(angles, "angles")? {
+        Dtype::F64 => map::<f64, 3, 4>(py, a, out, |a, r| batch::euler_to_quat(a, s, r, o)),
+        Dtype::F32 => map::<f32, 3, 4>(py, a, out, |a, r| batch::euler_to_quat(a, s, r, o)),
+    }
+}
+
+/// [`euler_to_quat`] of one float64 triple of angles.
+#[pyfunction]
+pub fn one_euler<'py>(
+    py: Python<'py>,
+    angles: &Bound<'py, PyAny>,
+    order: OrderArg,
+    seq: EulerSeqArg,
+) -> PyResult<Bound<'py, PyAny>> {
+    let a = row::<3>(angles, "angles")?;
+    single::<4>(py, &[4], |r| batch::euler_to_quat(&[a], seq.0, r, order.0))
+}
+
+/// [`quat_to_euler`] of one float64 quaternion: the angles and whether it is at gimbal lock.
+#[pyfunction]
+pub fn one_as_euler<'py>(
+    py: Python<'py>,
+    q: &Bound<'py, PyAny>,
+    order: OrderArg,
+    seq: EulerSeqArg,
+) -> PyResult<(Bound<'py, PyAny>, bool)> {
+    let q = row::<4>(q, "q")?;
+    let mut a = [[0.0; 3]];
+    let locked = batch::quat_to_euler(&[q], order.0, seq.0, &mut a, None).map_err(batch_err)?;
+    Ok((new_array(py, a[0], &[3])?, locked > 0))
+}
+
+/// The checks of the chunks of one call as `(invalid rows, first invalid row or -1)`.
+fn fold(parts: Vec<(MatrixCheck, usize)>) -> (usize, i64) {
+    let (mut bad, mut first, mut base) = (0, None, 0);
+    for (c, len) in parts {
+        first = first.or(c.first_invalid.map(|f| base + f));
+        bad += c.invalid;
+        base += len;
+    }
+    (bad, first.map_or(-1, |f| f as i64))
+}
+
+fn matrix_to_quat_t<T: Float>(
+    py: Python<'_>,
+    (m, out): (&Bound<'_, PyAny>, &Bound<'_, PyAny>),
+    o: Order,
+    mode: MatrixMode,
+    tol: T,
+) -> PyResult<(usize, i64)> {
+    let ma = read::<T, 9>(m, "m")?;
+    let mut oa = write::<T, 4>(out, "out")?;
+    let (mi, oo) = (rows(&ma), rows_mut(&mut oa));
+    let parts = match mode {
+        MatrixMode::Nearest => {
+            par::run(py, mi, oo, |m, r| batch::matrix_to_quat_nearest(m, r, o))?;
+            return Ok((0, -1));
+        }
+        MatrixMode::Checked => par::run(py, mi, oo, |m, r| {
+            Ok((batch::matrix_to_quat_checked(m, tol, r, o)?, m.len()))
+        })?,
+    };
+    Ok(fold(parts))
+}
+
+/// Matrices (..., 3, 3) to quaternions, `mode` `"checked"` (see
+/// [`batch::matrix_to_quat_checked`]) or `"nearest"` (every row the nearest rotation). Returns
+/// `(invalid rows, first invalid row or -1)`; `(0, -1)` for `"nearest"`.
+#[pyfunction]
+pub fn matrix_to_quat(
+    py: Python<'_>,
+    m: &Bound<'_, PyAny>,
+    out: &Bound<'_, PyAny>,
+    order: OrderArg,
+    mode: MatrixMode,
+    tol: f64,
+) -> PyResult<(usize, i64)> {
+    match dtype(m, "m")? {
+        Dtype::F64 => matrix_to_quat_t::<f64>(py, (m, out), order.0, mode, tol),
+        Dtype::F32 => matrix_to_quat_t::<f32>(py, (m, out), order.0, mode, tol as f32),
+    }
+}
+
+/// [`matrix_to_quat`] `"checked"` of one float64 matrix.
+#[pyfunction]
+pub fn one_from_matrix<'py>(
+    py: Python<'py>,
+    m: &Bound<'py, PyAny>,
+    order: OrderArg,
+    tol: f64,
+) -> PyResult<Bound<'py, PyAny>> {
+    let m = row::<9>(m, "m")?;
+    single::<4>(py, &[4], |r| {
+        batch::matrix_to_quat_checked(&[m], tol, r, order.0).map(|_| ())
+    })
+}
+
+fn matrix_validity_t<T: Float>(
+    py: Python<'_>,
+    m: &Bound<'_, PyAny>,
+    tol: T,
+) -> PyResult<(usize, i64)> {
+    let ma = read::<T, 9>(m, "m")?;
+    let mi = rows(&ma);
+    let mut mask = vec![false; mi.len()];
+    let parts = par::run(py, mi, mask.as_mut_slice(), |m, mask| {
+        let invalid = batch::matrix_validity(m, tol, mask)?;
+        let first_invalid = mask.iter().position(|ok| !ok);
+        Ok((
+            MatrixCheck {
+                invalid,
+                first_invalid,
+            },
+            m.len(),
+        ))
+    })?;
+    Ok(fold(parts))
+}
+
+/// Whether the matrices (..., 3, 3) are rotations within `tol` (nothing converted). Returns
+/// `(invalid rows, first invalid row or -1)`.
+#[pyfunction]
+pub fn matrix_validity(py: Python<'_>, m: &Bound<'_, PyAny>, tol: f64) -> PyResult<(usize, i64)> {
+    match dtype(m, "m")? {
+        Dtype::F64 => matrix_validity_t::<f64>(py, m, tol),
+        Dtype::F32 => matrix_validity_t::<f32>(py, m, tol as f32),
+    }
+}
+
+fn validity_t<T: Float>(
+    py: Python<'_>,
+    q: &Bound<'_, PyAny>,
+    mask: &mut [bool],
+    o: Order,
+    tol: T,
+) -> PyResult<usize> {
+    let qa = read::<T, 4>(q, "q")?;
+    let n = par::run(py, rows(&qa), mask, |q, m| batch::validity(q, o, tol, m))?;
+    Ok(n.into_iter().sum())
+}
+
+/// `out[i]` = whether `q[i]` is a finite unit quaternion within `tol`; returns the invalid count.
+#[pyfunction]
+pub fn validity(
+    py: Python<'_>,
+    q: &Bound<'_, PyAny>,
+    out: &Bound<'_, PyAny>,
+    order: OrderArg,
+    tol: f64,
+) -> PyResult<usize> {
+    let mut ma = write::<bool, 1>(out, "out")?;
+    let mask = rows_mut::<bool, 1>(&mut ma).as_flattened_mut();
+    match dtype(q, "q")? {
+        Dtype::F64 => validity_t::<f64>(py, q, mask, order.0, tol),
+        Dtype::F32 => validity_t::<f32>(py, q, mask, order.0, tol as f32),
+    }
+}
+
+fn quat_to_axis_angle_t<T: Float>(
+    py: Python<'_>,
+    (q, axis_out, angle_out): (&Bound<'_, PyAny>, &Bound<'_, PyAny>, &Bound<'_, PyAny>),
+    o: Order,
+) -> PyResult<()> {
+    let qa = read::<T, 4>(q, "q")?;
+    let mut aa = write::<T, 3>(axis_out, "axis_out")?;
+    let mut ta = write::<T, 1>(angle_out, "angle_out")?;
+    let outs = (
+        rows_mut(&mut aa),
+        rows_mut::<T, 1>(&mut ta).as_flattened_mut(),
+    );
+    par::run(py, rows(&qa), outs, |q, (a, t)| {
+        batch::quat_to_axis_angle(q, o, a, t)
+    })?;
+    Ok(())
+}
+
+/// `axis_out[i]`, `angle_out[i]` = the unit axis and angle (radians) of `q[i]`.
+#[pyfunction]
+pub fn quat_to_axis_angle(
+    py: Python<'_>,
+    q: &Bound<'_, PyAny>,
+    axis_out: &Bound<'_, PyAny>,
+    angle_out: &Bound<'_, PyAny>,
+    order: OrderArg,
+) -> PyResult<()> {
+    match dtype(q, "q")? {
+        Dtype::F64 => quat_to_axis_angle_t::<f64>(py, (q, axis_out, angle_out), order.0),
+        Dtype::F32 => quat_to_axis_angle_t::<f32>(py, (q, axis_out, angle_out), order.0),
+    }
+}
+
+/// `out[i]` = the rotation by `angle[i]` radians about `axis[i]`.
+#[pyfunction]
+pub fn axis_angle_to_quat(
+    py: Python<'_>,
+    axis: &Bound<'_, PyAny>,
+    angle: &Bound<'_, PyAny>,
+    out: &Bound<'_, PyAny>,
+    order: OrderArg,
+) -> PyResult<()> {
+    let (o, a, t) = (order.0, (axis, "axis"), (angle, "angle"));
+    match dtype(axis, "axis")? {
+        Dtype::F64 => map2::<f64, 3, 1, 4>(py, a, t, out, |a, t, r| {
+            batch::axis_angle_to_quat(a, t.as_flattened(), r, o)
+        }),
+        Dtype::F32 => map2::<f32, 3, 1, 4>(py, a, t, out, |a, t, r| {
+            batch::axis_angle_to_quat(a, t.as_flattened(), r, o)
+        }),
+    }
+}

@@ -1,0 +1,69 @@
+//! Pairwise interpolation: slerp with one fraction per row or one for all, and one float64 pair.
+
+use pyo3::prelude::*;
+use quat_core::batch::{self, Order};
+
+use super::{map2, row, single};
+use crate::arrays::{dtype, read, rows, rows_mut, write, Dtype, Float};
+use crate::conversion::OrderArg;
+use crate::par;
+
+fn slerp_t<T: Float>(
+    py: Python<'_>,
+    (a, b, t, out): (
+        &Bound<'_, PyAny>,
+        &Bound<'_, PyAny>,
+        &Bound<'_, PyAny>,
+        &Bound<'_, PyAny>,
+    ),
+    o: Order,
+) -> PyResult<()> {
+    if let Ok(ts) = t.extract::<f64>() {
+        let ts = T::from_f64(ts);
+        return map2::<T, 4, 4, 4>(py, (a, "a"), (b, "b"), out, |a, b, r| {
+            batch::slerp_scalar_t(a, o, b, o, ts, r, o)
+        });
+    }
+    let (aa, ba, ta) = (
+        read::<T, 4>(a, "a")?,
+        read::<T, 4>(b, "b")?,
+        read::<T, 1>(t, "t")?,
+    );
+    let mut oa = write::<T, 4>(out, "out")?;
+    let ins = ((rows(&aa), rows(&ba)), rows::<T, 1>(&ta).as_flattened());
+    par::run(py, ins, rows_mut(&mut oa), |((a, b), t), r| {
+        batch::slerp(a, o, b, o, t, r, o)
+    })?;
+    Ok(())
+}
+
+/// `out[i] = slerp(a[i], b[i], t[i])`; `t` an array with one value per row, or a float for all.
+#[pyfunction]
+pub fn slerp(
+    py: Python<'_>,
+    a: &Bound<'_, PyAny>,
+    b: &Bound<'_, PyAny>,
+    t: &Bound<'_, PyAny>,
+    out: &Bound<'_, PyAny>,
+    order: OrderArg,
+) -> PyResult<()> {
+    match dtype(a, "a")? {
+        Dtype::F64 => slerp_t::<f64>(py, (a, b, t, out), order.0),
+        Dtype::F32 => slerp_t::<f32>(py, (a, b, t, out), order.0),
+    }
+}
+
+/// [`slerp`] of one float64 pair at one fraction `t`.
+#[pyfunction]
+pub fn one_slerp<'py>(
+    py: Python<'py>,
+    a: &Bound<'py, PyAny>,
+    b: &Bound<'py, PyAny>,
+    t: f64,
+    order: OrderArg,
+) -> PyResult<Bound<'py, PyAny>> {
+    let (o, p, q) = (order.0, row::<4>(a, "q0")?, row::<4>(b, "q1")?);
+    single::<4>(py, &[4], |r| {
+        batch::slerp_scalar_t(&[p], o, &[q], o, t, r, o)
+    })
+}

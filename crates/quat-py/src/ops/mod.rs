@@ -1,0 +1,93 @@
+//! The bindings, by topic, and the generic drivers they share: borrow the arrays as rows, run the
+//! kernel on [`par::run`], or, for one float64 row, run it on that row and return a new array.
+//!
+//! Every binding takes its arrays first (inputs, then outputs), then `order`, then its other
+//! options; the options are parsed in the signature ([`crate::conversion`]).
+
+pub mod algebra;
+pub mod convert;
+pub mod interp;
+pub mod row_maps;
+pub mod series;
+pub mod stats;
+pub mod threads;
+
+use numpy::{PyArray1, PyArrayDyn, PyArrayMethods};
+use pyo3::exceptions::PyValueError;
+use pyo3::prelude::*;
+use quat_core::batch::BatchError;
+
+use crate::arrays::{read, rows, rows_mut, write, Float};
+use crate::error::batch_err;
+use crate::par;
+
+/// One input array of rows of `A` values into one output of rows of `B`, on [`par::run`].
+pub fn map<T: Float, const A: usize, const B: usize>(
+    py: Python<'_>,
+    (x, name): (&Bound<'_, PyAny>, &str),
+    out: &Bound<'_, PyAny>,
+    kernel: impl Fn(&[[T; A]], &mut [[T; B]]) -> Result<(), BatchError> + Sync + Send,
+) -> PyResult<()> {
+    let xa = read::<T, A>(x, name)?;
+    let mut oa = write::<T, B>(out, "out")?;
+    par::run(py, rows(&xa), rows_mut(&mut oa), kernel)?;
+    Ok(())
+}
+
+/// Two input arrays (rows of `A` and of `B` values, the same number) into one output of rows of
+/// `C`, on [`par::run`].
+pub fn map2<T: Float, const A: usize, const B: usize, const C: usize>(
+    py: Python<'_>,
+    (x, xname): (&Bound<'_, PyAny>, &str),
+    (y, yname): (&Bound<'_, PyAny>, &str),
+    out: &Bound<'_, PyAny>,
+    kernel: impl Fn(&[[T; A]], &[[T; B]], &mut [[T; C]]) -> Result<(), BatchError> + Sync + Send,
+) -> PyResult<()> {
+    let (xa, ya) = (read::<T, A>(x, xname)?, read::<T, B>(y, yname)?);
+    let mut oa = write::<T, C>(out, "out")?;
+    let ins = (rows(&xa), rows(&ya));
+    par::run(py, ins, rows_mut(&mut oa), |(x, y), o| kernel(x, y, o))?;
+    Ok(())
+}
+
+/// The `N` values of one rotation given as a C-contiguous float64 array of `N` elements; a
+/// `ValueError` otherwise (the caller then takes the general path).
+pub fn row<const N: usize>(x: &Bound<'_, PyAny>, name: &str) -> PyResult<[f64; N]> {
+    let a = x
+        .cast::<PyArrayDyn<f64>>()
+        .map_err(|_| PyValueError::new_err(format!("`{name}` must be a float64 numpy array")))?;
+    let r = a
+        .try_readonly()
+        .map_err(|e| PyValueError::new_err(format!("`{name}`: {e}")))?;
+    let s = r
+        .as_slice()
+        .map_err(|e| PyValueError::new_err(format!("`{name}`: {e}")))?;
+    <[f64; N]>::try_from(s).map_err(|_| {
+        PyValueError::new_err(format!("`{name}` must have {N} elements, got {}", s.len()))
+    })
+}
+
+/// A new float64 array of shape `shape` holding `v`.
+pub fn new_array<'py, const N: usize>(
+    py: Python<'py>,
+    v: [f64; N],
+    shape: &[usize],
+) -> PyResult<Bound<'py, PyAny>> {
+    let a = PyArray1::from_slice(py, &v);
+    if shape.len() == 1 {
+        return Ok(a.into_any());
+    }
+    Ok(a.reshape(shape)?.into_any())
+}
+
+/// A batch kernel run on one row (the GIL kept: the work is tens of nanoseconds), its result as
+/// a new float64 array of shape `shape`. The same kernel as the batch call, so the same bits.
+pub fn single<'py, const B: usize>(
+    py: Python<'py>,
+    shape: &[usize],
+    kernel: impl FnOnce(&mut [[f64; B]]) -> Result<(), BatchError>,
+) -> PyResult<Bound<'py, PyAny>> {
+    let mut r = [[0.0; B]];
+    kernel(&mut r).map_err(batch_err)?;
+    new_array(py, r[0], shape)
+}

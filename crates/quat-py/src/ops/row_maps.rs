@@ -1,0 +1,71 @@
+//! The table of the one-in/one-out kernels: each row declares the batch binding (`name(x, out,
+//! order)`) and, where Python has a single-rotation fast path, its single-row form
+//! (`one_name(x, order)`, one float64 row in, a new array out). Both run the same kernel
+//! expression, so a single row has the bits of the batch call on that row.
+
+use pyo3::prelude::*;
+use quat_core::batch;
+
+use super::{map, row, single};
+use crate::arrays::{dtype, Dtype};
+use crate::conversion::OrderArg;
+
+/// `fn name(x: A -> B) [, one_name [shape]] = |x, order, out| kernel;` (`B = 1`: one value per
+/// row, any output shape).
+macro_rules! row_maps {
+    ($(
+        $(#[doc = $doc:literal])*
+        fn $name:ident($x:ident: $a:literal -> $b:literal) $(, $one:ident [$($dim:literal),+])?
+            = |$i:ident, $o:ident, $out:ident| $call:expr;
+    )*) => {$(
+        $(#[doc = $doc])*
+        #[pyfunction]
+        pub fn $name(
+            py: Python<'_>,
+            $x: &Bound<'_, PyAny>,
+            out: &Bound<'_, PyAny>,
+            order: OrderArg,
+        ) -> PyResult<()> {
+            let $o = order.0;
+            let x = ($x, stringify!($x));
+            match dtype($x, stringify!($x))? {
+                Dtype::F64 => map::<f64, $a, $b>(py, x, out, |$i, $out| $call),
+                Dtype::F32 => map::<f32, $a, $b>(py, x, out, |$i, $out| $call),
+            }
+        }
+        $(
+            #[doc = concat!("[`", stringify!($name), "`] of one float64 rotation.")]
+            #[pyfunction]
+            pub fn $one<'py>(
+                py: Python<'py>,
+                $x: &Bound<'py, PyAny>,
+                order: OrderArg,
+            ) -> PyResult<Bound<'py, PyAny>> {
+                let $o = order.0;
+                let $i = &[row::<$a>($x, stringify!($x))?];
+                single::<$b>(py, &[$($dim),+], |$out| $call)
+            }
+        )?
+    )*};
+}
+
+row_maps! {
+    /// `out[i] = q[i]^-1 = q[i]* / |q[i]|^2`.
+    fn inverse(q: 4 -> 4) = |q, o, out| batch::inverse(q, o, out);
+    /// `out[i] = q[i] / |q[i]|`.
+    fn normalize(q: 4 -> 4) = |q, o, out| batch::normalize(q, o, out);
+    /// `out[i]` = the canonical sign of `q[i]` (`w > 0`, or the first non-zero of `x, y, z`).
+    fn canonical(q: 4 -> 4) = |q, o, out| batch::canonical(q, o, out);
+    /// `out[i]` = the rotation angle of `q[i]` in `[0, pi]`, one value per row.
+    fn angle(q: 4 -> 1) = |q, o, out| batch::angle(q, o, out.as_flattened_mut());
+    /// `out[i]` (shape (..., 3, 3)) = the rotation matrix of `q[i]`, row-major.
+    fn quat_to_matrix(q: 4 -> 9), one_as_matrix [3, 3] = |q, o, out| batch::quat_to_matrix(q, o, out);
+    /// `out[i]` = the rotation vector (radians) of `q[i]`.
+    fn quat_to_rotvec(q: 4 -> 3), one_as_rotvec [3] = |q, o, out| batch::quat_to_rotvec(q, o, out);
+    /// `out[i]` = the quaternion of the rotation vector `v[i]` (radians).
+    fn rotvec_to_quat(v: 3 -> 4), one_from_rotvec [4] = |v, o, out| batch::rotvec_to_quat(v, out, o);
+    /// `out[i]` = the modified Rodrigues parameters of `q[i]`.
+    fn quat_to_mrp(q: 4 -> 3), one_as_mrp [3] = |q, o, out| batch::quat_to_mrp(q, o, out);
+    /// `out[i]` = the quaternion of the modified Rodrigues parameters `p[i]`.
+    fn mrp_to_quat(p: 3 -> 4), one_from_mrp [4] = |p, o, out| batch::mrp_to_quat(p, out, o);
+}

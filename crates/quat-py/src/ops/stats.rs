@@ -1,0 +1,67 @@
+//! Statistics over rotations: the weighted mean of a whole array, and the angle between pairs.
+
+use pyo3::exceptions::PyValueError;
+use pyo3::prelude::*;
+use quat_core::batch::{self, Order};
+
+use super::map2;
+use crate::arrays::{dtype, read, rows, rows_mut, write, Dtype, Float};
+use crate::conversion::OrderArg;
+use crate::par;
+
+fn mean_t<T: Float>(
+    py: Python<'_>,
+    (q, out, weights): (
+        &Bound<'_, PyAny>,
+        &Bound<'_, PyAny>,
+        Option<&Bound<'_, PyAny>>,
+    ),
+    o: Order,
+) -> PyResult<bool> {
+    let qa = read::<T, 4>(q, "q")?;
+    let wa = weights.map(|w| read::<T, 1>(w, "weights")).transpose()?;
+    let ws = wa.as_ref().map(|w| rows::<T, 1>(w).as_flattened());
+    let mut oa = write::<T, 4>(out, "out")?;
+    let [oo] = rows_mut::<T, 4>(&mut oa) else {
+        return Err(PyValueError::new_err("`out` must have shape (4,)"));
+    };
+    let qi = rows(&qa);
+    par::serial(py, qi.len(), || batch::mean(qi, o, ws, oo, o))
+}
+
+/// The weighted mean of all rows of `q` into `out` (shape (4,)); `weights` one per row or None.
+/// Returns whether a mean is defined (else `out` is NaN).
+#[pyfunction]
+#[pyo3(signature = (q, out, order, weights=None))]
+pub fn mean(
+    py: Python<'_>,
+    q: &Bound<'_, PyAny>,
+    out: &Bound<'_, PyAny>,
+    order: OrderArg,
+    weights: Option<&Bound<'_, PyAny>>,
+) -> PyResult<bool> {
+    match dtype(q, "q")? {
+        Dtype::F64 => mean_t::<f64>(py, (q, out, weights), order.0),
+        Dtype::F32 => mean_t::<f32>(py, (q, out, weights), order.0),
+    }
+}
+
+/// `out[i]` = the angle between the rotations `p[i]` and `q[i]`, one value per row.
+#[pyfunction]
+pub fn angle_between(
+    py: Python<'_>,
+    p: &Bound<'_, PyAny>,
+    q: &Bound<'_, PyAny>,
+    out: &Bound<'_, PyAny>,
+    order: OrderArg,
+) -> PyResult<()> {
+    let (o, p, q) = (order.0, (p, "p"), (q, "q"));
+    match dtype(p.0, "p")? {
+        Dtype::F64 => map2::<f64, 4, 4, 1>(py, p, q, out, |p, q, r| {
+            batch::angle_between(p, o, q, o, r.as_flattened_mut())
+        }),
+        Dtype::F32 => map2::<f32, 4, 4, 1>(py, p, q, out, |p, q, r| {
+            batch::angle_between(p, o, q, o, r.as_flattened_mut())
+        }),
+    }
+}

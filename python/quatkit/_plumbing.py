@@ -1,0 +1,166 @@
+"""Array plumbing of the public functions, no maths: dtypes, trailing shapes, broadcasting,
+C-contiguity, ``out=``, ``errors="raise"`` and the single-rotation fast path test.
+
+The compiled core checks the buffers it borrows again (dtype, contiguity, whole rows, overlap):
+that is its safety, not a second validation of the user's arguments, which happens here.
+"""
+
+from __future__ import annotations
+
+from typing import Optional, Sequence, Tuple
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from ._names import check_errors
+
+F32 = np.dtype(np.float32)
+F64 = np.dtype(np.float64)
+# The shapes of one rotation for the single-rotation fast path.
+S3, S4, S33 = (3,), (4,), (3, 3)
+
+QUAT_BAD = "non-finite or zero quaternion in `q`"
+
+
+def one_rotation(x: object, shape: tuple) -> bool:
+    """Whether ``x`` may take the single-rotation fast path: a float64 ndarray of exactly
+    ``shape``. The compiled single-row functions refuse a non-contiguous one with a
+    ``ValueError``; the caller then takes the general path."""
+    return type(x) is np.ndarray and x.dtype is F64 and x.shape == shape
+
+
+def as_float(x: ArrayLike, name: str) -> np.ndarray:
+    """``x`` as a float32 or float64 array (integers become float64, other dtypes TypeError)."""
+    a = np.asarray(x)
+    dt = a.dtype
+    if dt == np.float64 or dt == np.float32:
+        return a
+    if dt.kind in "iu":
+        return a.astype(np.float64)
+    raise TypeError(f"`{name}` must be an array of float32, float64 or integers, got dtype {dt}")
+
+
+def as_floats(*named: Tuple[ArrayLike, str]) -> Tuple[np.dtype, list]:
+    """Several inputs in one common float dtype: float32 only when all are float32."""
+    arrs = [as_float(x, n) for x, n in named]
+    if all(a.dtype == F32 for a in arrs):
+        return F32, arrs
+    return F64, [a if a.dtype == F64 else a.astype(F64) for a in arrs]
+
+
+def trailing(a: np.ndarray, n: int, name: str) -> None:
+    """A ``ValueError`` unless ``a`` has shape ``(..., n)``."""
+    if a.ndim == 0 or a.shape[-1] != n:
+        raise ValueError(f"`{name}` must have shape (..., {n}), got {a.shape}")
+
+
+def quat_input(q: ArrayLike, name: str = "q") -> np.ndarray:
+    """``q`` as a float array of shape ``(..., 4)``."""
+    a = as_float(q, name)
+    trailing(a, 4, name)
+    return a
+
+
+def contiguous(a: np.ndarray) -> np.ndarray:
+    """C-contiguous, copying only when needed."""
+    return a if a.flags.c_contiguous else np.ascontiguousarray(a)
+
+
+def broadcast(a: np.ndarray, lead: tuple) -> np.ndarray:
+    """``a`` (..., k) broadcast to leading shape ``lead``, C-contiguous."""
+    if a.shape[:-1] != lead:
+        a = np.broadcast_to(a, lead + a.shape[-1:])
+    return contiguous(a)
+
+
+def lead_shape(*arrs: np.ndarray, names: Sequence[str]) -> tuple:
+    """The broadcast leading shape of arrays of rows, or a ``ValueError`` naming them."""
+    first = arrs[0].shape[:-1]
+    if all(a.shape[:-1] == first for a in arrs[1:]):
+        return first
+    try:
+        return np.broadcast_shapes(*(a.shape[:-1] for a in arrs))
+    except ValueError:
+        shapes = ", ".join(f"`{n}` {a.shape}" for a, n in zip(arrs, names))
+        raise ValueError(f"leading shapes do not broadcast: {shapes}") from None
+
+
+def output(out: Optional[np.ndarray], shape: tuple, dtype: np.dtype, inputs: Sequence[np.ndarray]):
+    """(array the kernel writes, array to copy it into afterwards or None) for ``out=``."""
+    if out is None:
+        return np.empty(shape, dtype), None
+    if not isinstance(out, np.ndarray):
+        raise TypeError(f"`out` must be a numpy array, got {type(out).__name__}")
+    if out.dtype != dtype:
+        raise TypeError(f"`out` must have dtype {dtype}, got {out.dtype}")
+    if out.shape != shape:
+        raise ValueError(f"`out` must have shape {shape}, got {out.shape}")
+    if not out.flags.writeable:
+        raise ValueError("`out` is read-only")
+    if out.flags.c_contiguous and not any(np.may_share_memory(out, a) for a in inputs):
+        return out, None
+    return np.empty(shape, dtype), out
+
+
+def finish(work: np.ndarray, target: Optional[np.ndarray], out: Optional[np.ndarray]):
+    """The result of a call: ``out`` filled, or the new array (a numpy scalar when 0-d)."""
+    if target is not None:
+        target[...] = work
+        return target
+    if out is None and work.ndim == 0:
+        return work[()]
+    return work
+
+
+def bad_quat_rows(q: np.ndarray) -> np.ndarray:
+    """Mask of rows that are not usable quaternions: a non-finite component or all zero."""
+    return ~np.isfinite(q).all(axis=-1) | ~(q != 0).any(axis=-1)
+
+
+def bad_vec_rows(v: np.ndarray) -> np.ndarray:
+    """Mask of rows with a non-finite component."""
+    return ~np.isfinite(v).all(axis=-1)
+
+
+def raise_first(lead: tuple, what: str, count: int, first: int) -> None:
+    """The ``errors="raise"`` ``ValueError``: ``count`` bad rows, the first at flat index
+    ``first`` of the leading shape ``lead``."""
+    where = f"row {first}"
+    if len(lead) > 1:
+        where += f" (index {tuple(int(i) for i in np.unravel_index(first, lead))})"
+    elif len(lead) == 0:
+        where = "the only row"
+    raise ValueError(f"{count} invalid row(s) ({what}); first at {where}")
+
+
+def raise_bad(lead: tuple, what: str, *masks: np.ndarray) -> None:
+    """:func:`raise_first` if any mask (broadcast to ``lead``) has a True row."""
+    bad = None
+    for m in masks:
+        m = np.broadcast_to(m, lead)
+        bad = m if bad is None else (bad | m)
+    if bad is None or not bad.any():
+        return
+    flat = np.flatnonzero(bad)
+    raise_first(lead, what, flat.size, int(flat[0]))
+
+
+def unary(kernel, q, order, out, errors, tail_out=(4,), name="q"):
+    """``kernel(q, work, order)`` on quaternions ``q`` (..., 4) into ``(...) + tail_out``."""
+    return map_rows(
+        kernel, q, 4, tail_out, order, out, check_errors(errors), name, QUAT_BAD, bad_quat_rows
+    )
+
+
+def map_rows(kernel, x, n_in, tail_out, order, out, strict, name, what, bad):
+    """``kernel(x, work, order)`` on x (..., n_in) into ``(...) + tail_out``; with ``strict``, the
+    rows ``bad(x)`` marks raise first."""
+    a = as_float(x, name)
+    trailing(a, n_in, name)
+    lead = a.shape[:-1]
+    if strict:
+        raise_bad(lead, what, bad(a))
+    a = contiguous(a)
+    work, target = output(out, lead + tail_out, a.dtype, (a,))
+    kernel(a, work, order)
+    return finish(work, target, out)
