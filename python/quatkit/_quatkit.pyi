@@ -51,6 +51,7 @@ __all__ = [
     "one_rotate",
     "one_slerp",
     "parse_euler_seq",
+    "parse_order",
     "quat_to_axis_angle",
     "quat_to_euler",
     "quat_to_matrix",
@@ -112,9 +113,14 @@ def one_from_rotvec(v: _F, order: _Order) -> _F: ...
 def one_as_mrp(q: _F, order: _Order) -> _F: ...
 def one_from_mrp(p: _F, order: _Order) -> _F: ...
 
-# conversions
+# the option parsers
+def parse_order(order: str) -> _Order:
+    """``order`` if it is ``"wxyz"`` or ``"xyzw"``; ``ValueError`` otherwise."""
+
 def parse_euler_seq(seq: str) -> str:
     """The scipy spelling of an Euler sequence; ``ValueError`` if it is not one."""
+
+# conversions
 
 def quat_to_euler(q: _F, out: _F, order: _Order, seq: str, gimbal: Optional[_B] = None) -> int:
     """Euler angles (radians) into ``out`` (..., 3); the gimbal mask into ``gimbal`` (...) if

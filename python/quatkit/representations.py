@@ -40,8 +40,8 @@ def convert(x: Any, src: str, dst: str) -> Any:
     >>> qk.convert([0.0, 0.0, 0.0, 1.0], "quat:xyzw", "quat")
     array([1., 0., 0., 0.])
     """
-    sk, sd, sdeg = parse_representation(src, "src")
-    dk, dd, ddeg = parse_representation(dst, "dst")
+    sk, sd, sdeg, _ = parse_representation(src, "src")
+    dk, dd, ddeg, _ = parse_representation(dst, "dst")
     order = "wxyz"
     if sk == "quat":
         q = quat_input(x, "x")

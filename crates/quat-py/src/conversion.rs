@@ -89,3 +89,18 @@ impl<'a, 'py> FromPyObject<'a, 'py> for MatrixMode {
         }
     }
 }
+
+/// `order` checked by [`OrderArg`], for the Python functions that never reach a kernel with it.
+#[pyfunction]
+pub fn parse_order(order: OrderArg) -> &'static str {
+    match order.0 {
+        Order::Wxyz => "wxyz",
+        Order::Xyzw => "xyzw",
+    }
+}
+
+/// The canonical (scipy) spelling of an Euler sequence; `ValueError` if it is not one.
+#[pyfunction]
+pub fn parse_euler_seq(seq: EulerSeqArg) -> String {
+    seq.0.to_string()
+}

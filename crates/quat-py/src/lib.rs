@@ -17,13 +17,15 @@ mod par;
 #[pyo3::pymodule]
 mod _quatkit {
     #[pymodule_export]
+    use crate::conversion::{parse_euler_seq, parse_order};
+    #[pymodule_export]
     use crate::ops::algebra::{
         compose, compose_one, one_multiply, one_rotate, rotate, rotate_by_one,
     };
     #[pymodule_export]
     use crate::ops::convert::{
         axis_angle_to_quat, euler_to_quat, matrix_to_quat, matrix_validity, one_as_euler,
-        one_euler, one_from_matrix, parse_euler_seq, quat_to_axis_angle, quat_to_euler, validity,
+        one_euler, one_from_matrix, quat_to_axis_angle, quat_to_euler, validity,
     };
     #[pymodule_export]
     use crate::ops::interp::{one_slerp, slerp};

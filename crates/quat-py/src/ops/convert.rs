@@ -11,12 +11,6 @@ use crate::conversion::{EulerSeqArg, MatrixMode, OrderArg};
 use crate::error::batch_err;
 use crate::par;
 
-/// The canonical (scipy) spelling of an Euler sequence; `ValueError` if it is not one.
-#[pyfunction]
-pub fn parse_euler_seq(seq: EulerSeqArg) -> String {
-    seq.0.to_string()
-}
-
 fn quat_to_euler_t<T: Float>(
     py: Python<'_>,
     (q, out, gimbal): (&Bound<'_, PyAny>, &Bound<'_, PyAny>, Option<&mut [bool]>),
