@@ -234,7 +234,7 @@ def from_matrix(
     >>> qk.from_matrix(np.diag([1.0, 1.0, -1.0]), errors="raise")  # doctest: +ELLIPSIS
     Traceback (most recent call last):
     ...
-    ValueError: 1 invalid row(s) (not a rotation matrix within tol=1e-12: ...); first at the only row
+    ValueError: 1 invalid row(s) (not a rotation matrix within tol=1e-12: ...); first at the only...
     """
     if (
         out is None

@@ -26,6 +26,9 @@ def small_threshold():
 
 
 def calls(q, p, v):
+    m = qk.as_matrix(q)
+    m[len(m) // 4] *= 2  # not a rotation: the nearest-rotation path for one row
+    t = np.linspace(-0.5, 1.5, len(q)).astype(q.dtype)
     return {
         "multiply": lambda: qk.multiply(p, q),
         "multiply_one": lambda: qk.multiply(p[0], q),
@@ -37,6 +40,18 @@ def calls(q, p, v):
         "angle": lambda: qk.angle(q),
         "angle_between": lambda: qk.angle_between(p, q),
         "as_euler": lambda: qk.as_euler(q, "ZYZ", return_gimbal=True),
+        "from_euler": lambda: qk.from_euler(v, "ZYX"),
+        "as_matrix": lambda: qk.as_matrix(q),
+        "from_matrix": lambda: qk.from_matrix(m),
+        "as_rotvec": lambda: qk.as_rotvec(q),
+        "from_rotvec": lambda: qk.from_rotvec(v),
+        "as_mrp": lambda: qk.as_mrp(q),
+        "from_mrp": lambda: qk.from_mrp(v),
+        "as_axis_angle": lambda: qk.as_axis_angle(q)[0],
+        "from_axis_angle": lambda: qk.from_axis_angle(v, t),
+        "slerp": lambda: qk.slerp(p, q, t),
+        "slerp_scalar_t": lambda: qk.slerp(p, q, 0.3),
+        "is_valid": lambda: qk.is_valid(q),
     }
 
 
