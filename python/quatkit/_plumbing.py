@@ -10,7 +10,7 @@ from __future__ import annotations
 from typing import Optional, Sequence, Tuple
 
 import numpy as np
-from numpy.typing import ArrayLike
+from numpy.typing import ArrayLike, NDArray
 
 from ._names import check_errors
 
@@ -20,6 +20,10 @@ F64 = np.dtype(np.float64)
 S3, S4, S33 = (3,), (4,), (3, 3)
 
 QUAT_BAD = "non-finite or zero quaternion in `q`"
+
+# The annotations of the public functions' ``out=`` and results.
+Out = Optional[np.ndarray]
+Floats = NDArray[np.floating]
 
 
 def one_rotation(x: object, shape: tuple) -> bool:
@@ -143,6 +147,31 @@ def raise_bad(lead: tuple, what: str, *masks: np.ndarray) -> None:
         return
     flat = np.flatnonzero(bad)
     raise_first(lead, what, flat.size, int(flat[0]))
+
+
+def bad_rows(a: np.ndarray) -> np.ndarray:
+    """:func:`bad_quat_rows` for rows of 4, :func:`bad_vec_rows` for others."""
+    return bad_quat_rows(a) if a.shape[-1] == 4 else bad_vec_rows(a)
+
+
+def two_inputs(
+    a: ArrayLike,
+    b: ArrayLike,
+    widths: Tuple[int, int],
+    names: Tuple[str, str],
+    errors: str,
+    what: str,
+):
+    """``(dtype, a, b, lead)``: two row arrays in one float dtype, rows of ``widths``, and their
+    broadcast leading shape; with ``errors="raise"``, their bad rows raise (``what`` says why)."""
+    strict = check_errors(errors)
+    dt, (a, b) = as_floats((a, names[0]), (b, names[1]))
+    trailing(a, widths[0], names[0])
+    trailing(b, widths[1], names[1])
+    lead = lead_shape(a, b, names=names)
+    if strict:
+        raise_bad(lead, what, bad_rows(a), bad_rows(b))
+    return dt, a, b, lead
 
 
 def unary(kernel, q, order, out, errors, tail_out=(4,), name="q"):

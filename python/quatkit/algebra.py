@@ -3,30 +3,14 @@ sign, rotating vectors and the rotation angle."""
 
 from __future__ import annotations
 
-from typing import Optional, Union
+from typing import Union
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from . import _plumbing as pl
 from . import _quatkit as _rs
-from ._names import check_errors, check_order
-from ._plumbing import (
-    S3,
-    S4,
-    as_floats,
-    bad_quat_rows,
-    bad_vec_rows,
-    broadcast,
-    contiguous,
-    finish,
-    lead_shape,
-    one_rotation,
-    output,
-    quat_input,
-    raise_bad,
-    trailing,
-    unary,
-)
+from ._names import check_order
 
 
 def multiply(
@@ -34,9 +18,9 @@ def multiply(
     q: ArrayLike,
     *,
     order: str = "wxyz",
-    out: Optional[np.ndarray] = None,
+    out: pl.Out = None,
     errors: str = "propagate",
-) -> NDArray[np.floating]:
+) -> pl.Floats:
     """Hamilton product ``p * q`` row by row: the rotation ``q`` first, then ``p``.
 
     Parameters
@@ -63,38 +47,34 @@ def multiply(
     >>> qk.multiply(i, j)  # i j = k
     array([0., 0., 0., 1.])
     """
-    if out is None and errors == "propagate" and one_rotation(p, S4) and one_rotation(q, S4):
+    if (
+        out is None
+        and errors == "propagate"
+        and pl.one_rotation(p, pl.S4)
+        and pl.one_rotation(q, pl.S4)
+    ):
         try:
             return _rs.one_multiply(p, q, order)
         except ValueError:
             pass
-    strict = check_errors(errors)
-    dt, (p, q) = as_floats((p, "p"), (q, "q"))
-    trailing(p, 4, "p")
-    trailing(q, 4, "q")
-    lead = lead_shape(p, q, names=("p", "q"))
-    if strict:
-        raise_bad(
-            lead, "non-finite or zero quaternion in `p` or `q`", bad_quat_rows(p), bad_quat_rows(q)
-        )
+    what = "non-finite or zero quaternion in `p` or `q`"
+    dt, p, q, lead = pl.two_inputs(p, q, (4, 4), ("p", "q"), errors, what)
     if p.ndim == 1 and q.ndim > 1:
-        q = contiguous(q)
-        work, target = output(out, q.shape, dt, (p, q))
-        _rs.compose_one(contiguous(p), q, work, order, False)
+        q = pl.contiguous(q)
+        work, target = pl.output(out, q.shape, dt, (p, q))
+        _rs.compose_one(pl.contiguous(p), q, work, order, False)
     elif q.ndim == 1 and p.ndim > 1:
-        p = contiguous(p)
-        work, target = output(out, p.shape, dt, (p, q))
-        _rs.compose_one(contiguous(q), p, work, order, True)
+        p = pl.contiguous(p)
+        work, target = pl.output(out, p.shape, dt, (p, q))
+        _rs.compose_one(pl.contiguous(q), p, work, order, True)
     else:
-        p, q = broadcast(p, lead), broadcast(q, lead)
-        work, target = output(out, lead + (4,), dt, (p, q))
+        p, q = pl.broadcast(p, lead), pl.broadcast(q, lead)
+        work, target = pl.output(out, lead + (4,), dt, (p, q))
         _rs.compose(p, q, work, order)
-    return finish(work, target, out)
+    return pl.finish(work, target, out)
 
 
-def conjugate(
-    q: ArrayLike, *, order: str = "wxyz", out: Optional[np.ndarray] = None
-) -> NDArray[np.floating]:
+def conjugate(q: ArrayLike, *, order: str = "wxyz", out: pl.Out = None) -> pl.Floats:
     """Quaternion conjugate ``(w, -x, -y, -z)``: the inverse rotation of a unit quaternion. Exact.
 
     Parameters
@@ -113,21 +93,17 @@ def conjugate(
     array([ 1., -2., -3., -4.])
     """
     order = check_order(order)
-    a = quat_input(q)
-    work, target = output(out, a.shape, a.dtype, (a,))
+    a = pl.quat_input(q)
+    work, target = pl.output(out, a.shape, a.dtype, (a,))
     work[...] = a
     vec = work[..., 1:] if order == "wxyz" else work[..., :3]
     np.negative(vec, out=vec)
-    return finish(work, target, out)
+    return pl.finish(work, target, out)
 
 
 def inverse(
-    q: ArrayLike,
-    *,
-    order: str = "wxyz",
-    out: Optional[np.ndarray] = None,
-    errors: str = "propagate",
-) -> NDArray[np.floating]:
+    q: ArrayLike, *, order: str = "wxyz", out: pl.Out = None, errors: str = "propagate"
+) -> pl.Floats:
     """Quaternion inverse ``q* / |q|^2`` row by row (also for non-unit ``q``).
 
     Parameters
@@ -148,16 +124,12 @@ def inverse(
     >>> qk.inverse([1.0, 2.0, 2.0, 4.0])
     array([ 0.04, -0.08, -0.08, -0.16])
     """
-    return unary(_rs.inverse, q, order, out, errors)
+    return pl.unary(_rs.inverse, q, order, out, errors)
 
 
 def normalize(
-    q: ArrayLike,
-    *,
-    order: str = "wxyz",
-    out: Optional[np.ndarray] = None,
-    errors: str = "propagate",
-) -> NDArray[np.floating]:
+    q: ArrayLike, *, order: str = "wxyz", out: pl.Out = None, errors: str = "propagate"
+) -> pl.Floats:
     """``q / |q|`` row by row (overflow- and underflow-safe).
 
     Zero or non-finite rows give NaN, or a ``ValueError`` with ``errors="raise"``.
@@ -168,16 +140,12 @@ def normalize(
     >>> qk.normalize([[0.0, 3.0, 0.0, 4.0]])
     array([[0. , 0.6, 0. , 0.8]])
     """
-    return unary(_rs.normalize, q, order, out, errors)
+    return pl.unary(_rs.normalize, q, order, out, errors)
 
 
 def canonical(
-    q: ArrayLike,
-    *,
-    order: str = "wxyz",
-    out: Optional[np.ndarray] = None,
-    errors: str = "propagate",
-) -> NDArray[np.floating]:
+    q: ArrayLike, *, order: str = "wxyz", out: pl.Out = None, errors: str = "propagate"
+) -> pl.Floats:
     """The sign of each row that makes ``w > 0`` (if ``w == 0``: the first non-zero of ``x, y, z``
     positive), as scipy's ``as_quat(canonical=True)``. Exact.
 
@@ -187,7 +155,7 @@ def canonical(
     >>> qk.canonical([-1.0, 0.0, 0.0, 0.0])
     array([ 1., -0., -0., -0.])
     """
-    return unary(_rs.canonical, q, order, out, errors)
+    return pl.unary(_rs.canonical, q, order, out, errors)
 
 
 def rotate(
@@ -195,9 +163,9 @@ def rotate(
     v: ArrayLike,
     *,
     order: str = "wxyz",
-    out: Optional[np.ndarray] = None,
+    out: pl.Out = None,
     errors: str = "propagate",
-) -> NDArray[np.floating]:
+) -> pl.Floats:
     """Rotate vectors: ``q v q*`` (active rotation; the same as ``as_matrix(q) @ v``).
 
     Parameters
@@ -223,40 +191,31 @@ def rotate(
     array([[0., 1., 0.],
            [0., 0., 2.]])
     """
-    if out is None and errors == "propagate" and one_rotation(q, S4) and one_rotation(v, S3):
+    if (
+        out is None
+        and errors == "propagate"
+        and pl.one_rotation(q, pl.S4)
+        and pl.one_rotation(v, pl.S3)
+    ):
         try:
             return _rs.one_rotate(q, v, order)
         except ValueError:
             pass
-    strict = check_errors(errors)
-    dt, (q, v) = as_floats((q, "q"), (v, "v"))
-    trailing(q, 4, "q")
-    trailing(v, 3, "v")
-    lead = lead_shape(q, v, names=("q", "v"))
-    if strict:
-        raise_bad(
-            lead,
-            "non-finite or zero quaternion in `q`, or non-finite vector in `v`",
-            bad_quat_rows(q),
-            bad_vec_rows(v),
-        )
+    what = "non-finite or zero quaternion in `q`, or non-finite vector in `v`"
+    dt, q, v, lead = pl.two_inputs(q, v, (4, 3), ("q", "v"), errors, what)
     if q.ndim == 1:
-        v = contiguous(v)
-        work, target = output(out, v.shape, dt, (q, v))
-        _rs.rotate_by_one(contiguous(q), v, work, order)
+        v = pl.contiguous(v)
+        work, target = pl.output(out, v.shape, dt, (q, v))
+        _rs.rotate_by_one(pl.contiguous(q), v, work, order)
     else:
-        q, v = broadcast(q, lead), broadcast(v, lead)
-        work, target = output(out, lead + (3,), dt, (q, v))
+        q, v = pl.broadcast(q, lead), pl.broadcast(v, lead)
+        work, target = pl.output(out, lead + (3,), dt, (q, v))
         _rs.rotate(q, v, work, order)
-    return finish(work, target, out)
+    return pl.finish(work, target, out)
 
 
 def angle(
-    q: ArrayLike,
-    *,
-    order: str = "wxyz",
-    out: Optional[np.ndarray] = None,
-    errors: str = "propagate",
+    q: ArrayLike, *, order: str = "wxyz", out: pl.Out = None, errors: str = "propagate"
 ) -> Union[NDArray[np.floating], np.floating]:
     """Rotation angle of each quaternion, in ``[0, pi]`` radians (relative error 2 eps at any
     angle).
@@ -275,4 +234,4 @@ def angle(
     >>> float(qk.angle([np.cos(0.25), np.sin(0.25), 0.0, 0.0]))
     0.5
     """
-    return unary(_rs.angle, q, order, out, errors, tail_out=())
+    return pl.unary(_rs.angle, q, order, out, errors, tail_out=())

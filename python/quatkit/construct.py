@@ -7,9 +7,9 @@ from typing import Any, Optional, Sequence, Union
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from . import _plumbing as pl
 from . import _quatkit as _rs
 from ._names import check_order
-from ._plumbing import contiguous, quat_input
 
 ShapeLike = Union[int, Sequence[int], None]
 
@@ -22,9 +22,7 @@ def _shape(shape: ShapeLike) -> tuple:
     return tuple(int(s) for s in shape)
 
 
-def identity(
-    shape: ShapeLike = None, *, dtype: Any = np.float64, order: str = "wxyz"
-) -> NDArray[np.floating]:
+def identity(shape: ShapeLike = None, *, dtype: Any = np.float64, order: str = "wxyz") -> pl.Floats:
     """Identity quaternions of shape ``shape + (4,)`` (``shape=None``: one, shape ``(4,)``).
 
     Examples
@@ -44,12 +42,8 @@ def identity(
 
 
 def random(
-    n: ShapeLike = None,
-    rng: Any = None,
-    *,
-    dtype: Any = np.float64,
-    order: str = "wxyz",
-) -> NDArray[np.floating]:
+    n: ShapeLike = None, rng: Any = None, *, dtype: Any = np.float64, order: str = "wxyz"
+) -> pl.Floats:
     """Uniformly distributed random rotations (Shoemake's method), unit quaternions of shape
     ``n + (4,)`` (``n=None``: one, shape ``(4,)``).
 
@@ -103,7 +97,7 @@ def is_valid(
     >>> qk.is_valid([[1.0, 0.0, 0.0, 0.0], [0.0, 0.0, 0.0, 0.0], [np.nan, 0.0, 0.0, 1.0]])
     array([ True, False, False])
     """
-    a = contiguous(quat_input(q))
+    a = pl.contiguous(pl.quat_input(q))
     if tol is None:
         tol = max(1e-6, 64 * float(np.finfo(a.dtype).eps))
     ok = np.empty(a.shape[:-1], dtype=bool)

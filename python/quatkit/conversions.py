@@ -7,31 +7,11 @@ import warnings
 from typing import Any, Optional, Tuple
 
 import numpy as np
-from numpy.typing import ArrayLike, NDArray
+from numpy.typing import ArrayLike
 
+from . import _plumbing as pl
 from . import _quatkit as _rs
 from ._names import check_errors
-from ._plumbing import (
-    F64,
-    QUAT_BAD,
-    S3,
-    S4,
-    S33,
-    as_float,
-    as_floats,
-    bad_quat_rows,
-    bad_vec_rows,
-    broadcast,
-    contiguous,
-    finish,
-    map_rows,
-    one_rotation,
-    output,
-    quat_input,
-    raise_bad,
-    raise_first,
-    trailing,
-)
 
 
 class GimbalLockWarning(UserWarning):
@@ -56,7 +36,7 @@ def as_euler(
     degrees: bool = False,
     *,
     order: str = "wxyz",
-    out: Optional[np.ndarray] = None,
+    out: pl.Out = None,
     return_gimbal: bool = False,
     errors: str = "propagate",
 ) -> Any:
@@ -99,7 +79,7 @@ def as_euler(
     >>> locked
     array([ True])
     """
-    if out is None and errors == "propagate" and one_rotation(q, S4) and not degrees:
+    if out is None and errors == "propagate" and pl.one_rotation(q, pl.S4) and not degrees:
         try:
             r, locked = _rs.one_as_euler(q, order, seq)
         except ValueError:
@@ -111,19 +91,19 @@ def as_euler(
                 _warn_gimbal(1, 1, seq)
             return r
     strict = check_errors(errors)
-    a = quat_input(q)
+    a = pl.quat_input(q)
     lead = a.shape[:-1]
     if strict:
-        raise_bad(lead, "non-finite or zero quaternion in `q`", bad_quat_rows(a))
-    a = contiguous(a)
-    work, target = output(out, lead + (3,), a.dtype, (a,))
+        pl.raise_bad(lead, "non-finite or zero quaternion in `q`", pl.bad_quat_rows(a))
+    a = pl.contiguous(a)
+    work, target = pl.output(out, lead + (3,), a.dtype, (a,))
     gimbal = np.empty(lead, dtype=bool) if return_gimbal else None
     locked = _rs.quat_to_euler(a, work, order, seq, gimbal)
     if degrees:
         np.degrees(work, out=work)
     if locked and not return_gimbal:
         _warn_gimbal(locked, int(np.prod(lead, dtype=np.int64)), seq)
-    res = finish(work, target, out)
+    res = pl.finish(work, target, out)
     if return_gimbal:
         return res, (gimbal[()] if gimbal.ndim == 0 else gimbal)
     return res
@@ -138,12 +118,8 @@ MATRIX_TOL = {np.dtype(np.float64): 1e-12, np.dtype(np.float32): 1e-5}
 
 
 def as_matrix(
-    q: ArrayLike,
-    *,
-    order: str = "wxyz",
-    out: Optional[np.ndarray] = None,
-    errors: str = "propagate",
-) -> NDArray[np.floating]:
+    q: ArrayLike, *, order: str = "wxyz", out: pl.Out = None, errors: str = "propagate"
+) -> pl.Floats:
     """Rotation matrices of quaternions (active, acting on column vectors, row-major as numpy).
 
     Parameters
@@ -170,14 +146,14 @@ def as_matrix(
            [ 1.,  0.,  0.],
            [ 0.,  0.,  1.]])
     """
-    if out is None and errors == "propagate" and one_rotation(q, S4):
+    if out is None and errors == "propagate" and pl.one_rotation(q, pl.S4):
         try:
             return _rs.one_as_matrix(q, order)
         except ValueError:
             pass
     strict = check_errors(errors)
-    return map_rows(
-        _rs.quat_to_matrix, q, 4, (3, 3), order, out, strict, "q", QUAT_BAD, bad_quat_rows
+    return pl.map_rows(
+        _rs.quat_to_matrix, q, 4, (3, 3), order, out, strict, "q", pl.QUAT_BAD, pl.bad_quat_rows
     )
 
 
@@ -185,11 +161,11 @@ def from_matrix(
     m: ArrayLike,
     *,
     order: str = "wxyz",
-    out: Optional[np.ndarray] = None,
+    out: pl.Out = None,
     errors: str = "propagate",
     nearest: bool = False,
     tol: Optional[float] = None,
-) -> NDArray[np.floating]:
+) -> pl.Floats:
     """Unit quaternions of rotation matrices (row-major, acting on column vectors).
 
     Every row is tested in the same pass: a rotation within ``tol`` (all entries finite,
@@ -239,31 +215,31 @@ def from_matrix(
     if (
         out is None
         and errors == "propagate"
-        and one_rotation(m, S33)
+        and pl.one_rotation(m, pl.S33)
         and not nearest
         and tol is None
     ):
         try:
-            return _rs.one_from_matrix(m, order, MATRIX_TOL[F64])
+            return _rs.one_from_matrix(m, order, MATRIX_TOL[pl.F64])
         except ValueError:
             pass
     strict = check_errors(errors)
-    a = as_float(m, "m")
+    a = pl.as_float(m, "m")
     if a.ndim < 2 or a.shape[-2:] != (3, 3):
         raise ValueError(f"`m` must have shape (..., 3, 3), got {a.shape}")
     lead = a.shape[:-2]
-    a = contiguous(a)
+    a = pl.contiguous(a)
     t = MATRIX_TOL[a.dtype] if tol is None else float(tol)
     what = f"not a rotation matrix within tol={t:g}: non-finite, not orthogonal, or det <= 0"
     if strict and not nearest:
         bad, first = _rs.matrix_validity(a, t)
         if bad:
-            raise_first(lead, what, bad, first)
+            pl.raise_first(lead, what, bad, first)
     if strict and nearest:
-        raise_bad(lead, "non-finite matrix in `m`", _bad_mat_rows(a))
-    work, target = output(out, lead + (4,), a.dtype, (a,))
+        pl.raise_bad(lead, "non-finite matrix in `m`", _bad_mat_rows(a))
+    work, target = pl.output(out, lead + (4,), a.dtype, (a,))
     _rs.matrix_to_quat(a, work, order, "nearest" if nearest else "checked", t)
-    return finish(work, target, out)
+    return pl.finish(work, target, out)
 
 
 def from_euler(
@@ -272,9 +248,9 @@ def from_euler(
     degrees: bool = False,
     *,
     order: str = "wxyz",
-    out: Optional[np.ndarray] = None,
+    out: pl.Out = None,
     errors: str = "propagate",
-) -> NDArray[np.floating]:
+) -> pl.Floats:
     """Quaternions of Euler angles, in any of the 24 conventions (see :func:`as_euler` for ``seq``).
 
     Parameters
@@ -298,16 +274,16 @@ def from_euler(
     >>> np.round(qk.from_euler([90.0, 0.0, 0.0], "ZYX", degrees=True), 12) + 0.0
     array([0.70710678, 0.        , 0.        , 0.70710678])
     """
-    if out is None and errors == "propagate" and one_rotation(angles, S3) and not degrees:
+    if out is None and errors == "propagate" and pl.one_rotation(angles, pl.S3) and not degrees:
         try:
             return _rs.one_euler(angles, order, seq)
         except ValueError:
             pass
     strict = check_errors(errors)
-    a = as_float(angles, "angles")
+    a = pl.as_float(angles, "angles")
     if degrees:
         a = np.radians(a)
-    return map_rows(
+    return pl.map_rows(
         lambda x, w, o: _rs.euler_to_quat(x, w, o, seq),
         a,
         3,
@@ -317,7 +293,7 @@ def from_euler(
         strict,
         "angles",
         "non-finite angle in `angles`",
-        bad_vec_rows,
+        pl.bad_vec_rows,
     )
 
 
@@ -326,9 +302,9 @@ def from_rotvec(
     degrees: bool = False,
     *,
     order: str = "wxyz",
-    out: Optional[np.ndarray] = None,
+    out: pl.Out = None,
     errors: str = "propagate",
-) -> NDArray[np.floating]:
+) -> pl.Floats:
     """Quaternions of rotation vectors ``angle * unit_axis`` (the exponential map).
 
     Parameters
@@ -347,16 +323,16 @@ def from_rotvec(
     >>> np.round(qk.from_rotvec([0.0, 0.0, np.pi / 2]), 12) + 0.0
     array([0.70710678, 0.        , 0.        , 0.70710678])
     """
-    if out is None and errors == "propagate" and one_rotation(v, S3) and not degrees:
+    if out is None and errors == "propagate" and pl.one_rotation(v, pl.S3) and not degrees:
         try:
             return _rs.one_from_rotvec(v, order)
         except ValueError:
             pass
     strict = check_errors(errors)
-    a = as_float(v, "v")
+    a = pl.as_float(v, "v")
     if degrees:
         a = np.radians(a)
-    return map_rows(
+    return pl.map_rows(
         _rs.rotvec_to_quat,
         a,
         3,
@@ -366,7 +342,7 @@ def from_rotvec(
         strict,
         "v",
         "non-finite rotation vector",
-        bad_vec_rows,
+        pl.bad_vec_rows,
     )
 
 
@@ -375,9 +351,9 @@ def as_rotvec(
     degrees: bool = False,
     *,
     order: str = "wxyz",
-    out: Optional[np.ndarray] = None,
+    out: pl.Out = None,
     errors: str = "propagate",
-) -> NDArray[np.floating]:
+) -> pl.Floats:
     """Rotation vectors ``angle * unit_axis`` of quaternions (the log map), angle in ``[0, pi]``.
 
     Parameters
@@ -398,25 +374,23 @@ def as_rotvec(
     >>> np.round(qk.as_rotvec([np.cos(0.25), 0.0, np.sin(0.25), 0.0]), 12) + 0.0
     array([0. , 0.5, 0. ])
     """
-    if out is None and errors == "propagate" and one_rotation(q, S4) and not degrees:
+    if out is None and errors == "propagate" and pl.one_rotation(q, pl.S4) and not degrees:
         try:
             return _rs.one_as_rotvec(q, order)
         except ValueError:
             pass
     strict = check_errors(errors)
-    r = map_rows(_rs.quat_to_rotvec, q, 4, (3,), order, out, strict, "q", QUAT_BAD, bad_quat_rows)
+    r = pl.map_rows(
+        _rs.quat_to_rotvec, q, 4, (3,), order, out, strict, "q", pl.QUAT_BAD, pl.bad_quat_rows
+    )
     if degrees:
         np.degrees(r, out=r)
     return r
 
 
 def from_mrp(
-    p: ArrayLike,
-    *,
-    order: str = "wxyz",
-    out: Optional[np.ndarray] = None,
-    errors: str = "propagate",
-) -> NDArray[np.floating]:
+    p: ArrayLike, *, order: str = "wxyz", out: pl.Out = None, errors: str = "propagate"
+) -> pl.Floats:
     """Quaternions of modified Rodrigues parameters ``p = axis tan(angle / 4)`` (scipy's
     ``from_mrp``; any length, shadow sets included).
 
@@ -431,24 +405,20 @@ def from_mrp(
     >>> np.round(qk.from_mrp([0.0, 0.0, np.tan(np.pi / 8)]), 12) + 0.0
     array([0.70710678, 0.        , 0.        , 0.70710678])
     """
-    if out is None and errors == "propagate" and one_rotation(p, S3):
+    if out is None and errors == "propagate" and pl.one_rotation(p, pl.S3):
         try:
             return _rs.one_from_mrp(p, order)
         except ValueError:
             pass
     strict = check_errors(errors)
-    return map_rows(
-        _rs.mrp_to_quat, p, 3, (4,), order, out, strict, "p", "non-finite MRP", bad_vec_rows
+    return pl.map_rows(
+        _rs.mrp_to_quat, p, 3, (4,), order, out, strict, "p", "non-finite MRP", pl.bad_vec_rows
     )
 
 
 def as_mrp(
-    q: ArrayLike,
-    *,
-    order: str = "wxyz",
-    out: Optional[np.ndarray] = None,
-    errors: str = "propagate",
-) -> NDArray[np.floating]:
+    q: ArrayLike, *, order: str = "wxyz", out: pl.Out = None, errors: str = "propagate"
+) -> pl.Floats:
     """Modified Rodrigues parameters ``axis tan(angle / 4)`` of quaternions, ``|p| <= 1`` (the sign
     of ``q`` with ``w >= 0`` is used, as scipy's ``as_mrp``).
 
@@ -462,13 +432,15 @@ def as_mrp(
     >>> np.round(qk.as_mrp([np.cos(np.pi / 4), 0.0, 0.0, np.sin(np.pi / 4)]), 12) + 0.0
     array([0.        , 0.        , 0.41421356])
     """
-    if out is None and errors == "propagate" and one_rotation(q, S4):
+    if out is None and errors == "propagate" and pl.one_rotation(q, pl.S4):
         try:
             return _rs.one_as_mrp(q, order)
         except ValueError:
             pass
     strict = check_errors(errors)
-    return map_rows(_rs.quat_to_mrp, q, 4, (3,), order, out, strict, "q", QUAT_BAD, bad_quat_rows)
+    return pl.map_rows(
+        _rs.quat_to_mrp, q, 4, (3,), order, out, strict, "q", pl.QUAT_BAD, pl.bad_quat_rows
+    )
 
 
 def from_axis_angle(
@@ -477,9 +449,9 @@ def from_axis_angle(
     degrees: bool = False,
     *,
     order: str = "wxyz",
-    out: Optional[np.ndarray] = None,
+    out: pl.Out = None,
     errors: str = "propagate",
-) -> NDArray[np.floating]:
+) -> pl.Floats:
     """Quaternions of rotations by ``angle`` about ``axis`` (right-hand rule).
 
     Parameters
@@ -500,8 +472,8 @@ def from_axis_angle(
     array([0.70710678, 0.        , 0.        , 0.70710678])
     """
     strict = check_errors(errors)
-    dt, (ax, an) = as_floats((axis, "axis"), (angle, "angle"))
-    trailing(ax, 3, "axis")
+    dt, (ax, an) = pl.as_floats((axis, "axis"), (angle, "angle"))
+    pl.trailing(ax, 3, "axis")
     if degrees:
         an = np.radians(an)
     try:
@@ -511,25 +483,21 @@ def from_axis_angle(
             f"leading shapes do not broadcast: `axis` {ax.shape}, `angle` {an.shape}"
         ) from None
     if strict:
-        raise_bad(
+        pl.raise_bad(
             lead,
             "zero or non-finite axis, or non-finite angle",
-            bad_vec_rows(ax) | ~(ax != 0).any(axis=-1),
+            pl.bad_vec_rows(ax) | ~(ax != 0).any(axis=-1),
             ~np.isfinite(an),
         )
-    ax = broadcast(ax, lead)
-    an = contiguous(np.broadcast_to(an, lead))
-    work, target = output(out, lead + (4,), dt, (ax, an))
+    ax = pl.broadcast(ax, lead)
+    an = pl.contiguous(np.broadcast_to(an, lead))
+    work, target = pl.output(out, lead + (4,), dt, (ax, an))
     _rs.axis_angle_to_quat(ax, an, work, order)
-    return finish(work, target, out)
+    return pl.finish(work, target, out)
 
 
 def as_axis_angle(
-    q: ArrayLike,
-    degrees: bool = False,
-    *,
-    order: str = "wxyz",
-    errors: str = "propagate",
+    q: ArrayLike, degrees: bool = False, *, order: str = "wxyz", errors: str = "propagate"
 ) -> Tuple[Any, Any]:
     """Unit axis and angle in ``[0, pi]`` of each quaternion (``w >= 0`` chosen).
 
@@ -548,11 +516,11 @@ def as_axis_angle(
     (array([ 0.,  0., -1.]), 0.5)
     """
     strict = check_errors(errors)
-    a = quat_input(q)
+    a = pl.quat_input(q)
     lead = a.shape[:-1]
     if strict:
-        raise_bad(lead, QUAT_BAD, bad_quat_rows(a))
-    a = contiguous(a)
+        pl.raise_bad(lead, pl.QUAT_BAD, pl.bad_quat_rows(a))
+    a = pl.contiguous(a)
     axis = np.empty(lead + (3,), a.dtype)
     ang = np.empty(lead, a.dtype)
     _rs.quat_to_axis_angle(a, axis, ang, order)

@@ -6,24 +6,11 @@ from __future__ import annotations
 from typing import Any, Optional, Sequence, Tuple
 
 import numpy as np
-from numpy.typing import ArrayLike, NDArray
+from numpy.typing import ArrayLike
 
+from . import _plumbing as pl
 from . import _quatkit as _rs
 from ._names import check_errors, check_order
-from ._plumbing import (
-    S4,
-    as_floats,
-    bad_quat_rows,
-    broadcast,
-    contiguous,
-    finish,
-    lead_shape,
-    one_rotation,
-    output,
-    quat_input,
-    raise_bad,
-    trailing,
-)
 
 
 def slerp(
@@ -32,9 +19,9 @@ def slerp(
     t: ArrayLike,
     *,
     order: str = "wxyz",
-    out: Optional[np.ndarray] = None,
+    out: pl.Out = None,
     errors: str = "propagate",
-) -> NDArray[np.floating]:
+) -> pl.Floats:
     """Spherical linear interpolation from ``q0`` (``t = 0``) to ``q1`` (``t = 1``), along the
     shortest arc (``q1`` flipped into ``q0``'s hemisphere), at constant angular speed.
 
@@ -64,8 +51,8 @@ def slerp(
         out is None
         and errors == "propagate"
         and type(t) is float
-        and one_rotation(q0, S4)
-        and one_rotation(q1, S4)
+        and pl.one_rotation(q0, pl.S4)
+        and pl.one_rotation(q1, pl.S4)
     ):
         try:
             return _rs.one_slerp(q0, q1, t, order)
@@ -74,15 +61,15 @@ def slerp(
     strict = check_errors(errors)
     scalar_t = isinstance(t, (float, int)) and not isinstance(t, bool)
     if scalar_t:
-        dt, (q0, q1) = as_floats((q0, "q0"), (q1, "q1"))
+        dt, (q0, q1) = pl.as_floats((q0, "q0"), (q1, "q1"))
         tt = None
     else:
-        dt, (q0, q1, tt) = as_floats((q0, "q0"), (q1, "q1"), (t, "t"))
+        dt, (q0, q1, tt) = pl.as_floats((q0, "q0"), (q1, "q1"), (t, "t"))
         if tt.ndim == 0:
             scalar_t, t = True, float(tt)
-    trailing(q0, 4, "q0")
-    trailing(q1, 4, "q1")
-    lead = lead_shape(q0, q1, names=("q0", "q1"))
+    pl.trailing(q0, 4, "q0")
+    pl.trailing(q1, 4, "q1")
+    lead = pl.lead_shape(q0, q1, names=("q0", "q1"))
     if not scalar_t:
         try:
             lead = np.broadcast_shapes(lead, tt.shape)
@@ -91,18 +78,20 @@ def slerp(
                 f"shapes do not broadcast: `q0` {q0.shape}, `q1` {q1.shape}, `t` {tt.shape}"
             ) from None
     if strict:
-        masks = [bad_quat_rows(q0), bad_quat_rows(q1)]
+        masks = [pl.bad_quat_rows(q0), pl.bad_quat_rows(q1)]
         if not scalar_t:
             masks.append(~np.isfinite(tt))
         elif not np.isfinite(t):
             masks.append(np.ones(lead, bool))
-        raise_bad(lead, "non-finite or zero quaternion in `q0` or `q1`, or non-finite `t`", *masks)
-    q0, q1 = broadcast(q0, lead), broadcast(q1, lead)
-    targ = float(t) if scalar_t else contiguous(np.broadcast_to(tt, lead))
+        pl.raise_bad(
+            lead, "non-finite or zero quaternion in `q0` or `q1`, or non-finite `t`", *masks
+        )
+    q0, q1 = pl.broadcast(q0, lead), pl.broadcast(q1, lead)
+    targ = float(t) if scalar_t else pl.contiguous(np.broadcast_to(tt, lead))
     ins = (q0, q1) if scalar_t else (q0, q1, targ)
-    work, target = output(out, lead + (4,), dt, ins)
+    work, target = pl.output(out, lead + (4,), dt, ins)
     _rs.slerp(q0, q1, targ, work, order)
-    return finish(work, target, out)
+    return pl.finish(work, target, out)
 
 
 _NS = np.dtype("int64")
@@ -115,10 +104,10 @@ def _times_ns(times: ArrayLike, new_times: ArrayLike) -> Tuple[np.ndarray, np.nd
         raise ValueError(f"`times` and `new_times` must be 1-D, got shapes {a.shape} and {b.shape}")
     kinds = {a.dtype.kind, b.dtype.kind}
     if kinds <= {"i", "u"}:
-        return contiguous(a.astype(_NS, copy=False)), contiguous(b.astype(_NS, copy=False))
+        return pl.contiguous(a.astype(_NS, copy=False)), pl.contiguous(b.astype(_NS, copy=False))
     if kinds <= {"M"} or kinds <= {"m"}:
         ns = "M8[ns]" if a.dtype.kind == "M" else "m8[ns]"
-        return contiguous(a.astype(ns).view(_NS)), contiguous(b.astype(ns).view(_NS))
+        return pl.contiguous(a.astype(ns).view(_NS)), pl.contiguous(b.astype(ns).view(_NS))
     if kinds <= {"f", "i", "u"}:
         a64, b64 = a.astype(np.float64), b.astype(np.float64)
         if not (np.isfinite(a64).all() and np.isfinite(b64).all()):
@@ -141,9 +130,9 @@ def resample(
     *,
     order: str = "wxyz",
     method: str = "slerp",
-    out: Optional[np.ndarray] = None,
+    out: pl.Out = None,
     errors: str = "propagate",
-) -> NDArray[np.floating]:
+) -> pl.Floats:
     """Keyframes ``(times[k], q[k])`` interpolated at ``new_times`` (scipy's
     ``Slerp(times, r)(new_times)`` in one O(N + M) pass).
 
@@ -186,23 +175,23 @@ def resample(
            [ nan,  nan,  nan]])
     """
     strict = check_errors(errors)
-    a = quat_input(q)
+    a = pl.quat_input(q)
     if a.ndim != 2:
         raise ValueError(f"`q` must have shape (N, 4), got {a.shape}")
     ts, ns = _times_ns(times, new_times)
     if ts.shape[0] != a.shape[0]:
         raise ValueError(f"`times` has {ts.shape[0]} elements but `q` has {a.shape[0]} rows")
     if strict:
-        raise_bad(a.shape[:-1], "non-finite or zero key quaternion in `q`", bad_quat_rows(a))
+        pl.raise_bad(a.shape[:-1], "non-finite or zero key quaternion in `q`", pl.bad_quat_rows(a))
         if ts.size:
             outside = (ns < ts[0]) | (ns > ts[-1])
         else:
             outside = np.ones(ns.shape, bool)
-        raise_bad(ns.shape, "query time outside the key times", outside)
-    a = contiguous(a)
-    work, target = output(out, ns.shape + (4,), a.dtype, (a,))
+        pl.raise_bad(ns.shape, "query time outside the key times", outside)
+    a = pl.contiguous(a)
+    work, target = pl.output(out, ns.shape + (4,), a.dtype, (a,))
     _rs.resample(ts, a, ns, work, order, method)
-    return finish(work, target, out)
+    return pl.finish(work, target, out)
 
 
 class UnflipState:
@@ -222,7 +211,7 @@ def unflip(
     q: ArrayLike,
     *,
     order: str = "wxyz",
-    out: Optional[np.ndarray] = None,
+    out: pl.Out = None,
     state: Optional[UnflipState] = None,
     return_state: bool = False,
 ) -> Any:
@@ -258,11 +247,11 @@ def unflip(
     True
     """
     check_order(order)  # the loop over several series below may not reach the core
-    a = quat_input(q)
+    a = pl.quat_input(q)
     if a.ndim > 2 and (state is not None or return_state):
         raise ValueError(f"`state` needs one series of shape (N, 4), got {a.shape}")
-    a = contiguous(a)
-    work, target = output(out, a.shape, a.dtype, (a,))
+    a = pl.contiguous(a)
+    work, target = pl.output(out, a.shape, a.dtype, (a,))
     st = None if state is None else state.last
     if a.ndim <= 2:
         _, st = _rs.unflip(a, work, order, st)
@@ -271,7 +260,7 @@ def unflip(
         flat_out = work.reshape(flat_in.shape)
         for i in range(flat_in.shape[0]):
             _rs.unflip(flat_in[i], flat_out[i], order, None)
-    res = finish(work, target, out)
+    res = pl.finish(work, target, out)
     if return_state:
         return res, UnflipState(st)
     return res

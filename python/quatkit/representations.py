@@ -6,20 +6,9 @@ from typing import Any
 
 import numpy as np
 
+from . import _plumbing as pl
+from . import conversions as cv
 from ._names import parse_representation
-from ._plumbing import quat_input
-from .conversions import (
-    as_axis_angle,
-    as_euler,
-    as_matrix,
-    as_mrp,
-    as_rotvec,
-    from_axis_angle,
-    from_euler,
-    from_matrix,
-    from_mrp,
-    from_rotvec,
-)
 
 
 def convert(x: Any, src: str, dst: str) -> Any:
@@ -44,31 +33,31 @@ def convert(x: Any, src: str, dst: str) -> Any:
     dk, dd, ddeg, _ = parse_representation(dst, "dst")
     order = "wxyz"
     if sk == "quat":
-        q = quat_input(x, "x")
+        q = pl.quat_input(x, "x")
         order = sd
     elif sk == "matrix":
-        q = from_matrix(x)
+        q = cv.from_matrix(x)
     elif sk == "rotvec":
-        q = from_rotvec(x, degrees=sdeg)
+        q = cv.from_rotvec(x, degrees=sdeg)
     elif sk == "mrp":
-        q = from_mrp(x)
+        q = cv.from_mrp(x)
     elif sk == "euler":
-        q = from_euler(x, sd, degrees=sdeg)
+        q = cv.from_euler(x, sd, degrees=sdeg)
     else:
         if not (isinstance(x, tuple) and len(x) == 2):
             raise TypeError('"axis_angle" input must be a tuple (axis, angle)')
-        q = from_axis_angle(x[0], x[1], degrees=sdeg)
+        q = cv.from_axis_angle(x[0], x[1], degrees=sdeg)
     if dk == "quat":
         if dd == order:
             return np.array(q, copy=True)
         return np.roll(q, 1 if dd == "wxyz" else -1, axis=-1)
     if dk == "matrix":
-        return as_matrix(q, order=order)
+        return cv.as_matrix(q, order=order)
     if dk == "rotvec":
-        return as_rotvec(q, degrees=ddeg, order=order)
+        return cv.as_rotvec(q, degrees=ddeg, order=order)
     if dk == "mrp":
-        return as_mrp(q, order=order)
+        return cv.as_mrp(q, order=order)
     if dk == "euler":
-        r, _ = as_euler(q, dd, degrees=ddeg, order=order, return_gimbal=True)
+        r, _ = cv.as_euler(q, dd, degrees=ddeg, order=order, return_gimbal=True)
         return r
-    return as_axis_angle(q, degrees=ddeg, order=order)
+    return cv.as_axis_angle(q, degrees=ddeg, order=order)

@@ -7,20 +7,9 @@ from typing import Optional, Union
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from . import _plumbing as pl
 from . import _quatkit as _rs
 from ._names import check_errors
-from ._plumbing import (
-    as_floats,
-    bad_quat_rows,
-    broadcast,
-    contiguous,
-    finish,
-    lead_shape,
-    output,
-    quat_input,
-    raise_bad,
-    trailing,
-)
 
 
 def mean(
@@ -29,7 +18,7 @@ def mean(
     *,
     order: str = "wxyz",
     errors: str = "propagate",
-) -> NDArray[np.floating]:
+) -> pl.Floats:
     """The weighted mean rotation of all rows of ``q`` (scipy's ``Rotation.mean``: Markley's
     chordal L2 mean, the eigenvector of the largest eigenvalue of ``sum w q q^T``; independent of
     the signs of the rows).
@@ -58,20 +47,20 @@ def mean(
     """
     strict = check_errors(errors)
     if weights is None:
-        a = quat_input(q)
+        a = pl.quat_input(q)
         w = None
     else:
-        _, (a, w) = as_floats((q, "q"), (weights, "weights"))
-        trailing(a, 4, "q")
+        _, (a, w) = pl.as_floats((q, "q"), (weights, "weights"))
+        pl.trailing(a, 4, "q")
         if w.shape != a.shape[:-1]:
             raise ValueError(f"`weights` must have shape {a.shape[:-1]}, got {w.shape}")
-        w = contiguous(w.reshape(-1))
-    flat_q = contiguous(a).reshape(-1, 4)
+        w = pl.contiguous(w.reshape(-1))
+    flat_q = pl.contiguous(a).reshape(-1, 4)
     if strict:
-        masks = [bad_quat_rows(flat_q)]
+        masks = [pl.bad_quat_rows(flat_q)]
         if w is not None:
             masks.append(~(np.isfinite(w) & (w >= 0)))
-        raise_bad(flat_q.shape[:-1], "non-finite or zero quaternion, or bad weight", *masks)
+        pl.raise_bad(flat_q.shape[:-1], "non-finite or zero quaternion, or bad weight", *masks)
         if flat_q.shape[0] == 0:
             raise ValueError("mean of no rotations")
         if w is not None and not w.sum() > 0:
@@ -86,7 +75,7 @@ def angle_between(
     q: ArrayLike,
     *,
     order: str = "wxyz",
-    out: Optional[np.ndarray] = None,
+    out: pl.Out = None,
     errors: str = "propagate",
 ) -> Union[NDArray[np.floating], np.floating]:
     """Angle of the rotation that takes ``p`` to ``q`` (the angle of ``conj(p) * q``), in
@@ -111,16 +100,9 @@ def angle_between(
     >>> round(float(qk.angle_between(p, q)), 12)
     0.5
     """
-    strict = check_errors(errors)
-    dt, (p, q) = as_floats((p, "p"), (q, "q"))
-    trailing(p, 4, "p")
-    trailing(q, 4, "q")
-    lead = lead_shape(p, q, names=("p", "q"))
-    if strict:
-        raise_bad(
-            lead, "non-finite or zero quaternion in `p` or `q`", bad_quat_rows(p), bad_quat_rows(q)
-        )
-    p, q = broadcast(p, lead), broadcast(q, lead)
-    work, target = output(out, lead, dt, (p, q))
+    what = "non-finite or zero quaternion in `p` or `q`"
+    dt, p, q, lead = pl.two_inputs(p, q, (4, 4), ("p", "q"), errors, what)
+    p, q = pl.broadcast(p, lead), pl.broadcast(q, lead)
+    work, target = pl.output(out, lead, dt, (p, q))
     _rs.angle_between(p, q, work, order)
-    return finish(work, target, out)
+    return pl.finish(work, target, out)

@@ -27,17 +27,20 @@ def near_pi_quats(n, seed, order, dtype):
     return from_xyzw(Rotation.from_rotvec(rv).as_quat(), order).astype(dtype)
 
 
+def band_quats(band, seed, order, dtype):
+    """3000 rotations of a band: uniform (from ``seed``), or near 180 degrees (``seed + 1``)."""
+    if band == "uniform":
+        return random_quats(3000, seed, order, dtype)
+    return near_pi_quats(3000, seed + 1, order, dtype)
+
+
 # ---------------------------------------------------------------------------------------------
 # Matrices
 
 
 @pytest.mark.parametrize("band", ["uniform", "near_pi"])
 def test_as_matrix_vs_scipy(order, dtype, band):
-    q = (
-        random_quats(3000, 1, order, dtype)
-        if band == "uniform"
-        else near_pi_quats(3000, 2, order, dtype)
-    )
+    q = band_quats(band, 1, order, dtype)
     m = qk.as_matrix(q, order=order)
     assert m.shape == (3000, 3, 3) and m.dtype == dtype
     np.testing.assert_allclose(m, rot(q, order).as_matrix(), atol=4 * tol(dtype))
@@ -45,11 +48,7 @@ def test_as_matrix_vs_scipy(order, dtype, band):
 
 @pytest.mark.parametrize("band", ["uniform", "near_pi"])
 def test_from_matrix_vs_scipy(order, dtype, band):
-    q = (
-        random_quats(3000, 3, order, dtype)
-        if band == "uniform"
-        else near_pi_quats(3000, 4, order, dtype)
-    )
+    q = band_quats(band, 3, order, dtype)
     m = rot(q, order).as_matrix().astype(dtype)
     got = qk.from_matrix(m, order=order)
     assert got.shape == (3000, 4) and got.dtype == dtype
