@@ -28,8 +28,8 @@ Floats = NDArray[np.floating]
 
 def one_rotation(x: object, shape: tuple) -> bool:
     """Whether ``x`` may take the single-rotation fast path: a float64 ndarray of exactly
-    ``shape``. The compiled single-row functions refuse a non-contiguous one with a
-    ``ValueError``; the caller then takes the general path."""
+    ``shape``. The compiled single-row functions return None for one they cannot read as it is
+    (not C-contiguous); the caller then takes the general path."""
     return type(x) is np.ndarray and x.dtype is F64 and x.shape == shape
 
 

@@ -11,16 +11,12 @@ from numpy.typing import ArrayLike, NDArray
 from . import _plumbing as pl
 from . import _quatkit as _rs
 from ._names import check_order
+from ._plumbing import Floats, Out
 
 
 def multiply(
-    p: ArrayLike,
-    q: ArrayLike,
-    *,
-    order: str = "wxyz",
-    out: pl.Out = None,
-    errors: str = "propagate",
-) -> pl.Floats:
+    p: ArrayLike, q: ArrayLike, *, order: str = "wxyz", out: Out = None, errors: str = "propagate"
+) -> Floats:
     """Hamilton product ``p * q`` row by row: the rotation ``q`` first, then ``p``.
 
     Parameters
@@ -53,10 +49,9 @@ def multiply(
         and pl.one_rotation(p, pl.S4)
         and pl.one_rotation(q, pl.S4)
     ):
-        try:
-            return _rs.one_multiply(p, q, order)
-        except ValueError:
-            pass
+        r = _rs.one_multiply(p, q, order)
+        if r is not None:
+            return r
     what = "non-finite or zero quaternion in `p` or `q`"
     dt, p, q, lead = pl.two_inputs(p, q, (4, 4), ("p", "q"), errors, what)
     if p.ndim == 1 and q.ndim > 1:
@@ -74,7 +69,7 @@ def multiply(
     return pl.finish(work, target, out)
 
 
-def conjugate(q: ArrayLike, *, order: str = "wxyz", out: pl.Out = None) -> pl.Floats:
+def conjugate(q: ArrayLike, *, order: str = "wxyz", out: Out = None) -> Floats:
     """Quaternion conjugate ``(w, -x, -y, -z)``: the inverse rotation of a unit quaternion. Exact.
 
     Parameters
@@ -102,8 +97,8 @@ def conjugate(q: ArrayLike, *, order: str = "wxyz", out: pl.Out = None) -> pl.Fl
 
 
 def inverse(
-    q: ArrayLike, *, order: str = "wxyz", out: pl.Out = None, errors: str = "propagate"
-) -> pl.Floats:
+    q: ArrayLike, *, order: str = "wxyz", out: Out = None, errors: str = "propagate"
+) -> Floats:
     """Quaternion inverse ``q* / |q|^2`` row by row (also for non-unit ``q``).
 
     Parameters
@@ -128,8 +123,8 @@ def inverse(
 
 
 def normalize(
-    q: ArrayLike, *, order: str = "wxyz", out: pl.Out = None, errors: str = "propagate"
-) -> pl.Floats:
+    q: ArrayLike, *, order: str = "wxyz", out: Out = None, errors: str = "propagate"
+) -> Floats:
     """``q / |q|`` row by row (overflow- and underflow-safe).
 
     Zero or non-finite rows give NaN, or a ``ValueError`` with ``errors="raise"``.
@@ -144,8 +139,8 @@ def normalize(
 
 
 def canonical(
-    q: ArrayLike, *, order: str = "wxyz", out: pl.Out = None, errors: str = "propagate"
-) -> pl.Floats:
+    q: ArrayLike, *, order: str = "wxyz", out: Out = None, errors: str = "propagate"
+) -> Floats:
     """The sign of each row that makes ``w > 0`` (if ``w == 0``: the first non-zero of ``x, y, z``
     positive), as scipy's ``as_quat(canonical=True)``. Exact.
 
@@ -159,13 +154,8 @@ def canonical(
 
 
 def rotate(
-    q: ArrayLike,
-    v: ArrayLike,
-    *,
-    order: str = "wxyz",
-    out: pl.Out = None,
-    errors: str = "propagate",
-) -> pl.Floats:
+    q: ArrayLike, v: ArrayLike, *, order: str = "wxyz", out: Out = None, errors: str = "propagate"
+) -> Floats:
     """Rotate vectors: ``q v q*`` (active rotation; the same as ``as_matrix(q) @ v``).
 
     Parameters
@@ -197,10 +187,9 @@ def rotate(
         and pl.one_rotation(q, pl.S4)
         and pl.one_rotation(v, pl.S3)
     ):
-        try:
-            return _rs.one_rotate(q, v, order)
-        except ValueError:
-            pass
+        r = _rs.one_rotate(q, v, order)
+        if r is not None:
+            return r
     what = "non-finite or zero quaternion in `q`, or non-finite vector in `v`"
     dt, q, v, lead = pl.two_inputs(q, v, (4, 3), ("q", "v"), errors, what)
     if q.ndim == 1:
@@ -215,7 +204,7 @@ def rotate(
 
 
 def angle(
-    q: ArrayLike, *, order: str = "wxyz", out: pl.Out = None, errors: str = "propagate"
+    q: ArrayLike, *, order: str = "wxyz", out: Out = None, errors: str = "propagate"
 ) -> Union[NDArray[np.floating], np.floating]:
     """Rotation angle of each quaternion, in ``[0, pi]`` radians (relative error 2 eps at any
     angle).

@@ -10,6 +10,7 @@ from numpy.typing import ArrayLike, NDArray
 from . import _plumbing as pl
 from . import _quatkit as _rs
 from ._names import check_order
+from ._plumbing import Floats
 
 ShapeLike = Union[int, Sequence[int], None]
 
@@ -22,7 +23,7 @@ def _shape(shape: ShapeLike) -> tuple:
     return tuple(int(s) for s in shape)
 
 
-def identity(shape: ShapeLike = None, *, dtype: Any = np.float64, order: str = "wxyz") -> pl.Floats:
+def identity(shape: ShapeLike = None, *, dtype: Any = np.float64, order: str = "wxyz") -> Floats:
     """Identity quaternions of shape ``shape + (4,)`` (``shape=None``: one, shape ``(4,)``).
 
     Examples
@@ -43,7 +44,7 @@ def identity(shape: ShapeLike = None, *, dtype: Any = np.float64, order: str = "
 
 def random(
     n: ShapeLike = None, rng: Any = None, *, dtype: Any = np.float64, order: str = "wxyz"
-) -> pl.Floats:
+) -> Floats:
     """Uniformly distributed random rotations (Shoemake's method), unit quaternions of shape
     ``n + (4,)`` (``n=None``: one, shape ``(4,)``).
 

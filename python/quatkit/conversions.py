@@ -12,6 +12,7 @@ from numpy.typing import ArrayLike
 from . import _plumbing as pl
 from . import _quatkit as _rs
 from ._names import check_errors
+from ._plumbing import Floats, Out
 
 
 class GimbalLockWarning(UserWarning):
@@ -36,7 +37,7 @@ def as_euler(
     degrees: bool = False,
     *,
     order: str = "wxyz",
-    out: pl.Out = None,
+    out: Out = None,
     return_gimbal: bool = False,
     errors: str = "propagate",
 ) -> Any:
@@ -80,11 +81,9 @@ def as_euler(
     array([ True])
     """
     if out is None and errors == "propagate" and pl.one_rotation(q, pl.S4) and not degrees:
-        try:
-            r, locked = _rs.one_as_euler(q, order, seq)
-        except ValueError:
-            pass
-        else:
+        one = _rs.one_as_euler(q, order, seq)
+        if one is not None:
+            r, locked = one
             if return_gimbal:
                 return r, np.bool_(locked)
             if locked:
@@ -118,8 +117,8 @@ MATRIX_TOL = {np.dtype(np.float64): 1e-12, np.dtype(np.float32): 1e-5}
 
 
 def as_matrix(
-    q: ArrayLike, *, order: str = "wxyz", out: pl.Out = None, errors: str = "propagate"
-) -> pl.Floats:
+    q: ArrayLike, *, order: str = "wxyz", out: Out = None, errors: str = "propagate"
+) -> Floats:
     """Rotation matrices of quaternions (active, acting on column vectors, row-major as numpy).
 
     Parameters
@@ -147,10 +146,9 @@ def as_matrix(
            [ 0.,  0.,  1.]])
     """
     if out is None and errors == "propagate" and pl.one_rotation(q, pl.S4):
-        try:
-            return _rs.one_as_matrix(q, order)
-        except ValueError:
-            pass
+        r = _rs.one_as_matrix(q, order)
+        if r is not None:
+            return r
     strict = check_errors(errors)
     return pl.map_rows(
         _rs.quat_to_matrix, q, 4, (3, 3), order, out, strict, "q", pl.QUAT_BAD, pl.bad_quat_rows
@@ -161,11 +159,11 @@ def from_matrix(
     m: ArrayLike,
     *,
     order: str = "wxyz",
-    out: pl.Out = None,
+    out: Out = None,
     errors: str = "propagate",
     nearest: bool = False,
     tol: Optional[float] = None,
-) -> pl.Floats:
+) -> Floats:
     """Unit quaternions of rotation matrices (row-major, acting on column vectors).
 
     Every row is tested in the same pass: a rotation within ``tol`` (all entries finite,
@@ -219,10 +217,9 @@ def from_matrix(
         and not nearest
         and tol is None
     ):
-        try:
-            return _rs.one_from_matrix(m, order, MATRIX_TOL[pl.F64])
-        except ValueError:
-            pass
+        r = _rs.one_from_matrix(m, order, MATRIX_TOL[pl.F64])
+        if r is not None:
+            return r
     strict = check_errors(errors)
     a = pl.as_float(m, "m")
     if a.ndim < 2 or a.shape[-2:] != (3, 3):
@@ -248,9 +245,9 @@ def from_euler(
     degrees: bool = False,
     *,
     order: str = "wxyz",
-    out: pl.Out = None,
+    out: Out = None,
     errors: str = "propagate",
-) -> pl.Floats:
+) -> Floats:
     """Quaternions of Euler angles, in any of the 24 conventions (see :func:`as_euler` for ``seq``).
 
     Parameters
@@ -275,10 +272,9 @@ def from_euler(
     array([0.70710678, 0.        , 0.        , 0.70710678])
     """
     if out is None and errors == "propagate" and pl.one_rotation(angles, pl.S3) and not degrees:
-        try:
-            return _rs.one_euler(angles, order, seq)
-        except ValueError:
-            pass
+        r = _rs.one_euler(angles, order, seq)
+        if r is not None:
+            return r
     strict = check_errors(errors)
     a = pl.as_float(angles, "angles")
     if degrees:
@@ -302,9 +298,9 @@ def from_rotvec(
     degrees: bool = False,
     *,
     order: str = "wxyz",
-    out: pl.Out = None,
+    out: Out = None,
     errors: str = "propagate",
-) -> pl.Floats:
+) -> Floats:
     """Quaternions of rotation vectors ``angle * unit_axis`` (the exponential map).
 
     Parameters
@@ -324,10 +320,9 @@ def from_rotvec(
     array([0.70710678, 0.        , 0.        , 0.70710678])
     """
     if out is None and errors == "propagate" and pl.one_rotation(v, pl.S3) and not degrees:
-        try:
-            return _rs.one_from_rotvec(v, order)
-        except ValueError:
-            pass
+        r = _rs.one_from_rotvec(v, order)
+        if r is not None:
+            return r
     strict = check_errors(errors)
     a = pl.as_float(v, "v")
     if degrees:
@@ -351,9 +346,9 @@ def as_rotvec(
     degrees: bool = False,
     *,
     order: str = "wxyz",
-    out: pl.Out = None,
+    out: Out = None,
     errors: str = "propagate",
-) -> pl.Floats:
+) -> Floats:
     """Rotation vectors ``angle * unit_axis`` of quaternions (the log map), angle in ``[0, pi]``.
 
     Parameters
@@ -375,10 +370,9 @@ def as_rotvec(
     array([0. , 0.5, 0. ])
     """
     if out is None and errors == "propagate" and pl.one_rotation(q, pl.S4) and not degrees:
-        try:
-            return _rs.one_as_rotvec(q, order)
-        except ValueError:
-            pass
+        r = _rs.one_as_rotvec(q, order)
+        if r is not None:
+            return r
     strict = check_errors(errors)
     r = pl.map_rows(
         _rs.quat_to_rotvec, q, 4, (3,), order, out, strict, "q", pl.QUAT_BAD, pl.bad_quat_rows
@@ -389,8 +383,8 @@ def as_rotvec(
 
 
 def from_mrp(
-    p: ArrayLike, *, order: str = "wxyz", out: pl.Out = None, errors: str = "propagate"
-) -> pl.Floats:
+    p: ArrayLike, *, order: str = "wxyz", out: Out = None, errors: str = "propagate"
+) -> Floats:
     """Quaternions of modified Rodrigues parameters ``p = axis tan(angle / 4)`` (scipy's
     ``from_mrp``; any length, shadow sets included).
 
@@ -406,10 +400,9 @@ def from_mrp(
     array([0.70710678, 0.        , 0.        , 0.70710678])
     """
     if out is None and errors == "propagate" and pl.one_rotation(p, pl.S3):
-        try:
-            return _rs.one_from_mrp(p, order)
-        except ValueError:
-            pass
+        r = _rs.one_from_mrp(p, order)
+        if r is not None:
+            return r
     strict = check_errors(errors)
     return pl.map_rows(
         _rs.mrp_to_quat, p, 3, (4,), order, out, strict, "p", "non-finite MRP", pl.bad_vec_rows
@@ -417,8 +410,8 @@ def from_mrp(
 
 
 def as_mrp(
-    q: ArrayLike, *, order: str = "wxyz", out: pl.Out = None, errors: str = "propagate"
-) -> pl.Floats:
+    q: ArrayLike, *, order: str = "wxyz", out: Out = None, errors: str = "propagate"
+) -> Floats:
     """Modified Rodrigues parameters ``axis tan(angle / 4)`` of quaternions, ``|p| <= 1`` (the sign
     of ``q`` with ``w >= 0`` is used, as scipy's ``as_mrp``).
 
@@ -433,10 +426,9 @@ def as_mrp(
     array([0.        , 0.        , 0.41421356])
     """
     if out is None and errors == "propagate" and pl.one_rotation(q, pl.S4):
-        try:
-            return _rs.one_as_mrp(q, order)
-        except ValueError:
-            pass
+        r = _rs.one_as_mrp(q, order)
+        if r is not None:
+            return r
     strict = check_errors(errors)
     return pl.map_rows(
         _rs.quat_to_mrp, q, 4, (3,), order, out, strict, "q", pl.QUAT_BAD, pl.bad_quat_rows
@@ -449,9 +441,9 @@ def from_axis_angle(
     degrees: bool = False,
     *,
     order: str = "wxyz",
-    out: pl.Out = None,
+    out: Out = None,
     errors: str = "propagate",
-) -> pl.Floats:
+) -> Floats:
     """Quaternions of rotations by ``angle`` about ``axis`` (right-hand rule).
 
     Parameters

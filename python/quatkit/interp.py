@@ -11,6 +11,7 @@ from numpy.typing import ArrayLike
 from . import _plumbing as pl
 from . import _quatkit as _rs
 from ._names import check_errors, check_order
+from ._plumbing import Floats, Out
 
 
 def slerp(
@@ -19,9 +20,9 @@ def slerp(
     t: ArrayLike,
     *,
     order: str = "wxyz",
-    out: pl.Out = None,
+    out: Out = None,
     errors: str = "propagate",
-) -> pl.Floats:
+) -> Floats:
     """Spherical linear interpolation from ``q0`` (``t = 0``) to ``q1`` (``t = 1``), along the
     shortest arc (``q1`` flipped into ``q0``'s hemisphere), at constant angular speed.
 
@@ -54,10 +55,9 @@ def slerp(
         and pl.one_rotation(q0, pl.S4)
         and pl.one_rotation(q1, pl.S4)
     ):
-        try:
-            return _rs.one_slerp(q0, q1, t, order)
-        except ValueError:
-            pass
+        r = _rs.one_slerp(q0, q1, t, order)
+        if r is not None:
+            return r
     strict = check_errors(errors)
     scalar_t = isinstance(t, (float, int)) and not isinstance(t, bool)
     if scalar_t:
@@ -130,9 +130,9 @@ def resample(
     *,
     order: str = "wxyz",
     method: str = "slerp",
-    out: pl.Out = None,
+    out: Out = None,
     errors: str = "propagate",
-) -> pl.Floats:
+) -> Floats:
     """Keyframes ``(times[k], q[k])`` interpolated at ``new_times`` (scipy's
     ``Slerp(times, r)(new_times)`` in one O(N + M) pass).
 
@@ -211,7 +211,7 @@ def unflip(
     q: ArrayLike,
     *,
     order: str = "wxyz",
-    out: pl.Out = None,
+    out: Out = None,
     state: Optional[UnflipState] = None,
     return_state: bool = False,
 ) -> Any:

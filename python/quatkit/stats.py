@@ -10,6 +10,7 @@ from numpy.typing import ArrayLike, NDArray
 from . import _plumbing as pl
 from . import _quatkit as _rs
 from ._names import check_errors
+from ._plumbing import Floats, Out
 
 
 def mean(
@@ -18,7 +19,7 @@ def mean(
     *,
     order: str = "wxyz",
     errors: str = "propagate",
-) -> pl.Floats:
+) -> Floats:
     """The weighted mean rotation of all rows of ``q`` (scipy's ``Rotation.mean``: Markley's
     chordal L2 mean, the eigenvector of the largest eigenvalue of ``sum w q q^T``; independent of
     the signs of the rows).
@@ -71,12 +72,7 @@ def mean(
 
 
 def angle_between(
-    p: ArrayLike,
-    q: ArrayLike,
-    *,
-    order: str = "wxyz",
-    out: pl.Out = None,
-    errors: str = "propagate",
+    p: ArrayLike, q: ArrayLike, *, order: str = "wxyz", out: Out = None, errors: str = "propagate"
 ) -> Union[NDArray[np.floating], np.floating]:
     """Angle of the rotation that takes ``p`` to ``q`` (the angle of ``conj(p) * q``), in
     ``[0, pi]`` radians; ``q`` and ``-q`` give the same angle.

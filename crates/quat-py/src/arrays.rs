@@ -13,6 +13,9 @@ use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use quat_core::Real;
 
+/// Any Python object handed to a binding (an array, once checked).
+pub type Arr<'py> = Bound<'py, PyAny>;
+
 /// The float types the kernels run on: numpy's float32 and float64.
 pub trait Float: Real + Element {}
 impl Float for f32 {}
@@ -126,6 +129,16 @@ pub fn rows_mut<'a, T: Element, const N: usize>(
 ) -> &'a mut [[T; N]] {
     let s = a.as_slice_mut().expect("checked C-contiguous");
     s.as_chunks_mut::<N>().0
+}
+
+/// The values of a borrowed array of one value per row, flat.
+pub fn flat<'a, T: Element>(a: &'a PyReadonlyArrayDyn<'_, T>) -> &'a [T] {
+    rows::<T, 1>(a).as_flattened()
+}
+
+/// The values of a writable borrowed array of one value per row, flat.
+pub fn flat_mut<'a, T: Element>(a: &'a mut PyReadwriteArrayDyn<'_, T>) -> &'a mut [T] {
+    rows_mut::<T, 1>(a).as_flattened_mut()
 }
 
 /// One row given as an array of `N` elements (shape `(N,)` or any other of `N` elements).

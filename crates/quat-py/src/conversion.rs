@@ -10,12 +10,22 @@ use quat_core::EulerSeq;
 
 /// The text of a `str` argument, or a `ValueError` saying what `what` must be.
 fn text<'a>(ob: Borrowed<'a, '_, PyAny>, what: &str) -> PyResult<Cow<'a, str>> {
-    match ob.extract::<Cow<'a, str>>() {
-        Ok(s) => Ok(s),
-        Err(_) => Err(PyValueError::new_err(format!(
-            "{what}, got {}",
-            ob.repr().map_or_else(|_| "?".into(), |r| r.to_string())
-        ))),
+    ob.extract::<Cow<'a, str>>().map_err(|_| {
+        let got = ob.repr().map_or_else(|_| "?".into(), |r| r.to_string());
+        PyValueError::new_err(format!("{what}, got {got}"))
+    })
+}
+
+/// The value of `ob` among the `(spelling, value)` pairs of option `name`, or a `ValueError`
+/// listing the spellings (`order must be 'wxyz' or 'xyzw', got "zyxw"`).
+fn choice<T: Copy>(ob: Borrowed<'_, '_, PyAny>, name: &str, table: &[(&str, T)]) -> PyResult<T> {
+    let quoted: Vec<String> = table.iter().map(|(s, _)| format!("'{s}'")).collect();
+    let (last, rest) = quoted.split_last().expect("an option has spellings");
+    let what = format!("{name} must be {} or {last}", rest.join(", "));
+    let s = text(ob, &what)?;
+    match table.iter().find(|(k, _)| *k == s) {
+        Some(&(_, v)) => Ok(v),
+        None => Err(PyValueError::new_err(format!("{what}, got {s:?}"))),
     }
 }
 
@@ -23,16 +33,13 @@ fn text<'a>(ob: Borrowed<'a, '_, PyAny>, what: &str) -> PyResult<Cow<'a, str>> {
 #[derive(Clone, Copy)]
 pub struct OrderArg(pub Order);
 
+const ORDERS: [(&str, Order); 2] = [("wxyz", Order::Wxyz), ("xyzw", Order::Xyzw)];
+
 impl<'a, 'py> FromPyObject<'a, 'py> for OrderArg {
     type Error = PyErr;
 
     fn extract(ob: Borrowed<'a, 'py, PyAny>) -> PyResult<Self> {
-        const WHAT: &str = "order must be 'wxyz' or 'xyzw'";
-        match text(ob, WHAT)?.as_ref() {
-            "wxyz" => Ok(OrderArg(Order::Wxyz)),
-            "xyzw" => Ok(OrderArg(Order::Xyzw)),
-            s => Err(PyValueError::new_err(format!("{WHAT}, got {s:?}"))),
-        }
+        choice(ob, "order", &ORDERS).map(OrderArg)
     }
 }
 
@@ -55,17 +62,17 @@ impl<'a, 'py> FromPyObject<'a, 'py> for EulerSeqArg {
 #[derive(Clone, Copy)]
 pub struct MethodArg(pub ResampleMethod);
 
+const METHODS: [(&str, ResampleMethod); 3] = [
+    ("slerp", ResampleMethod::Slerp),
+    ("nlerp", ResampleMethod::Nlerp),
+    ("nearest", ResampleMethod::Nearest),
+];
+
 impl<'a, 'py> FromPyObject<'a, 'py> for MethodArg {
     type Error = PyErr;
 
     fn extract(ob: Borrowed<'a, 'py, PyAny>) -> PyResult<Self> {
-        const WHAT: &str = "method must be 'slerp', 'nlerp' or 'nearest'";
-        match text(ob, WHAT)?.as_ref() {
-            "slerp" => Ok(MethodArg(ResampleMethod::Slerp)),
-            "nlerp" => Ok(MethodArg(ResampleMethod::Nlerp)),
-            "nearest" => Ok(MethodArg(ResampleMethod::Nearest)),
-            s => Err(PyValueError::new_err(format!("{WHAT}, got {s:?}"))),
-        }
+        choice(ob, "method", &METHODS).map(MethodArg)
     }
 }
 
@@ -77,26 +84,27 @@ pub enum MatrixMode {
     Nearest,
 }
 
+const MODES: [(&str, MatrixMode); 2] = [
+    ("checked", MatrixMode::Checked),
+    ("nearest", MatrixMode::Nearest),
+];
+
 impl<'a, 'py> FromPyObject<'a, 'py> for MatrixMode {
     type Error = PyErr;
 
     fn extract(ob: Borrowed<'a, 'py, PyAny>) -> PyResult<Self> {
-        const WHAT: &str = "mode must be 'checked' or 'nearest'";
-        match text(ob, WHAT)?.as_ref() {
-            "checked" => Ok(MatrixMode::Checked),
-            "nearest" => Ok(MatrixMode::Nearest),
-            s => Err(PyValueError::new_err(format!("{WHAT}, got {s:?}"))),
-        }
+        choice(ob, "mode", &MODES)
     }
 }
 
 /// `order` checked by [`OrderArg`], for the Python functions that never reach a kernel with it.
 #[pyfunction]
 pub fn parse_order(order: OrderArg) -> &'static str {
-    match order.0 {
-        Order::Wxyz => "wxyz",
-        Order::Xyzw => "xyzw",
-    }
+    ORDERS
+        .iter()
+        .find(|(_, o)| *o == order.0)
+        .expect("every order has a spelling")
+        .0
 }
 
 /// The canonical (scipy) spelling of an Euler sequence; `ValueError` if it is not one.

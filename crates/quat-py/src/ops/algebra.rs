@@ -6,18 +6,12 @@ use quat_core::batch::{self, Order};
 use quat_core::Quat;
 
 use super::{map, map2, row, single};
-use crate::arrays::{dtype, one_row, read, Dtype, Float};
+use crate::arrays::{dtype, one_row, read, Arr, Dtype, Float};
 use crate::conversion::OrderArg;
 
 /// `out = p * q` row by row (Hamilton product), all three in `order`.
 #[pyfunction]
-pub fn compose(
-    py: Python<'_>,
-    p: &Bound<'_, PyAny>,
-    q: &Bound<'_, PyAny>,
-    out: &Bound<'_, PyAny>,
-    order: OrderArg,
-) -> PyResult<()> {
+pub fn compose(py: Python<'_>, p: &Arr, q: &Arr, out: &Arr, order: OrderArg) -> PyResult<()> {
     let o = order.0;
     let (p, q) = ((p, "p"), (q, "q"));
     match dtype(p.0, "p")? {
@@ -31,13 +25,13 @@ pub fn compose(
 }
 
 /// The one quaternion of a `(4,)` array.
-fn one_quat<T: Float>(a: &Bound<'_, PyAny>, name: &str, o: Order) -> PyResult<Quat<T>> {
+fn one_quat<T: Float>(a: &Arr, name: &str, o: Order) -> PyResult<Quat<T>> {
     Ok(o.load(&one_row::<T, 4>(&read::<T, 4>(a, name)?, name)?))
 }
 
 fn compose_one_t<T: Float>(
     py: Python<'_>,
-    (p, q, out): (&Bound<'_, PyAny>, &Bound<'_, PyAny>, &Bound<'_, PyAny>),
+    (p, q, out): (&Arr, &Arr, &Arr),
     o: Order,
     p_first: bool,
 ) -> PyResult<()> {
@@ -52,9 +46,9 @@ fn compose_one_t<T: Float>(
 #[pyfunction]
 pub fn compose_one(
     py: Python<'_>,
-    p: &Bound<'_, PyAny>,
-    q: &Bound<'_, PyAny>,
-    out: &Bound<'_, PyAny>,
+    p: &Arr,
+    q: &Arr,
+    out: &Arr,
     order: OrderArg,
     p_first: bool,
 ) -> PyResult<()> {
@@ -66,13 +60,7 @@ pub fn compose_one(
 
 /// `out[i] = q[i] v[i] q[i]*`.
 #[pyfunction]
-pub fn rotate(
-    py: Python<'_>,
-    q: &Bound<'_, PyAny>,
-    v: &Bound<'_, PyAny>,
-    out: &Bound<'_, PyAny>,
-    order: OrderArg,
-) -> PyResult<()> {
+pub fn rotate(py: Python<'_>, q: &Arr, v: &Arr, out: &Arr, order: OrderArg) -> PyResult<()> {
     let o = order.0;
     let (q, v) = ((q, "q"), (v, "v"));
     match dtype(q.0, "q")? {
@@ -83,7 +71,7 @@ pub fn rotate(
 
 fn rotate_by_one_t<T: Float>(
     py: Python<'_>,
-    (q, v, out): (&Bound<'_, PyAny>, &Bound<'_, PyAny>, &Bound<'_, PyAny>),
+    (q, v, out): (&Arr, &Arr, &Arr),
     o: Order,
 ) -> PyResult<()> {
     let q1 = one_quat::<T>(q, "q", o)?;
@@ -92,13 +80,7 @@ fn rotate_by_one_t<T: Float>(
 
 /// `out[i] = R v[i]` for one quaternion `q` of shape `(4,)`.
 #[pyfunction]
-pub fn rotate_by_one(
-    py: Python<'_>,
-    q: &Bound<'_, PyAny>,
-    v: &Bound<'_, PyAny>,
-    out: &Bound<'_, PyAny>,
-    order: OrderArg,
-) -> PyResult<()> {
+pub fn rotate_by_one(py: Python<'_>, q: &Arr, v: &Arr, out: &Arr, order: OrderArg) -> PyResult<()> {
     match dtype(v, "v")? {
         Dtype::F64 => rotate_by_one_t::<f64>(py, (q, v, out), order.0),
         Dtype::F32 => rotate_by_one_t::<f32>(py, (q, v, out), order.0),
@@ -109,12 +91,14 @@ pub fn rotate_by_one(
 #[pyfunction]
 pub fn one_multiply<'py>(
     py: Python<'py>,
-    p: &Bound<'py, PyAny>,
-    q: &Bound<'py, PyAny>,
+    p: &Arr,
+    q: &Arr,
     order: OrderArg,
-) -> PyResult<Bound<'py, PyAny>> {
+) -> PyResult<Option<Arr<'py>>> {
     let o = order.0;
-    let (p, q) = (row::<4>(p, "p")?, row::<4>(q, "q")?);
+    let (Some(p), Some(q)) = (row::<4>(p), row::<4>(q)) else {
+        return Ok(None);
+    };
     single::<4>(py, &[4], |r| batch::compose(&[p], o, &[q], o, r, o))
 }
 
@@ -122,10 +106,12 @@ pub fn one_multiply<'py>(
 #[pyfunction]
 pub fn one_rotate<'py>(
     py: Python<'py>,
-    q: &Bound<'py, PyAny>,
-    v: &Bound<'py, PyAny>,
+    q: &Arr,
+    v: &Arr,
     order: OrderArg,
-) -> PyResult<Bound<'py, PyAny>> {
-    let (q, v) = (row::<4>(q, "q")?, row::<3>(v, "v")?);
+) -> PyResult<Option<Arr<'py>>> {
+    let (Some(q), Some(v)) = (row::<4>(q), row::<3>(v)) else {
+        return Ok(None);
+    };
     single::<3>(py, &[3], |r| batch::rotate(&[q], order.0, &[v], r))
 }

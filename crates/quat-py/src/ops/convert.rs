@@ -5,25 +5,24 @@ use pyo3::prelude::*;
 use quat_core::batch::{self, MatrixCheck, Order};
 use quat_core::EulerSeq;
 
-use super::{map, map2, new_array, row, single};
-use crate::arrays::{dtype, read, rows, rows_mut, write, Dtype, Float};
+use super::{map, map2, new_array, row, single, with_rows};
+use crate::arrays::{dtype, flat_mut, read, rows, rows_mut, write, Arr, Dtype, Float};
 use crate::conversion::{EulerSeqArg, MatrixMode, OrderArg};
 use crate::error::batch_err;
 use crate::par;
 
 fn quat_to_euler_t<T: Float>(
     py: Python<'_>,
-    (q, out, gimbal): (&Bound<'_, PyAny>, &Bound<'_, PyAny>, Option<&mut [bool]>),
+    (q, out, gimbal): (&Arr, &Arr, Option<&mut [bool]>),
     o: Order,
     s: EulerSeq,
 ) -> PyResult<usize> {
-    let qa = read::<T, 4>(q, "q")?;
-    let mut oa = write::<T, 3>(out, "out")?;
-    let outs = (rows_mut(&mut oa), gimbal);
-    let counts = par::run(py, rows(&qa), outs, |q, (out, g)| {
-        batch::quat_to_euler(q, o, s, out, g)
-    })?;
-    Ok(counts.into_iter().sum())
+    with_rows::<T, 4, 3, _>((q, "q"), out, |q, out| {
+        let counts = par::run(py, q, (out, gimbal), |q, (out, g)| {
+            batch::quat_to_euler(q, o, s, out, g)
+        })?;
+        Ok(counts.into_iter().sum())
+    })
 }
 
 /// `out[i]` = the Euler angles (radians) of `q[i]` in convention `seq`; `gimbal[i]` (a bool array,
@@ -32,16 +31,14 @@ fn quat_to_euler_t<T: Float>(
 #[pyo3(signature = (q, out, order, seq, gimbal=None))]
 pub fn quat_to_euler(
     py: Python<'_>,
-    q: &Bound<'_, PyAny>,
-    out: &Bound<'_, PyAny>,
+    q: &Arr,
+    out: &Arr,
     order: OrderArg,
     seq: EulerSeqArg,
-    gimbal: Option<&Bound<'_, PyAny>>,
+    gimbal: Option<&Arr>,
 ) -> PyResult<usize> {
     let mut ga = gimbal.map(|g| write::<bool, 1>(g, "gimbal")).transpose()?;
-    let g = ga
-        .as_mut()
-        .map(|g| rows_mut::<bool, 1>(g).as_flattened_mut());
+    let g = ga.as_mut().map(|g| flat_mut(g));
     match dtype(q, "q")? {
         Dtype::F64 => quat_to_euler_t::<f64>(py, (q, out, g), order.0, seq.0),
         Dtype::F32 => quat_to_euler_t::<f32>(py, (q, out, g), order.0, seq.0),
@@ -52,8 +49,8 @@ pub fn quat_to_euler(
 #[pyfunction]
 pub fn euler_to_quat(
     py: Python<'_>,
-    angles: &Bound<'_, PyAny>,
-    out: &Bound<'_, PyAny>,
+    angles: &Arr,
+    out: &Arr,
     order: OrderArg,
     seq: EulerSeqArg,
 ) -> PyResult<()> {
@@ -68,11 +65,13 @@ pub fn euler_to_quat(
 #[pyfunction]
 pub fn one_euler<'py>(
     py: Python<'py>,
-    angles: &Bound<'py, PyAny>,
+    angles: &Arr,
     order: OrderArg,
     seq: EulerSeqArg,
-) -> PyResult<Bound<'py, PyAny>> {
-    let a = row::<3>(angles, "angles")?;
+) -> PyResult<Option<Arr<'py>>> {
+    let Some(a) = row::<3>(angles) else {
+        return Ok(None);
+    };
     single::<4>(py, &[4], |r| batch::euler_to_quat(&[a], seq.0, r, order.0))
 }
 
@@ -80,14 +79,16 @@ pub fn one_euler<'py>(
 #[pyfunction]
 pub fn one_as_euler<'py>(
     py: Python<'py>,
-    q: &Bound<'py, PyAny>,
+    q: &Arr,
     order: OrderArg,
     seq: EulerSeqArg,
-) -> PyResult<(Bound<'py, PyAny>, bool)> {
-    let q = row::<4>(q, "q")?;
+) -> PyResult<Option<(Arr<'py>, bool)>> {
+    let Some(q) = row::<4>(q) else {
+        return Ok(None);
+    };
     let mut a = [[0.0; 3]];
     let locked = batch::quat_to_euler(&[q], order.0, seq.0, &mut a, None).map_err(batch_err)?;
-    Ok((new_array(py, a[0], &[3])?, locked > 0))
+    Ok(Some((new_array(py, a[0], &[3])?, locked > 0)))
 }
 
 /// The checks of the chunks of one call as `(invalid rows, first invalid row or -1)`.
@@ -103,24 +104,23 @@ fn fold(parts: Vec<(MatrixCheck, usize)>) -> (usize, i64) {
 
 fn matrix_to_quat_t<T: Float>(
     py: Python<'_>,
-    (m, out): (&Bound<'_, PyAny>, &Bound<'_, PyAny>),
+    (m, out): (&Arr, &Arr),
     o: Order,
     mode: MatrixMode,
     tol: T,
 ) -> PyResult<(usize, i64)> {
-    let ma = read::<T, 9>(m, "m")?;
-    let mut oa = write::<T, 4>(out, "out")?;
-    let (mi, oo) = (rows(&ma), rows_mut(&mut oa));
-    let parts = match mode {
+    with_rows::<T, 9, 4, _>((m, "m"), out, |m, out| match mode {
         MatrixMode::Nearest => {
-            par::run(py, mi, oo, |m, r| batch::matrix_to_quat_nearest(m, r, o))?;
-            return Ok((0, -1));
+            par::run(py, m, out, |m, r| batch::matrix_to_quat_nearest(m, r, o))?;
+            Ok((0, -1))
         }
-        MatrixMode::Checked => par::run(py, mi, oo, |m, r| {
-            Ok((batch::matrix_to_quat_checked(m, tol, r, o)?, m.len()))
-        })?,
-    };
-    Ok(fold(parts))
+        MatrixMode::Checked => {
+            let parts = par::run(py, m, out, |m, r| {
+                Ok((batch::matrix_to_quat_checked(m, tol, r, o)?, m.len()))
+            })?;
+            Ok(fold(parts))
+        }
+    })
 }
 
 /// Matrices (..., 3, 3) to quaternions, `mode` `"checked"` (see
@@ -129,8 +129,8 @@ fn matrix_to_quat_t<T: Float>(
 #[pyfunction]
 pub fn matrix_to_quat(
     py: Python<'_>,
-    m: &Bound<'_, PyAny>,
-    out: &Bound<'_, PyAny>,
+    m: &Arr,
+    out: &Arr,
     order: OrderArg,
     mode: MatrixMode,
     tol: f64,
@@ -145,21 +145,19 @@ pub fn matrix_to_quat(
 #[pyfunction]
 pub fn one_from_matrix<'py>(
     py: Python<'py>,
-    m: &Bound<'py, PyAny>,
+    m: &Arr,
     order: OrderArg,
     tol: f64,
-) -> PyResult<Bound<'py, PyAny>> {
-    let m = row::<9>(m, "m")?;
+) -> PyResult<Option<Arr<'py>>> {
+    let Some(m) = row::<9>(m) else {
+        return Ok(None);
+    };
     single::<4>(py, &[4], |r| {
         batch::matrix_to_quat_checked(&[m], tol, r, order.0).map(|_| ())
     })
 }
 
-fn matrix_validity_t<T: Float>(
-    py: Python<'_>,
-    m: &Bound<'_, PyAny>,
-    tol: T,
-) -> PyResult<(usize, i64)> {
+fn matrix_validity_t<T: Float>(py: Python<'_>, m: &Arr, tol: T) -> PyResult<(usize, i64)> {
     let ma = read::<T, 9>(m, "m")?;
     let mi = rows(&ma);
     let mut mask = vec![false; mi.len()];
@@ -180,7 +178,7 @@ fn matrix_validity_t<T: Float>(
 /// Whether the matrices (..., 3, 3) are rotations within `tol` (nothing converted). Returns
 /// `(invalid rows, first invalid row or -1)`.
 #[pyfunction]
-pub fn matrix_validity(py: Python<'_>, m: &Bound<'_, PyAny>, tol: f64) -> PyResult<(usize, i64)> {
+pub fn matrix_validity(py: Python<'_>, m: &Arr, tol: f64) -> PyResult<(usize, i64)> {
     match dtype(m, "m")? {
         Dtype::F64 => matrix_validity_t::<f64>(py, m, tol),
         Dtype::F32 => matrix_validity_t::<f32>(py, m, tol as f32),
@@ -189,7 +187,7 @@ pub fn matrix_validity(py: Python<'_>, m: &Bound<'_, PyAny>, tol: f64) -> PyResu
 
 fn validity_t<T: Float>(
     py: Python<'_>,
-    q: &Bound<'_, PyAny>,
+    q: &Arr,
     mask: &mut [bool],
     o: Order,
     tol: T,
@@ -201,15 +199,9 @@ fn validity_t<T: Float>(
 
 /// `out[i]` = whether `q[i]` is a finite unit quaternion within `tol`; returns the invalid count.
 #[pyfunction]
-pub fn validity(
-    py: Python<'_>,
-    q: &Bound<'_, PyAny>,
-    out: &Bound<'_, PyAny>,
-    order: OrderArg,
-    tol: f64,
-) -> PyResult<usize> {
+pub fn validity(py: Python<'_>, q: &Arr, out: &Arr, order: OrderArg, tol: f64) -> PyResult<usize> {
     let mut ma = write::<bool, 1>(out, "out")?;
-    let mask = rows_mut::<bool, 1>(&mut ma).as_flattened_mut();
+    let mask = flat_mut(&mut ma);
     match dtype(q, "q")? {
         Dtype::F64 => validity_t::<f64>(py, q, mask, order.0, tol),
         Dtype::F32 => validity_t::<f32>(py, q, mask, order.0, tol as f32),
@@ -218,16 +210,13 @@ pub fn validity(
 
 fn quat_to_axis_angle_t<T: Float>(
     py: Python<'_>,
-    (q, axis_out, angle_out): (&Bound<'_, PyAny>, &Bound<'_, PyAny>, &Bound<'_, PyAny>),
+    (q, axis_out, angle_out): (&Arr, &Arr, &Arr),
     o: Order,
 ) -> PyResult<()> {
     let qa = read::<T, 4>(q, "q")?;
     let mut aa = write::<T, 3>(axis_out, "axis_out")?;
     let mut ta = write::<T, 1>(angle_out, "angle_out")?;
-    let outs = (
-        rows_mut(&mut aa),
-        rows_mut::<T, 1>(&mut ta).as_flattened_mut(),
-    );
+    let outs = (rows_mut(&mut aa), flat_mut(&mut ta));
     par::run(py, rows(&qa), outs, |q, (a, t)| {
         batch::quat_to_axis_angle(q, o, a, t)
     })?;
@@ -238,9 +227,9 @@ fn quat_to_axis_angle_t<T: Float>(
 #[pyfunction]
 pub fn quat_to_axis_angle(
     py: Python<'_>,
-    q: &Bound<'_, PyAny>,
-    axis_out: &Bound<'_, PyAny>,
-    angle_out: &Bound<'_, PyAny>,
+    q: &Arr,
+    axis_out: &Arr,
+    angle_out: &Arr,
     order: OrderArg,
 ) -> PyResult<()> {
     match dtype(q, "q")? {
@@ -253,9 +242,9 @@ pub fn quat_to_axis_angle(
 #[pyfunction]
 pub fn axis_angle_to_quat(
     py: Python<'_>,
-    axis: &Bound<'_, PyAny>,
-    angle: &Bound<'_, PyAny>,
-    out: &Bound<'_, PyAny>,
+    axis: &Arr,
+    angle: &Arr,
+    out: &Arr,
     order: OrderArg,
 ) -> PyResult<()> {
     let (o, a, t) = (order.0, (axis, "axis"), (angle, "angle"));

@@ -4,18 +4,13 @@ use pyo3::prelude::*;
 use quat_core::batch::{self, Order};
 
 use super::{map2, row, single};
-use crate::arrays::{dtype, read, rows, rows_mut, write, Dtype, Float};
+use crate::arrays::{dtype, flat, read, rows, rows_mut, write, Arr, Dtype, Float};
 use crate::conversion::OrderArg;
 use crate::par;
 
 fn slerp_t<T: Float>(
     py: Python<'_>,
-    (a, b, t, out): (
-        &Bound<'_, PyAny>,
-        &Bound<'_, PyAny>,
-        &Bound<'_, PyAny>,
-        &Bound<'_, PyAny>,
-    ),
+    (a, b, t, out): (&Arr, &Arr, &Arr, &Arr),
     o: Order,
 ) -> PyResult<()> {
     if let Ok(ts) = t.extract::<f64>() {
@@ -30,7 +25,7 @@ fn slerp_t<T: Float>(
         read::<T, 1>(t, "t")?,
     );
     let mut oa = write::<T, 4>(out, "out")?;
-    let ins = ((rows(&aa), rows(&ba)), rows::<T, 1>(&ta).as_flattened());
+    let ins = ((rows(&aa), rows(&ba)), flat(&ta));
     par::run(py, ins, rows_mut(&mut oa), |((a, b), t), r| {
         batch::slerp(a, o, b, o, t, r, o)
     })?;
@@ -41,10 +36,10 @@ fn slerp_t<T: Float>(
 #[pyfunction]
 pub fn slerp(
     py: Python<'_>,
-    a: &Bound<'_, PyAny>,
-    b: &Bound<'_, PyAny>,
-    t: &Bound<'_, PyAny>,
-    out: &Bound<'_, PyAny>,
+    a: &Arr,
+    b: &Arr,
+    t: &Arr,
+    out: &Arr,
     order: OrderArg,
 ) -> PyResult<()> {
     match dtype(a, "a")? {
@@ -57,12 +52,15 @@ pub fn slerp(
 #[pyfunction]
 pub fn one_slerp<'py>(
     py: Python<'py>,
-    a: &Bound<'py, PyAny>,
-    b: &Bound<'py, PyAny>,
+    a: &Arr,
+    b: &Arr,
     t: f64,
     order: OrderArg,
-) -> PyResult<Bound<'py, PyAny>> {
-    let (o, p, q) = (order.0, row::<4>(a, "q0")?, row::<4>(b, "q1")?);
+) -> PyResult<Option<Arr<'py>>> {
+    let (Some(p), Some(q)) = (row::<4>(a), row::<4>(b)) else {
+        return Ok(None);
+    };
+    let o = order.0;
     single::<4>(py, &[4], |r| {
         batch::slerp_scalar_t(&[p], o, &[q], o, t, r, o)
     })

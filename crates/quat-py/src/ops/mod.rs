@@ -13,34 +13,42 @@ pub mod stats;
 pub mod threads;
 
 use numpy::{PyArray1, PyArrayDyn, PyArrayMethods};
-use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use quat_core::batch::BatchError;
 
-use crate::arrays::{read, rows, rows_mut, write, Float};
+use crate::arrays::{read, rows, rows_mut, write, Arr, Float};
 use crate::error::batch_err;
 use crate::par;
+
+/// `f` on the rows of an input array (rows of `A` values) and of an output array (rows of `B`),
+/// both borrowed and checked for as long as `f` runs.
+pub fn with_rows<T: Float, const A: usize, const B: usize, R>(
+    (x, name): (&Arr, &str),
+    out: &Arr,
+    f: impl FnOnce(&[[T; A]], &mut [[T; B]]) -> PyResult<R>,
+) -> PyResult<R> {
+    let xa = read::<T, A>(x, name)?;
+    let mut oa = write::<T, B>(out, "out")?;
+    f(rows(&xa), rows_mut(&mut oa))
+}
 
 /// One input array of rows of `A` values into one output of rows of `B`, on [`par::run`].
 pub fn map<T: Float, const A: usize, const B: usize>(
     py: Python<'_>,
-    (x, name): (&Bound<'_, PyAny>, &str),
-    out: &Bound<'_, PyAny>,
+    x: (&Arr, &str),
+    out: &Arr,
     kernel: impl Fn(&[[T; A]], &mut [[T; B]]) -> Result<(), BatchError> + Sync + Send,
 ) -> PyResult<()> {
-    let xa = read::<T, A>(x, name)?;
-    let mut oa = write::<T, B>(out, "out")?;
-    par::run(py, rows(&xa), rows_mut(&mut oa), kernel)?;
-    Ok(())
+    with_rows(x, out, |x, o| par::run(py, x, o, kernel).map(drop))
 }
 
 /// Two input arrays (rows of `A` and of `B` values, the same number) into one output of rows of
 /// `C`, on [`par::run`].
 pub fn map2<T: Float, const A: usize, const B: usize, const C: usize>(
     py: Python<'_>,
-    (x, xname): (&Bound<'_, PyAny>, &str),
-    (y, yname): (&Bound<'_, PyAny>, &str),
-    out: &Bound<'_, PyAny>,
+    (x, xname): (&Arr, &str),
+    (y, yname): (&Arr, &str),
+    out: &Arr,
     kernel: impl Fn(&[[T; A]], &[[T; B]], &mut [[T; C]]) -> Result<(), BatchError> + Sync + Send,
 ) -> PyResult<()> {
     let (xa, ya) = (read::<T, A>(x, xname)?, read::<T, B>(y, yname)?);
@@ -50,21 +58,12 @@ pub fn map2<T: Float, const A: usize, const B: usize, const C: usize>(
     Ok(())
 }
 
-/// The `N` values of one rotation given as a C-contiguous float64 array of `N` elements; a
-/// `ValueError` otherwise (the caller then takes the general path).
-pub fn row<const N: usize>(x: &Bound<'_, PyAny>, name: &str) -> PyResult<[f64; N]> {
-    let a = x
-        .cast::<PyArrayDyn<f64>>()
-        .map_err(|_| PyValueError::new_err(format!("`{name}` must be a float64 numpy array")))?;
-    let r = a
-        .try_readonly()
-        .map_err(|e| PyValueError::new_err(format!("`{name}`: {e}")))?;
-    let s = r
-        .as_slice()
-        .map_err(|e| PyValueError::new_err(format!("`{name}`: {e}")))?;
-    <[f64; N]>::try_from(s).map_err(|_| {
-        PyValueError::new_err(format!("`{name}` must have {N} elements, got {}", s.len()))
-    })
+/// The `N` values of one rotation given as a C-contiguous float64 array of `N` elements, or
+/// `None` for anything else: the single-row functions then return `None`, and Python takes the
+/// general path, which reports what is wrong.
+pub fn row<const N: usize>(x: &Arr) -> Option<[f64; N]> {
+    let r = x.cast::<PyArrayDyn<f64>>().ok()?.try_readonly().ok()?;
+    <[f64; N]>::try_from(r.as_slice().ok()?).ok()
 }
 
 /// A new float64 array of shape `shape` holding `v`.
@@ -72,7 +71,7 @@ pub fn new_array<'py, const N: usize>(
     py: Python<'py>,
     v: [f64; N],
     shape: &[usize],
-) -> PyResult<Bound<'py, PyAny>> {
+) -> PyResult<Arr<'py>> {
     let a = PyArray1::from_slice(py, &v);
     if shape.len() == 1 {
         return Ok(a.into_any());
@@ -86,8 +85,8 @@ pub fn single<'py, const B: usize>(
     py: Python<'py>,
     shape: &[usize],
     kernel: impl FnOnce(&mut [[f64; B]]) -> Result<(), BatchError>,
-) -> PyResult<Bound<'py, PyAny>> {
+) -> PyResult<Option<Arr<'py>>> {
     let mut r = [[0.0; B]];
     kernel(&mut r).map_err(batch_err)?;
-    new_array(py, r[0], shape)
+    new_array(py, r[0], shape).map(Some)
 }

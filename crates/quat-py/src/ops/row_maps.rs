@@ -7,7 +7,7 @@ use pyo3::prelude::*;
 use quat_core::batch;
 
 use super::{map, row, single};
-use crate::arrays::{dtype, Dtype};
+use crate::arrays::{dtype, Arr, Dtype};
 use crate::conversion::OrderArg;
 
 /// `fn name(x: A -> B) [, one_name [shape]] = |x, order, out| kernel;` (`B = 1`: one value per
@@ -22,8 +22,8 @@ macro_rules! row_maps {
         #[pyfunction]
         pub fn $name(
             py: Python<'_>,
-            $x: &Bound<'_, PyAny>,
-            out: &Bound<'_, PyAny>,
+            $x: &Arr,
+            out: &Arr,
             order: OrderArg,
         ) -> PyResult<()> {
             let $o = order.0;
@@ -38,11 +38,14 @@ macro_rules! row_maps {
             #[pyfunction]
             pub fn $one<'py>(
                 py: Python<'py>,
-                $x: &Bound<'py, PyAny>,
+                $x: &Arr,
                 order: OrderArg,
-            ) -> PyResult<Bound<'py, PyAny>> {
+            ) -> PyResult<Option<Arr<'py>>> {
                 let $o = order.0;
-                let $i = &[row::<$a>($x, stringify!($x))?];
+                let Some(x) = row::<$a>($x) else {
+                    return Ok(None);
+                };
+                let $i = &[x];
                 single::<$b>(py, &[$($dim),+], |$out| $call)
             }
         )?

@@ -5,16 +5,12 @@ use pyo3::prelude::*;
 use quat_core::batch::{self, Order, ResampleMethod, UnflipState};
 use quat_core::Quat;
 
-use crate::arrays::{dtype, read, rows, rows_mut, write, Dtype, Float};
+use super::with_rows;
+use crate::arrays::{dtype, flat, read, Arr, Dtype, Float};
 use crate::conversion::{MethodArg, OrderArg};
 use crate::par;
 
-type Arrays<'a, 'py> = (
-    &'a Bound<'py, PyAny>,
-    &'a Bound<'py, PyAny>,
-    &'a Bound<'py, PyAny>,
-    &'a Bound<'py, PyAny>,
-);
+type Arrays<'a, 'py> = (&'a Arr<'py>, &'a Arr<'py>, &'a Arr<'py>, &'a Arr<'py>);
 
 fn resample_t<T: Float>(
     py: Python<'_>,
@@ -22,28 +18,22 @@ fn resample_t<T: Float>(
     o: Order,
     m: ResampleMethod,
 ) -> PyResult<usize> {
-    let (ta, na) = (
-        read::<i64, 1>(times, "times")?,
-        read::<i64, 1>(new_times, "new_times")?,
-    );
-    let (ts, ns) = (
-        rows::<i64, 1>(&ta).as_flattened(),
-        rows::<i64, 1>(&na).as_flattened(),
-    );
-    let qa = read::<T, 4>(q, "q")?;
-    let mut oa = write::<T, 4>(out, "out")?;
-    let (qi, oo) = (rows(&qa), rows_mut(&mut oa));
-    par::serial(py, ns.len(), || batch::resample(ts, qi, o, ns, oo, o, m))
+    let ta = read::<i64, 1>(times, "times")?;
+    let na = read::<i64, 1>(new_times, "new_times")?;
+    let (ts, ns) = (flat(&ta), flat(&na));
+    with_rows::<T, 4, 4, _>((q, "q"), out, |q, out| {
+        par::serial(py, ns.len(), || batch::resample(ts, q, o, ns, out, o, m))
+    })
 }
 
 /// Keyframes `(times, q)` resampled at `new_times` (int64, sorted); returns the rows outside.
 #[pyfunction]
 pub fn resample(
     py: Python<'_>,
-    times: &Bound<'_, PyAny>,
-    q: &Bound<'_, PyAny>,
-    new_times: &Bound<'_, PyAny>,
-    out: &Bound<'_, PyAny>,
+    times: &Arr,
+    q: &Arr,
+    new_times: &Arr,
+    out: &Arr,
     order: OrderArg,
     method: MethodArg,
 ) -> PyResult<usize> {
@@ -59,17 +49,16 @@ type State = Option<[f64; 4]>;
 
 fn unflip_t<T: Float>(
     py: Python<'_>,
-    (q, out): (&Bound<'_, PyAny>, &Bound<'_, PyAny>),
+    (q, out): (&Arr, &Arr),
     o: Order,
     state: State,
 ) -> PyResult<(usize, State)> {
-    let qa = read::<T, 4>(q, "q")?;
-    let mut oa = write::<T, 4>(out, "out")?;
-    let (qi, oo) = (rows(&qa), rows_mut(&mut oa));
     let mut st = UnflipState::<T> {
         last: state.map(|s| Quat::from_wxyz(s.map(T::from_f64))),
     };
-    let flips = par::serial(py, qi.len(), || batch::unflip(qi, o, oo, &mut st))?;
+    let flips = with_rows::<T, 4, 4, _>((q, "q"), out, |q, out| {
+        par::serial(py, q.len(), || batch::unflip(q, o, out, &mut st))
+    })?;
     Ok((flips, st.last.map(|p| p.to_wxyz().map(|v| v.to_f64()))))
 }
 
@@ -79,8 +68,8 @@ fn unflip_t<T: Float>(
 #[pyo3(signature = (q, out, order, state=None))]
 pub fn unflip(
     py: Python<'_>,
-    q: &Bound<'_, PyAny>,
-    out: &Bound<'_, PyAny>,
+    q: &Arr,
+    out: &Arr,
     order: OrderArg,
     state: State,
 ) -> PyResult<(usize, State)> {

@@ -5,22 +5,18 @@ use pyo3::prelude::*;
 use quat_core::batch::{self, Order};
 
 use super::map2;
-use crate::arrays::{dtype, read, rows, rows_mut, write, Dtype, Float};
+use crate::arrays::{dtype, flat, read, rows, rows_mut, write, Arr, Dtype, Float};
 use crate::conversion::OrderArg;
 use crate::par;
 
 fn mean_t<T: Float>(
     py: Python<'_>,
-    (q, out, weights): (
-        &Bound<'_, PyAny>,
-        &Bound<'_, PyAny>,
-        Option<&Bound<'_, PyAny>>,
-    ),
+    (q, out, weights): (&Arr, &Arr, Option<&Arr>),
     o: Order,
 ) -> PyResult<bool> {
     let qa = read::<T, 4>(q, "q")?;
     let wa = weights.map(|w| read::<T, 1>(w, "weights")).transpose()?;
-    let ws = wa.as_ref().map(|w| rows::<T, 1>(w).as_flattened());
+    let ws = wa.as_ref().map(|w| flat(w));
     let mut oa = write::<T, 4>(out, "out")?;
     let [oo] = rows_mut::<T, 4>(&mut oa) else {
         return Err(PyValueError::new_err("`out` must have shape (4,)"));
@@ -35,10 +31,10 @@ fn mean_t<T: Float>(
 #[pyo3(signature = (q, out, order, weights=None))]
 pub fn mean(
     py: Python<'_>,
-    q: &Bound<'_, PyAny>,
-    out: &Bound<'_, PyAny>,
+    q: &Arr,
+    out: &Arr,
     order: OrderArg,
-    weights: Option<&Bound<'_, PyAny>>,
+    weights: Option<&Arr>,
 ) -> PyResult<bool> {
     match dtype(q, "q")? {
         Dtype::F64 => mean_t::<f64>(py, (q, out, weights), order.0),
@@ -48,13 +44,7 @@ pub fn mean(
 
 /// `out[i]` = the angle between the rotations `p[i]` and `q[i]`, one value per row.
 #[pyfunction]
-pub fn angle_between(
-    py: Python<'_>,
-    p: &Bound<'_, PyAny>,
-    q: &Bound<'_, PyAny>,
-    out: &Bound<'_, PyAny>,
-    order: OrderArg,
-) -> PyResult<()> {
+pub fn angle_between(py: Python<'_>, p: &Arr, q: &Arr, out: &Arr, order: OrderArg) -> PyResult<()> {
     let (o, p, q) = (order.0, (p, "p"), (q, "q"));
     match dtype(p.0, "p")? {
         Dtype::F64 => map2::<f64, 4, 4, 1>(py, p, q, out, |p, q, r| {
