@@ -8,24 +8,27 @@ use pyo3::prelude::*;
 use quat_core::batch::{Order, ResampleMethod};
 use quat_core::EulerSeq;
 
-/// The text of a `str` argument, or a `ValueError` saying what `what` must be.
-fn text<'a>(ob: Borrowed<'a, '_, PyAny>, what: &str) -> PyResult<Cow<'a, str>> {
+/// The text of a `str` argument, or a `ValueError` saying what `what()` must be.
+fn text<'a>(ob: Borrowed<'a, '_, PyAny>, what: impl Fn() -> String) -> PyResult<Cow<'a, str>> {
     ob.extract::<Cow<'a, str>>().map_err(|_| {
         let got = ob.repr().map_or_else(|_| "?".into(), |r| r.to_string());
-        PyValueError::new_err(format!("{what}, got {got}"))
+        PyValueError::new_err(format!("{}, got {got}", what()))
     })
 }
 
 /// The value of `ob` among the `(spelling, value)` pairs of option `name`, or a `ValueError`
-/// listing the spellings (`order must be 'wxyz' or 'xyzw', got "zyxw"`).
+/// listing the spellings (`order must be 'wxyz' or 'xyzw', got "zyxw"`); the message is made only
+/// on error (this runs on every call).
 fn choice<T: Copy>(ob: Borrowed<'_, '_, PyAny>, name: &str, table: &[(&str, T)]) -> PyResult<T> {
-    let quoted: Vec<String> = table.iter().map(|(s, _)| format!("'{s}'")).collect();
-    let (last, rest) = quoted.split_last().expect("an option has spellings");
-    let what = format!("{name} must be {} or {last}", rest.join(", "));
-    let s = text(ob, &what)?;
+    let what = || {
+        let quoted: Vec<String> = table.iter().map(|(s, _)| format!("'{s}'")).collect();
+        let (last, rest) = quoted.split_last().expect("an option has spellings");
+        format!("{name} must be {} or {last}", rest.join(", "))
+    };
+    let s = text(ob, what)?;
     match table.iter().find(|(k, _)| *k == s) {
         Some(&(_, v)) => Ok(v),
-        None => Err(PyValueError::new_err(format!("{what}, got {s:?}"))),
+        None => Err(PyValueError::new_err(format!("{}, got {s:?}", what()))),
     }
 }
 
@@ -51,7 +54,7 @@ impl<'a, 'py> FromPyObject<'a, 'py> for EulerSeqArg {
     type Error = PyErr;
 
     fn extract(ob: Borrowed<'a, 'py, PyAny>) -> PyResult<Self> {
-        let s = text(ob, "an Euler sequence must be a string")?;
+        let s = text(ob, || "an Euler sequence must be a string".into())?;
         EulerSeq::parse(&s)
             .map(EulerSeqArg)
             .map_err(|e| PyValueError::new_err(format!("invalid Euler sequence {s:?}: {e}")))
