@@ -155,40 +155,32 @@ def bad_rows(a: np.ndarray) -> np.ndarray:
 
 
 def two_inputs(
-    a: ArrayLike,
-    b: ArrayLike,
-    widths: Tuple[int, int],
-    names: Tuple[str, str],
-    errors: str,
-    what: str,
+    a: ArrayLike, b: ArrayLike, widths: Tuple[int, int], names: Tuple[str, str], errors: str
 ):
-    """``(dtype, a, b, lead)``: two row arrays in one float dtype, rows of ``widths``, and their
-    broadcast leading shape; with ``errors="raise"``, their bad rows raise (``what`` says why)."""
+    """``(dtype, a, b, lead)``: two row arrays in one float dtype, rows of ``widths`` (4:
+    quaternions, 3: vectors), and their broadcast leading shape; with ``errors="raise"``, their
+    bad rows raise."""
     strict = check_errors(errors)
     dt, (a, b) = as_floats((a, names[0]), (b, names[1]))
     trailing(a, widths[0], names[0])
     trailing(b, widths[1], names[1])
     lead = lead_shape(a, b, names=names)
     if strict:
+        what = f"non-finite or zero quaternion in `{names[0]}`"
+        what += f" or `{names[1]}`" if widths[1] == 4 else f", or non-finite vector in `{names[1]}`"
         raise_bad(lead, what, bad_rows(a), bad_rows(b))
     return dt, a, b, lead
 
 
-def unary(kernel, q, order, out, errors, tail_out=(4,), name="q"):
-    """``kernel(q, work, order)`` on quaternions ``q`` (..., 4) into ``(...) + tail_out``."""
-    return map_rows(
-        kernel, q, 4, tail_out, order, out, check_errors(errors), name, QUAT_BAD, bad_quat_rows
-    )
-
-
-def map_rows(kernel, x, n_in, tail_out, order, out, strict, name, what, bad):
-    """``kernel(x, work, order)`` on x (..., n_in) into ``(...) + tail_out``; with ``strict``, the
-    rows ``bad(x)`` marks raise first."""
+def map_rows(kernel, x, name, n_in, tail_out, order, out, errors, what=QUAT_BAD):
+    """``kernel(x, work, order)`` on ``x`` (..., n_in) into a result (...) + ``tail_out``; with
+    ``errors="raise"``, the bad rows of ``x`` (:func:`bad_rows`, ``what`` says why) raise first."""
+    strict = check_errors(errors)
     a = as_float(x, name)
     trailing(a, n_in, name)
     lead = a.shape[:-1]
     if strict:
-        raise_bad(lead, what, bad(a))
+        raise_bad(lead, what, bad_rows(a))
     a = contiguous(a)
     work, target = output(out, lead + tail_out, a.dtype, (a,))
     kernel(a, work, order)

@@ -11,7 +11,7 @@ from numpy.typing import ArrayLike, NDArray
 from . import _plumbing as pl
 from . import _quatkit as _rs
 from ._names import check_order
-from ._plumbing import Floats, Out
+from ._plumbing import S3, S4, Floats, Out
 
 
 def multiply(
@@ -43,17 +43,11 @@ def multiply(
     >>> qk.multiply(i, j)  # i j = k
     array([0., 0., 0., 1.])
     """
-    if (
-        out is None
-        and errors == "propagate"
-        and pl.one_rotation(p, pl.S4)
-        and pl.one_rotation(q, pl.S4)
-    ):
+    if out is None and errors == "propagate" and pl.one_rotation(p, S4) and pl.one_rotation(q, S4):
         r = _rs.one_multiply(p, q, order)
         if r is not None:
             return r
-    what = "non-finite or zero quaternion in `p` or `q`"
-    dt, p, q, lead = pl.two_inputs(p, q, (4, 4), ("p", "q"), errors, what)
+    dt, p, q, lead = pl.two_inputs(p, q, (4, 4), ("p", "q"), errors)
     if p.ndim == 1 and q.ndim > 1:
         q = pl.contiguous(q)
         work, target = pl.output(out, q.shape, dt, (p, q))
@@ -119,7 +113,7 @@ def inverse(
     >>> qk.inverse([1.0, 2.0, 2.0, 4.0])
     array([ 0.04, -0.08, -0.08, -0.16])
     """
-    return pl.unary(_rs.inverse, q, order, out, errors)
+    return pl.map_rows(_rs.inverse, q, "q", 4, (4,), order, out, errors)
 
 
 def normalize(
@@ -135,7 +129,7 @@ def normalize(
     >>> qk.normalize([[0.0, 3.0, 0.0, 4.0]])
     array([[0. , 0.6, 0. , 0.8]])
     """
-    return pl.unary(_rs.normalize, q, order, out, errors)
+    return pl.map_rows(_rs.normalize, q, "q", 4, (4,), order, out, errors)
 
 
 def canonical(
@@ -150,7 +144,7 @@ def canonical(
     >>> qk.canonical([-1.0, 0.0, 0.0, 0.0])
     array([ 1., -0., -0., -0.])
     """
-    return pl.unary(_rs.canonical, q, order, out, errors)
+    return pl.map_rows(_rs.canonical, q, "q", 4, (4,), order, out, errors)
 
 
 def rotate(
@@ -181,17 +175,11 @@ def rotate(
     array([[0., 1., 0.],
            [0., 0., 2.]])
     """
-    if (
-        out is None
-        and errors == "propagate"
-        and pl.one_rotation(q, pl.S4)
-        and pl.one_rotation(v, pl.S3)
-    ):
+    if out is None and errors == "propagate" and pl.one_rotation(q, S4) and pl.one_rotation(v, S3):
         r = _rs.one_rotate(q, v, order)
         if r is not None:
             return r
-    what = "non-finite or zero quaternion in `q`, or non-finite vector in `v`"
-    dt, q, v, lead = pl.two_inputs(q, v, (4, 3), ("q", "v"), errors, what)
+    dt, q, v, lead = pl.two_inputs(q, v, (4, 3), ("q", "v"), errors)
     if q.ndim == 1:
         v = pl.contiguous(v)
         work, target = pl.output(out, v.shape, dt, (q, v))
@@ -223,4 +211,4 @@ def angle(
     >>> float(qk.angle([np.cos(0.25), np.sin(0.25), 0.0, 0.0]))
     0.5
     """
-    return pl.unary(_rs.angle, q, order, out, errors, tail_out=())
+    return pl.map_rows(_rs.angle, q, "q", 4, (), order, out, errors)

@@ -12,7 +12,7 @@ from numpy.typing import ArrayLike
 from . import _plumbing as pl
 from . import _quatkit as _rs
 from ._names import check_errors
-from ._plumbing import Floats, Out
+from ._plumbing import S3, S4, S33, Floats, Out
 
 
 class GimbalLockWarning(UserWarning):
@@ -80,7 +80,7 @@ def as_euler(
     >>> locked
     array([ True])
     """
-    if out is None and errors == "propagate" and pl.one_rotation(q, pl.S4) and not degrees:
+    if out is None and errors == "propagate" and pl.one_rotation(q, S4) and not degrees:
         one = _rs.one_as_euler(q, order, seq)
         if one is not None:
             r, locked = one
@@ -145,14 +145,11 @@ def as_matrix(
            [ 1.,  0.,  0.],
            [ 0.,  0.,  1.]])
     """
-    if out is None and errors == "propagate" and pl.one_rotation(q, pl.S4):
+    if out is None and errors == "propagate" and pl.one_rotation(q, S4):
         r = _rs.one_as_matrix(q, order)
         if r is not None:
             return r
-    strict = check_errors(errors)
-    return pl.map_rows(
-        _rs.quat_to_matrix, q, 4, (3, 3), order, out, strict, "q", pl.QUAT_BAD, pl.bad_quat_rows
-    )
+    return pl.map_rows(_rs.quat_to_matrix, q, "q", 4, (3, 3), order, out, errors)
 
 
 def from_matrix(
@@ -213,7 +210,7 @@ def from_matrix(
     if (
         out is None
         and errors == "propagate"
-        and pl.one_rotation(m, pl.S33)
+        and pl.one_rotation(m, S33)
         and not nearest
         and tol is None
     ):
@@ -271,25 +268,23 @@ def from_euler(
     >>> np.round(qk.from_euler([90.0, 0.0, 0.0], "ZYX", degrees=True), 12) + 0.0
     array([0.70710678, 0.        , 0.        , 0.70710678])
     """
-    if out is None and errors == "propagate" and pl.one_rotation(angles, pl.S3) and not degrees:
+    if out is None and errors == "propagate" and pl.one_rotation(angles, S3) and not degrees:
         r = _rs.one_euler(angles, order, seq)
         if r is not None:
             return r
-    strict = check_errors(errors)
     a = pl.as_float(angles, "angles")
     if degrees:
         a = np.radians(a)
     return pl.map_rows(
         lambda x, w, o: _rs.euler_to_quat(x, w, o, seq),
         a,
+        "angles",
         3,
         (4,),
         order,
         out,
-        strict,
-        "angles",
+        errors,
         "non-finite angle in `angles`",
-        pl.bad_vec_rows,
     )
 
 
@@ -319,25 +314,15 @@ def from_rotvec(
     >>> np.round(qk.from_rotvec([0.0, 0.0, np.pi / 2]), 12) + 0.0
     array([0.70710678, 0.        , 0.        , 0.70710678])
     """
-    if out is None and errors == "propagate" and pl.one_rotation(v, pl.S3) and not degrees:
+    if out is None and errors == "propagate" and pl.one_rotation(v, S3) and not degrees:
         r = _rs.one_from_rotvec(v, order)
         if r is not None:
             return r
-    strict = check_errors(errors)
     a = pl.as_float(v, "v")
     if degrees:
         a = np.radians(a)
     return pl.map_rows(
-        _rs.rotvec_to_quat,
-        a,
-        3,
-        (4,),
-        order,
-        out,
-        strict,
-        "v",
-        "non-finite rotation vector",
-        pl.bad_vec_rows,
+        _rs.rotvec_to_quat, a, "v", 3, (4,), order, out, errors, "non-finite rotation vector"
     )
 
 
@@ -369,14 +354,11 @@ def as_rotvec(
     >>> np.round(qk.as_rotvec([np.cos(0.25), 0.0, np.sin(0.25), 0.0]), 12) + 0.0
     array([0. , 0.5, 0. ])
     """
-    if out is None and errors == "propagate" and pl.one_rotation(q, pl.S4) and not degrees:
+    if out is None and errors == "propagate" and pl.one_rotation(q, S4) and not degrees:
         r = _rs.one_as_rotvec(q, order)
         if r is not None:
             return r
-    strict = check_errors(errors)
-    r = pl.map_rows(
-        _rs.quat_to_rotvec, q, 4, (3,), order, out, strict, "q", pl.QUAT_BAD, pl.bad_quat_rows
-    )
+    r = pl.map_rows(_rs.quat_to_rotvec, q, "q", 4, (3,), order, out, errors)
     if degrees:
         np.degrees(r, out=r)
     return r
@@ -399,14 +381,11 @@ def from_mrp(
     >>> np.round(qk.from_mrp([0.0, 0.0, np.tan(np.pi / 8)]), 12) + 0.0
     array([0.70710678, 0.        , 0.        , 0.70710678])
     """
-    if out is None and errors == "propagate" and pl.one_rotation(p, pl.S3):
+    if out is None and errors == "propagate" and pl.one_rotation(p, S3):
         r = _rs.one_from_mrp(p, order)
         if r is not None:
             return r
-    strict = check_errors(errors)
-    return pl.map_rows(
-        _rs.mrp_to_quat, p, 3, (4,), order, out, strict, "p", "non-finite MRP", pl.bad_vec_rows
-    )
+    return pl.map_rows(_rs.mrp_to_quat, p, "p", 3, (4,), order, out, errors, "non-finite MRP")
 
 
 def as_mrp(
@@ -425,14 +404,11 @@ def as_mrp(
     >>> np.round(qk.as_mrp([np.cos(np.pi / 4), 0.0, 0.0, np.sin(np.pi / 4)]), 12) + 0.0
     array([0.        , 0.        , 0.41421356])
     """
-    if out is None and errors == "propagate" and pl.one_rotation(q, pl.S4):
+    if out is None and errors == "propagate" and pl.one_rotation(q, S4):
         r = _rs.one_as_mrp(q, order)
         if r is not None:
             return r
-    strict = check_errors(errors)
-    return pl.map_rows(
-        _rs.quat_to_mrp, q, 4, (3,), order, out, strict, "q", pl.QUAT_BAD, pl.bad_quat_rows
-    )
+    return pl.map_rows(_rs.quat_to_mrp, q, "q", 4, (3,), order, out, errors)
 
 
 def from_axis_angle(

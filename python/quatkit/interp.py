@@ -11,7 +11,7 @@ from numpy.typing import ArrayLike
 from . import _plumbing as pl
 from . import _quatkit as _rs
 from ._names import check_errors, check_order
-from ._plumbing import Floats, Out
+from ._plumbing import S4, Floats, Out
 
 
 def slerp(
@@ -52,8 +52,8 @@ def slerp(
         out is None
         and errors == "propagate"
         and type(t) is float
-        and pl.one_rotation(q0, pl.S4)
-        and pl.one_rotation(q1, pl.S4)
+        and pl.one_rotation(q0, S4)
+        and pl.one_rotation(q1, S4)
     ):
         r = _rs.one_slerp(q0, q1, t, order)
         if r is not None:

@@ -96,8 +96,7 @@ def angle_between(
     >>> round(float(qk.angle_between(p, q)), 12)
     0.5
     """
-    what = "non-finite or zero quaternion in `p` or `q`"
-    dt, p, q, lead = pl.two_inputs(p, q, (4, 4), ("p", "q"), errors, what)
+    dt, p, q, lead = pl.two_inputs(p, q, (4, 4), ("p", "q"), errors)
     p, q = pl.broadcast(p, lead), pl.broadcast(q, lead)
     work, target = pl.output(out, lead, dt, (p, q))
     _rs.angle_between(p, q, work, order)
