@@ -1,7 +1,9 @@
 """quatkit: fast, accurate, vectorised quaternions and 3D rotations for numpy.
 
 The maths runs in Rust (the ``quat-core`` batch kernels: run-time SIMD dispatch, every result within
-a stated error bound); this module handles the arrays.
+a stated error bound); the package handles the arrays. This module only re-exports the public
+functions of its topic modules (``algebra``, ``conversions``, ``representations``, ``interp``,
+``stats``, ``construct``, ``threads``).
 
 Conventions (the same in every function):
 
