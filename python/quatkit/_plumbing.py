@@ -26,11 +26,14 @@ Out = Optional[np.ndarray]
 Floats = NDArray[np.floating]
 
 
-def one_rotation(x: object, shape: tuple) -> bool:
-    """Whether ``x`` may take the single-rotation fast path: a float64 ndarray of exactly
-    ``shape``. The compiled single-row functions return None for one they cannot read as it is
-    (not C-contiguous); the caller then takes the general path."""
-    return type(x) is np.ndarray and x.dtype is F64 and x.shape == shape
+def one_rotation(x: object, shape: tuple, y: object = None, yshape: tuple = ()) -> bool:
+    """Whether ``x`` (and ``y``, when given) may take the single-rotation fast path: float64
+    ndarrays of exactly ``shape`` (``yshape``). The compiled single-row functions return None for
+    one they cannot read as it is (not C-contiguous); the caller then takes the general path.
+    (One call for both arrays: this runs on every call of a few hundred nanoseconds.)"""
+    if type(x) is not np.ndarray or x.dtype is not F64 or x.shape != shape:
+        return False
+    return y is None or (type(y) is np.ndarray and y.dtype is F64 and y.shape == yshape)
 
 
 def as_float(x: ArrayLike, name: str) -> np.ndarray:

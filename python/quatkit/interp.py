@@ -52,8 +52,7 @@ def slerp(
         out is None
         and errors == "propagate"
         and type(t) is float
-        and pl.one_rotation(q0, S4)
-        and pl.one_rotation(q1, S4)
+        and pl.one_rotation(q0, S4, q1, S4)
     ):
         r = _rs.one_slerp(q0, q1, t, order)
         if r is not None:
