@@ -1,5 +1,10 @@
 """Array plumbing of the public functions, no maths: dtypes, trailing shapes, broadcasting,
-C-contiguity, ``out=``, ``errors="raise"`` and the single-rotation fast path test.
+C-contiguity, ``out=`` and ``errors="raise"``.
+
+The single-rotation fast path: with ``out=None`` and ``errors="propagate"`` a function first
+offers its arguments to the compiled single-row function (``_quatkit.one_*``), which takes them
+only if they are one C-contiguous float64 rotation of the exact shape (one test, in the compiled
+core) and returns None otherwise; the general path then runs.
 
 The compiled core checks the buffers it borrows again (dtype, contiguity, whole rows, overlap):
 that is its safety, not a second validation of the user's arguments, which happens here.
@@ -16,24 +21,12 @@ from ._names import check_errors
 
 F32 = np.dtype(np.float32)
 F64 = np.dtype(np.float64)
-# The shapes of one rotation for the single-rotation fast path.
-S3, S4, S33 = (3,), (4,), (3, 3)
 
 QUAT_BAD = "non-finite or zero quaternion in `q`"
 
 # The annotations of the public functions' ``out=`` and results.
 Out = Optional[np.ndarray]
 Floats = NDArray[np.floating]
-
-
-def one_rotation(x: object, shape: tuple, y: object = None, yshape: tuple = ()) -> bool:
-    """Whether ``x`` (and ``y``, when given) may take the single-rotation fast path: float64
-    ndarrays of exactly ``shape`` (``yshape``). The compiled single-row functions return None for
-    one they cannot read as it is (not C-contiguous); the caller then takes the general path.
-    (One call for both arrays: this runs on every call of a few hundred nanoseconds.)"""
-    if type(x) is not np.ndarray or x.dtype is not F64 or x.shape != shape:
-        return False
-    return y is None or (type(y) is np.ndarray and y.dtype is F64 and y.shape == yshape)
 
 
 def as_float(x: ArrayLike, name: str) -> np.ndarray:

@@ -6,8 +6,8 @@ Every array argument must be a C-contiguous numpy array of one float dtype (floa
 Arguments come in one order: input arrays, output arrays, ``order``, then the other options. The
 GIL is released while the kernel runs; calls of ``get_min_parallel_rows()`` rows and more run on
 ``get_num_threads()`` threads. The ``one_*`` functions take one float64 rotation and return a new
-array, or None when the argument is not one C-contiguous float64 rotation (the caller then takes
-the general path).
+array, or None when an argument is not one C-contiguous float64 rotation of exactly the shape
+(4,), (3,) or (3, 3) (the caller then takes the general path).
 """
 
 from typing import Literal, Optional, Tuple, Union

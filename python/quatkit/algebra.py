@@ -11,7 +11,7 @@ from numpy.typing import ArrayLike, NDArray
 from . import _plumbing as pl
 from . import _quatkit as _rs
 from ._names import check_order
-from ._plumbing import S3, S4, Floats, Out
+from ._plumbing import Floats, Out
 
 
 def multiply(
@@ -43,7 +43,7 @@ def multiply(
     >>> qk.multiply(i, j)  # i j = k
     array([0., 0., 0., 1.])
     """
-    if out is None and errors == "propagate" and pl.one_rotation(p, S4, q, S4):
+    if out is None and errors == "propagate":
         r = _rs.one_multiply(p, q, order)
         if r is not None:
             return r
@@ -175,7 +175,7 @@ def rotate(
     array([[0., 1., 0.],
            [0., 0., 2.]])
     """
-    if out is None and errors == "propagate" and pl.one_rotation(q, S4, v, S3):
+    if out is None and errors == "propagate":
         r = _rs.one_rotate(q, v, order)
         if r is not None:
             return r

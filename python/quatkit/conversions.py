@@ -12,7 +12,7 @@ from numpy.typing import ArrayLike
 from . import _plumbing as pl
 from . import _quatkit as _rs
 from ._names import check_errors
-from ._plumbing import S3, S4, S33, Floats, Out
+from ._plumbing import Floats, Out
 
 
 class GimbalLockWarning(UserWarning):
@@ -80,7 +80,7 @@ def as_euler(
     >>> locked
     array([ True])
     """
-    if out is None and errors == "propagate" and pl.one_rotation(q, S4) and not degrees:
+    if out is None and errors == "propagate" and not degrees:
         one = _rs.one_as_euler(q, order, seq)
         if one is not None:
             r, locked = one
@@ -145,7 +145,7 @@ def as_matrix(
            [ 1.,  0.,  0.],
            [ 0.,  0.,  1.]])
     """
-    if out is None and errors == "propagate" and pl.one_rotation(q, S4):
+    if out is None and errors == "propagate":
         r = _rs.one_as_matrix(q, order)
         if r is not None:
             return r
@@ -207,13 +207,7 @@ def from_matrix(
     ...
     ValueError: 1 invalid row(s) (not a rotation matrix within tol=1e-12: ...); first at the only...
     """
-    if (
-        out is None
-        and errors == "propagate"
-        and pl.one_rotation(m, S33)
-        and not nearest
-        and tol is None
-    ):
+    if out is None and errors == "propagate" and not nearest and tol is None:
         r = _rs.one_from_matrix(m, order, MATRIX_TOL[pl.F64])
         if r is not None:
             return r
@@ -268,7 +262,7 @@ def from_euler(
     >>> np.round(qk.from_euler([90.0, 0.0, 0.0], "ZYX", degrees=True), 12) + 0.0
     array([0.70710678, 0.        , 0.        , 0.70710678])
     """
-    if out is None and errors == "propagate" and pl.one_rotation(angles, S3) and not degrees:
+    if out is None and errors == "propagate" and not degrees:
         r = _rs.one_euler(angles, order, seq)
         if r is not None:
             return r
@@ -314,7 +308,7 @@ def from_rotvec(
     >>> np.round(qk.from_rotvec([0.0, 0.0, np.pi / 2]), 12) + 0.0
     array([0.70710678, 0.        , 0.        , 0.70710678])
     """
-    if out is None and errors == "propagate" and pl.one_rotation(v, S3) and not degrees:
+    if out is None and errors == "propagate" and not degrees:
         r = _rs.one_from_rotvec(v, order)
         if r is not None:
             return r
@@ -354,7 +348,7 @@ def as_rotvec(
     >>> np.round(qk.as_rotvec([np.cos(0.25), 0.0, np.sin(0.25), 0.0]), 12) + 0.0
     array([0. , 0.5, 0. ])
     """
-    if out is None and errors == "propagate" and pl.one_rotation(q, S4) and not degrees:
+    if out is None and errors == "propagate" and not degrees:
         r = _rs.one_as_rotvec(q, order)
         if r is not None:
             return r
@@ -381,7 +375,7 @@ def from_mrp(
     >>> np.round(qk.from_mrp([0.0, 0.0, np.tan(np.pi / 8)]), 12) + 0.0
     array([0.70710678, 0.        , 0.        , 0.70710678])
     """
-    if out is None and errors == "propagate" and pl.one_rotation(p, S3):
+    if out is None and errors == "propagate":
         r = _rs.one_from_mrp(p, order)
         if r is not None:
             return r
@@ -404,7 +398,7 @@ def as_mrp(
     >>> np.round(qk.as_mrp([np.cos(np.pi / 4), 0.0, 0.0, np.sin(np.pi / 4)]), 12) + 0.0
     array([0.        , 0.        , 0.41421356])
     """
-    if out is None and errors == "propagate" and pl.one_rotation(q, S4):
+    if out is None and errors == "propagate":
         r = _rs.one_as_mrp(q, order)
         if r is not None:
             return r

@@ -11,7 +11,7 @@ from numpy.typing import ArrayLike
 from . import _plumbing as pl
 from . import _quatkit as _rs
 from ._names import check_errors, check_order
-from ._plumbing import S4, Floats, Out
+from ._plumbing import Floats, Out
 
 
 def slerp(
@@ -48,12 +48,7 @@ def slerp(
     array([[0.        , 0.        , 0.78539816],
            [0.        , 0.        , 1.57079633]])
     """
-    if (
-        out is None
-        and errors == "propagate"
-        and type(t) is float
-        and pl.one_rotation(q0, S4, q1, S4)
-    ):
+    if out is None and errors == "propagate" and type(t) is float:
         r = _rs.one_slerp(q0, q1, t, order)
         if r is not None:
             return r

@@ -52,7 +52,7 @@ fn shape_str(shape: &[usize]) -> String {
 
 /// The trailing dimensions of an array of rows of `n` values: `(3, 3)` for matrices, none for
 /// one value per row.
-fn row_shape(n: usize) -> &'static [usize] {
+pub fn row_shape(n: usize) -> &'static [usize] {
     match n {
         1 => &[],
         3 => &[3],

@@ -4,6 +4,7 @@
 use std::borrow::Cow;
 
 use pyo3::exceptions::PyValueError;
+use pyo3::intern;
 use pyo3::prelude::*;
 use quat_core::batch::{Order, ResampleMethod};
 use quat_core::EulerSeq;
@@ -42,6 +43,15 @@ impl<'a, 'py> FromPyObject<'a, 'py> for OrderArg {
     type Error = PyErr;
 
     fn extract(ob: Borrowed<'a, 'py, PyAny>) -> PyResult<Self> {
+        // Python's literals "wxyz" and "xyzw" are interned: most calls end at a pointer test,
+        // before the text is read.
+        let py = ob.py();
+        if ob.is(intern!(py, "wxyz")) {
+            return Ok(OrderArg(Order::Wxyz));
+        }
+        if ob.is(intern!(py, "xyzw")) {
+            return Ok(OrderArg(Order::Xyzw));
+        }
         choice(ob, "order", &ORDERS).map(OrderArg)
     }
 }

@@ -12,11 +12,11 @@ pub mod series;
 pub mod stats;
 pub mod threads;
 
-use numpy::{PyArray1, PyArrayDyn, PyArrayMethods};
+use numpy::{PyArray1, PyArrayDyn, PyArrayMethods, PyUntypedArrayMethods};
 use pyo3::prelude::*;
 use quat_core::batch::BatchError;
 
-use crate::arrays::{read, rows, rows_mut, write, Arr, Float};
+use crate::arrays::{read, row_shape, rows, rows_mut, write, Arr, Float};
 use crate::error::batch_err;
 use crate::par;
 
@@ -58,11 +58,16 @@ pub fn map2<T: Float, const A: usize, const B: usize, const C: usize>(
     Ok(())
 }
 
-/// The `N` values of one rotation given as a C-contiguous float64 array of `N` elements, or
-/// `None` for anything else: the single-row functions then return `None`, and Python takes the
-/// general path, which reports what is wrong.
+/// The single-rotation test, the one for every fast path: the `N` values of `x` if it is one
+/// rotation, a C-contiguous float64 array of exactly the row shape of `N` (`(4,)`, `(3,)`,
+/// `(3, 3)`), else `None`: the single-row functions then return `None`, and Python takes the
+/// general path, which handles or reports everything else.
 pub fn row<const N: usize>(x: &Arr) -> Option<[f64; N]> {
-    let r = x.cast::<PyArrayDyn<f64>>().ok()?.try_readonly().ok()?;
+    let a = x.cast::<PyArrayDyn<f64>>().ok()?;
+    if a.shape() != row_shape(N) {
+        return None;
+    }
+    let r = a.try_readonly().ok()?;
     <[f64; N]>::try_from(r.as_slice().ok()?).ok()
 }
 
