@@ -5,7 +5,7 @@ use pyo3::prelude::*;
 use quat_core::batch::{self, Order};
 use quat_core::Quat;
 
-use super::{map, map2, row, single};
+use super::{map, map2, row, single, One};
 use crate::arrays::{dtype, one_row, read, Arr, Dtype, Float};
 use crate::conversion::OrderArg;
 
@@ -89,12 +89,7 @@ pub fn rotate_by_one(py: Python<'_>, q: &Arr, v: &Arr, out: &Arr, order: OrderAr
 
 /// [`compose`] of one float64 pair.
 #[pyfunction]
-pub fn one_multiply<'py>(
-    py: Python<'py>,
-    p: &Arr,
-    q: &Arr,
-    order: OrderArg,
-) -> PyResult<Option<Arr<'py>>> {
+pub fn one_multiply<'py>(py: Python<'py>, p: &Arr, q: &Arr, order: OrderArg) -> One<'py> {
     let o = order.0;
     let (Some(p), Some(q)) = (row::<4>(p), row::<4>(q)) else {
         return Ok(None);
@@ -104,12 +99,7 @@ pub fn one_multiply<'py>(
 
 /// [`rotate`] of one float64 quaternion and vector.
 #[pyfunction]
-pub fn one_rotate<'py>(
-    py: Python<'py>,
-    q: &Arr,
-    v: &Arr,
-    order: OrderArg,
-) -> PyResult<Option<Arr<'py>>> {
+pub fn one_rotate<'py>(py: Python<'py>, q: &Arr, v: &Arr, order: OrderArg) -> One<'py> {
     let (Some(q), Some(v)) = (row::<4>(q), row::<3>(v)) else {
         return Ok(None);
     };

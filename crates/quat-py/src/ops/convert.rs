@@ -5,7 +5,7 @@ use pyo3::prelude::*;
 use quat_core::batch::{self, MatrixCheck, Order};
 use quat_core::EulerSeq;
 
-use super::{map, map2, new_array, row, single, with_rows};
+use super::{map, map2, new_array, row, single, with_rows, One};
 use crate::arrays::{dtype, flat_mut, read, rows, rows_mut, write, Arr, Dtype, Float};
 use crate::conversion::{EulerSeqArg, MatrixMode, OrderArg};
 use crate::error::batch_err;
@@ -68,7 +68,7 @@ pub fn one_euler<'py>(
     angles: &Arr,
     order: OrderArg,
     seq: EulerSeqArg,
-) -> PyResult<Option<Arr<'py>>> {
+) -> One<'py> {
     let Some(a) = row::<3>(angles) else {
         return Ok(None);
     };
@@ -143,12 +143,7 @@ pub fn matrix_to_quat(
 
 /// [`matrix_to_quat`] `"checked"` of one float64 matrix.
 #[pyfunction]
-pub fn one_from_matrix<'py>(
-    py: Python<'py>,
-    m: &Arr,
-    order: OrderArg,
-    tol: f64,
-) -> PyResult<Option<Arr<'py>>> {
+pub fn one_from_matrix<'py>(py: Python<'py>, m: &Arr, order: OrderArg, tol: f64) -> One<'py> {
     let Some(m) = row::<9>(m) else {
         return Ok(None);
     };

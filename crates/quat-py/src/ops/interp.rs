@@ -3,7 +3,7 @@
 use pyo3::prelude::*;
 use quat_core::batch::{self, Order};
 
-use super::{map2, row, single};
+use super::{map2, row, single, One};
 use crate::arrays::{dtype, flat, read, rows, rows_mut, write, Arr, Dtype, Float};
 use crate::conversion::OrderArg;
 use crate::par;
@@ -50,13 +50,7 @@ pub fn slerp(
 
 /// [`slerp`] of one float64 pair at one fraction `t`.
 #[pyfunction]
-pub fn one_slerp<'py>(
-    py: Python<'py>,
-    a: &Arr,
-    b: &Arr,
-    t: f64,
-    order: OrderArg,
-) -> PyResult<Option<Arr<'py>>> {
+pub fn one_slerp<'py>(py: Python<'py>, a: &Arr, b: &Arr, t: f64, order: OrderArg) -> One<'py> {
     let (Some(p), Some(q)) = (row::<4>(a), row::<4>(b)) else {
         return Ok(None);
     };

@@ -84,13 +84,16 @@ pub fn new_array<'py, const N: usize>(
     Ok(a.reshape(shape)?.into_any())
 }
 
+/// The result of a single-row function: a new array, or `None` to take the general path.
+pub type One<'py> = PyResult<Option<Arr<'py>>>;
+
 /// A batch kernel run on one row (the GIL kept: the work is tens of nanoseconds), its result as
 /// a new float64 array of shape `shape`. The same kernel as the batch call, so the same bits.
 pub fn single<'py, const B: usize>(
     py: Python<'py>,
     shape: &[usize],
     kernel: impl FnOnce(&mut [[f64; B]]) -> Result<(), BatchError>,
-) -> PyResult<Option<Arr<'py>>> {
+) -> One<'py> {
     let mut r = [[0.0; B]];
     kernel(&mut r).map_err(batch_err)?;
     new_array(py, r[0], shape).map(Some)

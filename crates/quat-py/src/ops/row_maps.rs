@@ -6,7 +6,7 @@
 use pyo3::prelude::*;
 use quat_core::batch;
 
-use super::{map, row, single};
+use super::{map, row, single, One};
 use crate::arrays::{dtype, Arr, Dtype};
 use crate::conversion::OrderArg;
 
@@ -40,7 +40,7 @@ macro_rules! row_maps {
                 py: Python<'py>,
                 $x: &Arr,
                 order: OrderArg,
-            ) -> PyResult<Option<Arr<'py>>> {
+            ) -> One<'py> {
                 let $o = order.0;
                 let Some(x) = row::<$a>($x) else {
                     return Ok(None);
