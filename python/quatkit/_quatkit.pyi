@@ -2,26 +2,96 @@
 
 Every array argument must be a C-contiguous numpy array of one float dtype (float32 or float64;
 ``out`` and the inputs alike); quaternion arrays have shape ``(..., 4)`` in ``order``, vectors
-``(..., 3)``; ``out`` is written in place and must not overlap an input. The GIL is released while
-the kernel runs; calls of ``get_min_parallel_rows()`` rows and more run on ``get_num_threads()``
-threads.
+``(..., 3)``, matrices ``(..., 3, 3)``; ``out`` is written in place and must not overlap an input.
+Arguments come in one order: input arrays, output arrays, ``order``, then the other options. The
+GIL is released while the kernel runs; calls of ``get_min_parallel_rows()`` rows and more run on
+``get_num_threads()`` threads. The ``one_*`` functions take one float64 rotation and return a new
+array, or None when an argument is not one C-contiguous float64 rotation of exactly the shape
+(4,), (3,) or (3, 3) (the caller then takes the general path).
 """
 
-from typing import Literal, Optional, Tuple, Union
+from typing import Any, Callable, Dict, Iterator, List, Literal, Optional, Tuple, Union
 
 import numpy as np
 from numpy.typing import NDArray
+from typing_extensions import final
 
 _F = NDArray[np.floating]
+_B = NDArray[np.bool_]
+_I = NDArray[np.int64]
 _Order = Literal["wxyz", "xyzw"]
+_State = Optional[Tuple[float, float, float, float]]
+
+__all__ = [
+    "Chunks",
+    "DEFAULT_MIN_PARALLEL_ROWS",
+    "LogFormatError",
+    "REPR_GRAMMAR",
+    "Writer",
+    "_panic_for_test",
+    "angle",
+    "angle_between",
+    "axis_angle_to_quat",
+    "canonical",
+    "compose",
+    "compose_one",
+    "default_num_threads",
+    "euler_to_quat",
+    "format_time",
+    "get_min_parallel_rows",
+    "get_num_threads",
+    "inverse",
+    "io_chunks",
+    "io_convert",
+    "io_convert_arrays",
+    "io_info",
+    "io_info_arrays",
+    "io_writer",
+    "matrix_to_quat",
+    "matrix_validity",
+    "mean",
+    "mrp_to_quat",
+    "normalize",
+    "one_as_euler",
+    "one_as_matrix",
+    "one_as_mrp",
+    "one_as_rotvec",
+    "one_euler",
+    "one_from_matrix",
+    "one_from_mrp",
+    "one_from_rotvec",
+    "one_multiply",
+    "one_rotate",
+    "one_slerp",
+    "parse_euler_seq",
+    "parse_order",
+    "parse_repr",
+    "parse_time",
+    "quat_to_axis_angle",
+    "quat_to_euler",
+    "quat_to_matrix",
+    "quat_to_mrp",
+    "quat_to_rotvec",
+    "resample",
+    "rotate",
+    "rotate_by_one",
+    "rotvec_to_quat",
+    "set_min_parallel_rows",
+    "set_num_threads",
+    "simd_path",
+    "slerp",
+    "unflip",
+    "validity",
+]
 
 DEFAULT_MIN_PARALLEL_ROWS: int
 
+# algebra
 def compose(p: _F, q: _F, out: _F, order: _Order) -> None:
     """``out = p * q`` row by row (Hamilton product); shapes (..., 4), equal."""
 
-def compose_one(p: _F, p_first: bool, q: _F, out: _F, order: _Order) -> None:
-    """``out = p * q[i]`` (``p_first=False``) or ``q[i] * p`` (``p_first=True``); ``p`` shape (4,)."""
+def compose_one(p: _F, q: _F, out: _F, order: _Order, p_first: bool) -> None:
+    """``out = p * q[i]`` (``p_first=False``) or ``q[i] * p``; ``p`` shape (4,)."""
 
 def rotate(q: _F, v: _F, out: _F, order: _Order) -> None:
     """``out[i] = q[i] v[i] q[i]*``; ``q`` (..., 4), ``v`` and ``out`` (..., 3), same rows."""
@@ -29,6 +99,10 @@ def rotate(q: _F, v: _F, out: _F, order: _Order) -> None:
 def rotate_by_one(q: _F, v: _F, out: _F, order: _Order) -> None:
     """``out[i] = R(q) v[i]`` for one ``q`` of shape (4,)."""
 
+def one_multiply(p: _F, q: _F, order: _Order) -> Optional[_F]: ...
+def one_rotate(q: _F, v: _F, order: _Order) -> Optional[_F]: ...
+
+# the one-in/one-out table
 def inverse(q: _F, out: _F, order: _Order) -> None:
     """``out = q* / |q|^2`` row by row."""
 
@@ -41,64 +115,78 @@ def canonical(q: _F, out: _F, order: _Order) -> None:
 def angle(q: _F, out: _F, order: _Order) -> None:
     """``out[i]`` = the angle of ``q[i]`` in [0, pi]; ``out`` has ``q.shape[:-1]``."""
 
-def parse_euler_seq(seq: str) -> str:
-    """The scipy spelling of an Euler sequence; ``ValueError`` if it is not one."""
-
-def quat_to_euler(
-    q: _F, seq: str, out: _F, order: _Order, gimbal: Optional[NDArray[np.bool_]] = None
-) -> int:
-    """Euler angles (radians) into ``out`` (..., 3); the gimbal mask into ``gimbal`` (...) if
-    given. Returns the number of rows at gimbal lock."""
-
 def quat_to_matrix(q: _F, out: _F, order: _Order) -> None:
     """Rotation matrices into ``out`` (..., 3, 3), row-major."""
-
-def matrix_to_quat(
-    m: _F, out: _F, order: _Order, mode: Literal["plain", "nearest", "checked", "validate"], tol: float
-) -> Tuple[int, int]:
-    """Matrices (..., 3, 3) to quaternions; ``"checked"``: rotations within ``tol`` by Shepperd, the
-    others the nearest rotation (NaN for non-finite or det <= 0); ``"validate"`` writes nothing.
-    Returns (invalid rows, first invalid row or -1)."""
-
-def validity(q: _F, tol: float, out: NDArray[np.bool_], order: _Order) -> int:
-    """Mask of finite unit quaternions within ``tol`` into ``out``; returns the invalid count."""
-
-def euler_to_quat(angles: _F, seq: str, out: _F, order: _Order) -> None:
-    """Quaternions of Euler angles (radians, (..., 3))."""
 
 def quat_to_rotvec(q: _F, out: _F, order: _Order) -> None: ...
 def rotvec_to_quat(v: _F, out: _F, order: _Order) -> None: ...
 def quat_to_mrp(q: _F, out: _F, order: _Order) -> None: ...
 def mrp_to_quat(p: _F, out: _F, order: _Order) -> None: ...
+def one_as_matrix(q: _F, order: _Order) -> Optional[_F]: ...
+def one_as_rotvec(q: _F, order: _Order) -> Optional[_F]: ...
+def one_from_rotvec(v: _F, order: _Order) -> Optional[_F]: ...
+def one_as_mrp(q: _F, order: _Order) -> Optional[_F]: ...
+def one_from_mrp(p: _F, order: _Order) -> Optional[_F]: ...
+
+# the option parsers
+def parse_order(order: str) -> _Order:
+    """``order`` if it is ``"wxyz"`` or ``"xyzw"``; ``ValueError`` otherwise."""
+
+def parse_euler_seq(seq: str) -> str:
+    """The scipy spelling of an Euler sequence; ``ValueError`` if it is not one."""
+
+# conversions
+
+def quat_to_euler(q: _F, out: _F, order: _Order, seq: str, gimbal: Optional[_B] = None) -> int:
+    """Euler angles (radians) into ``out`` (..., 3); the gimbal mask into ``gimbal`` (...) if
+    given. Returns the number of rows at gimbal lock."""
+
+def euler_to_quat(angles: _F, out: _F, order: _Order, seq: str) -> None:
+    """Quaternions of Euler angles (radians, (..., 3))."""
+
+def one_euler(angles: _F, order: _Order, seq: str) -> Optional[_F]: ...
+def one_as_euler(q: _F, order: _Order, seq: str) -> Optional[Tuple[_F, bool]]: ...
+def matrix_to_quat(
+    m: _F, out: _F, order: _Order, mode: Literal["checked", "nearest"], tol: float
+) -> Tuple[int, int]:
+    """Matrices (..., 3, 3) to quaternions; ``"checked"``: rotations within ``tol`` by Shepperd,
+    the others the nearest rotation (NaN for non-finite or det <= 0). Returns (invalid rows,
+    first invalid row or -1)."""
+
+def one_from_matrix(m: _F, order: _Order, tol: float) -> Optional[_F]: ...
+def matrix_validity(m: _F, tol: float) -> Tuple[int, int]:
+    """(rows that are not rotations within ``tol``, the first of them or -1); nothing written."""
+
+def validity(q: _F, out: _B, order: _Order, tol: float) -> int:
+    """Mask of finite unit quaternions within ``tol`` into ``out``; returns the invalid count."""
+
 def quat_to_axis_angle(q: _F, axis_out: _F, angle_out: _F, order: _Order) -> None: ...
 def axis_angle_to_quat(axis: _F, angle: _F, out: _F, order: _Order) -> None: ...
+
+# interpolation, series, statistics
 def slerp(a: _F, b: _F, t: Union[float, _F], out: _F, order: _Order) -> None:
     """Pairwise slerp; ``t`` one value per row or one float for all."""
 
+def one_slerp(a: _F, b: _F, t: float, order: _Order) -> Optional[_F]: ...
 def resample(
-    times: NDArray[np.int64], q: _F, new_times: NDArray[np.int64], out: _F, order: _Order,
+    times: _I,
+    q: _F,
+    new_times: _I,
+    out: _F,
+    order: _Order,
     method: Literal["slerp", "nlerp", "nearest"],
 ) -> int:
     """Keyframe resampling (int64 times, sorted); returns the rows outside the key range (NaN)."""
 
-def unflip(
-    q: _F, out: _F, order: _Order, state: Optional[Tuple[float, float, float, float]] = None
-) -> Tuple[int, Optional[Tuple[float, float, float, float]]]:
+def unflip(q: _F, out: _F, order: _Order, state: _State = None) -> Tuple[int, _State]:
     """Sign continuity; ``state``: the last reference row (wxyz) or None. Returns (flips, state)."""
 
 def mean(q: _F, out: _F, order: _Order, weights: Optional[_F] = None) -> bool:
     """Weighted Markley mean of all rows into ``out`` (4,); False (NaN ``out``) when undefined."""
 
 def angle_between(p: _F, q: _F, out: _F, order: _Order) -> None: ...
-def one(op: str, x: _F, order: _Order, tol: float = 1e-12) -> _F:
-    """Single-rotation fast path (float64, C-contiguous): ``as_matrix``, ``from_matrix``,
-    ``from_rotvec``, ``as_rotvec``, ``from_mrp``, ``as_mrp``."""
 
-def one_euler(angles: _F, seq: str, order: _Order) -> _F: ...
-def one_as_euler(q: _F, seq: str, order: _Order) -> Tuple[_F, bool]: ...
-def one2(op: Literal["multiply", "rotate"], a: _F, b: _F, order: _Order) -> _F: ...
-def one_slerp(a: _F, b: _F, t: float, order: _Order) -> _F: ...
-
+# threads
 def set_num_threads(n: int) -> None:
     """Threads for large calls (0: all cores)."""
 
@@ -113,3 +201,83 @@ def simd_path() -> str:
 
 def _panic_for_test(in_worker: bool) -> None:
     """Test hook: a Rust panic in a kernel run (raises ``RuntimeError``)."""
+
+# logs (quat-io): options are dicts of the command line's names; see quatkit.io and quatkit.cli
+_Opts = Dict[str, Any]
+REPR_GRAMMAR: str
+_Progress = Optional[Callable[[int], object]]
+
+class LogFormatError(ValueError):
+    """A malformed input line (the message names file:line) or an inconsistent input."""
+
+@final
+class Chunks(Iterator[Dict[str, Any]]):
+    """The blocks of a log file: dicts of ``t``, ``q`` or ``R``, ``p``, ``reset``, ``first_line``,
+    ``skipped``."""
+
+    def __iter__(self) -> "Chunks": ...
+    def __next__(self) -> Dict[str, Any]: ...
+
+@final
+class Writer:
+    """A log being written in a format's layout, atomically."""
+
+    @property
+    def rows(self) -> int: ...
+    def write(
+        self,
+        t: _I,
+        q: Optional[_F] = None,
+        r: Optional[_F] = None,
+        p: Optional[_F] = None,
+        reset: Optional[_I] = None,
+        values: Optional[_F] = None,
+    ) -> None: ...
+    def commit(self) -> None: ...
+    def abort(self) -> None: ...
+
+def io_convert(path: str, fmt: str, opts: _Opts, progress: _Progress = None) -> Dict[str, int]:
+    """Converts a log file as the options say; returns the summary counts."""
+
+def io_convert_arrays(
+    name: str,
+    t: _I,
+    q: _F,
+    reset: Optional[_I],
+    frames: Optional[str],
+    opts: _Opts,
+    progress: _Progress = None,
+) -> Dict[str, int]:
+    """Converts an in-memory log (a ULog topic, for one)."""
+
+def io_info(
+    path: str, fmt: str, opts: _Opts, gimbal_deg: float = 0.5, gap_ns: Optional[int] = None
+) -> Dict[str, Any]:
+    """``quatkit info``'s statistics of a log file (times in ns)."""
+
+def io_info_arrays(
+    t: _I,
+    q: _F,
+    reset: Optional[_I],
+    opts: _Opts,
+    gimbal_deg: float = 0.5,
+    gap_ns: Optional[int] = None,
+) -> Dict[str, Any]:
+    """``quatkit info``'s statistics of an in-memory log."""
+
+def io_chunks(path: str, fmt: str, opts: _Opts) -> Chunks: ...
+def io_writer(
+    path: Optional[str],
+    fmt: str,
+    times: Optional[str] = None,
+    columns: Optional[List[str]] = None,
+    time_unit: str = "s",
+) -> Writer: ...
+def parse_time(text: str, unit: str) -> int:
+    """A decimal time in ``unit`` -> exact int64 nanoseconds."""
+
+def format_time(ns: int, unit: str) -> str:
+    """int64 nanoseconds -> the shortest exact decimal in ``unit``."""
+
+def parse_repr(s: str) -> Tuple[str, Optional[str], bool, bool]:
+    """``(kind, order or Euler sequence, degrees, unwrap)`` of a representation string."""

@@ -26,6 +26,9 @@ def small_threshold():
 
 
 def calls(q, p, v):
+    m = qk.as_matrix(q)
+    m[len(m) // 4] *= 2  # not a rotation: the nearest-rotation path for one row
+    t = np.linspace(-0.5, 1.5, len(q)).astype(q.dtype)
     return {
         "multiply": lambda: qk.multiply(p, q),
         "multiply_one": lambda: qk.multiply(p[0], q),
@@ -37,6 +40,18 @@ def calls(q, p, v):
         "angle": lambda: qk.angle(q),
         "angle_between": lambda: qk.angle_between(p, q),
         "as_euler": lambda: qk.as_euler(q, "ZYZ", return_gimbal=True),
+        "from_euler": lambda: qk.from_euler(v, "ZYX"),
+        "as_matrix": lambda: qk.as_matrix(q),
+        "from_matrix": lambda: qk.from_matrix(m),
+        "as_rotvec": lambda: qk.as_rotvec(q),
+        "from_rotvec": lambda: qk.from_rotvec(v),
+        "as_mrp": lambda: qk.as_mrp(q),
+        "from_mrp": lambda: qk.from_mrp(v),
+        "as_axis_angle": lambda: qk.as_axis_angle(q)[0],
+        "from_axis_angle": lambda: qk.from_axis_angle(v, t),
+        "slerp": lambda: qk.slerp(p, q, t),
+        "slerp_scalar_t": lambda: qk.slerp(p, q, 0.3),
+        "is_valid": lambda: qk.is_valid(q),
     }
 
 
@@ -66,7 +81,9 @@ def test_threads_identical(small_threshold, n, dt):
 def test_default_threads_all_cores():
     code = "import quatkit as qk, os; print(qk.get_num_threads(), os.cpu_count())"
     env = {k: v for k, v in os.environ.items() if k != "QUATKIT_NUM_THREADS"}
-    out = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, check=True)
+    out = subprocess.run(
+        [sys.executable, "-c", code], env=env, capture_output=True, text=True, check=True
+    )
     got, cores = map(int, out.stdout.split())
     assert got == rs.default_num_threads() >= 1
     assert got == len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else got == cores
@@ -76,11 +93,17 @@ def test_default_threads_all_cores():
 def test_env_var():
     code = "import quatkit as qk; print(qk.get_num_threads())"
     env = dict(os.environ, QUATKIT_NUM_THREADS="3")
-    out = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, check=True)
+    out = subprocess.run(
+        [sys.executable, "-c", code], env=env, capture_output=True, text=True, check=True
+    )
     assert out.stdout.strip() == "3"
     env["QUATKIT_NUM_THREADS"] = "many"
     out = subprocess.run(
-        [sys.executable, "-W", "always", "-c", code], env=env, capture_output=True, text=True, check=True
+        [sys.executable, "-W", "always", "-c", code],
+        env=env,
+        capture_output=True,
+        text=True,
+        check=True,
     )
     assert out.stdout.strip() == str(rs.default_num_threads())
     assert "QUATKIT_NUM_THREADS" in out.stderr

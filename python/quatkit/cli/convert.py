@@ -6,6 +6,7 @@ import os
 import sys
 
 from .. import _quatkit as _rs
+from .._names import parse_representation
 from ..io.formats import FORMAT_DEFAULTS, read, read_ulog
 from ._common import CliError, Progress, meaning_opts, note, reader_kwargs, reader_opts, src_format
 
@@ -20,7 +21,7 @@ def _repr(args, dst: str) -> str:
         if rep.split(":")[0] != "quat":
             raise CliError("--out-order applies to --repr quat")
         rep = f"quat:{args.out_order}"
-    _rs.repr_columns(rep)  # checks the grammar before anything is read
+    parse_representation(rep, "--repr", series=True)  # checks it before anything is read
     return rep
 
 

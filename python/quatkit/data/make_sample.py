@@ -1,8 +1,9 @@
-"""Generate the bundled sample log ``sample.tum`` (deterministic; run ``python -m quatkit.data.make_sample``).
+"""Generate the bundled sample log ``sample.tum``, deterministically:
+``python -m quatkit.data.make_sample``.
 
 A 2000-row TUM trajectory at 100 Hz (stamps with 4 decimals, as in TUM RGB-D ground truth) whose
-orientation yaws through +-180 degrees, rolls and pitches, and passes near pitch 90 degrees, with the
-quirks real logs have:
+orientation yaws through +-180 degrees, rolls and pitches, and passes near pitch 90 degrees, with
+the quirks real logs have:
 
 * sign flips: a stretch canonicalised to w >= 0 (as EuRoC / evo write it, so it flips when w
   crosses 0) and a few isolated rows negated;
@@ -27,12 +28,15 @@ def _quat_zyx(yaw, pitch, roll):
     cy, sy = np.cos(yaw / 2), np.sin(yaw / 2)
     cp, sp = np.cos(pitch / 2), np.sin(pitch / 2)
     cr, sr = np.cos(roll / 2), np.sin(roll / 2)
-    return np.stack([
-        cr * cp * cy + sr * sp * sy,
-        sr * cp * cy - cr * sp * sy,
-        cr * sp * cy + sr * cp * sy,
-        cr * cp * sy - sr * sp * cy,
-    ], axis=-1)
+    return np.stack(
+        [
+            cr * cp * cy + sr * sp * sy,
+            sr * cp * cy - cr * sp * sy,
+            cr * sp * cy + sr * cp * sy,
+            cr * cp * sy - sr * sp * cy,
+        ],
+        axis=-1,
+    )
 
 
 def make(n: int = N_ROWS, seed: int = 20240501):
@@ -42,12 +46,14 @@ def make(n: int = N_ROWS, seed: int = 20240501):
     k = np.arange(m)
     t_s = 1305031102.1753 + k * 0.01
     u = k / m
-    yaw = 2.2 * np.pi * u - 1.1 * np.pi            # sweeps through +-180 degrees
+    yaw = 2.2 * np.pi * u - 1.1 * np.pi  # sweeps through +-180 degrees
     pitch = 0.45 * np.pi * np.sin(2 * np.pi * 1.5 * u)  # peaks at 81 degrees
-    pitch[(u > 0.70) & (u < 0.74)] = np.pi / 2 - 1e-4   # a stretch at gimbal lock
+    pitch[(u > 0.70) & (u < 0.74)] = np.pi / 2 - 1e-4  # a stretch at gimbal lock
     roll = 0.4 * np.sin(2 * np.pi * 4 * u)
     q = _quat_zyx(yaw, pitch, roll)
-    pos = np.stack([np.cos(2 * np.pi * u), np.sin(2 * np.pi * u), 0.1 * u], axis=1) + rng.normal(0, 1e-3, (m, 3))
+    pos = np.stack([np.cos(2 * np.pi * u), np.sin(2 * np.pi * u), 0.1 * u], axis=1) + rng.normal(
+        0, 1e-3, (m, 3)
+    )
 
     # sign quirks: first quarter canonicalised (w >= 0), a few rows negated
     first = k < m // 4
@@ -65,7 +71,9 @@ def make(n: int = N_ROWS, seed: int = 20240501):
     stamps[400] = stamps[399]
     # unsorted pair: rows 1500 and 1501 swapped
     for a in (stamps, q, pos):
-        a[1500], a[1501] = (a[1501].copy(), a[1500].copy()) if isinstance(a, np.ndarray) else (a[1501], a[1500])
+        a[1500], a[1501] = (
+            (a[1501].copy(), a[1500].copy()) if isinstance(a, np.ndarray) else (a[1501], a[1500])
+        )
     stamps, q, pos = stamps[:n], q[:n], pos[:n]
 
     # rounding: 4 decimals in the first half, 6 in the second
@@ -88,6 +96,10 @@ def write(path: str, n: int = N_ROWS) -> None:
 
 
 if __name__ == "__main__":
-    out = sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(os.path.abspath(__file__)), "sample.tum")
+    out = (
+        sys.argv[1]
+        if len(sys.argv) > 1
+        else os.path.join(os.path.dirname(os.path.abspath(__file__)), "sample.tum")
+    )
     write(out)
     print(out)

@@ -225,8 +225,29 @@ pub(super) fn format_time(ns: i64, unit: &str) -> PyResult<String> {
     Ok(String::from_utf8_lossy(&s).into_owned())
 }
 
-/// The column names of a representation string (checks the grammar).
+/// A representation string parsed by quat-io's grammar (the one owner, for the API and the CLI):
+/// `(kind, order or Euler sequence as written, degrees, unwrap)`.
 #[pyfunction]
-pub(super) fn repr_columns(s: &str) -> PyResult<Vec<String>> {
-    Ok(Repr::parse(s).map_err(PyValueError::new_err)?.columns())
+pub(super) fn parse_repr(s: &str) -> PyResult<(&'static str, Option<String>, bool, bool)> {
+    let detail = s.split(':').nth(1).map(str::to_owned);
+    Ok(match Repr::parse(s).map_err(PyValueError::new_err)? {
+        Repr::Quat(o) => (
+            "quat",
+            Some(
+                if o == quat_core::batch::Order::Xyzw {
+                    "xyzw"
+                } else {
+                    "wxyz"
+                }
+                .into(),
+            ),
+            false,
+            false,
+        ),
+        Repr::Matrix => ("matrix", None, false, false),
+        Repr::Mrp => ("mrp", None, false, false),
+        Repr::Rotvec { deg } => ("rotvec", None, deg, false),
+        Repr::AxisAngle { deg } => ("axis_angle", None, deg, false),
+        Repr::Euler { deg, unwrap, .. } => ("euler", detail, deg, unwrap),
+    })
 }

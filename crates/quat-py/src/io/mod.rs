@@ -250,6 +250,7 @@ fn io_info_arrays<'py>(
 /// Registers the io functions and classes.
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("LogFormatError", m.py().get_type::<LogFormatError>())?;
+    m.add("REPR_GRAMMAR", quat_io::GRAMMAR)?;
     m.add_class::<files::Chunks>()?;
     m.add_class::<files::Writer>()?;
     m.add_function(wrap_pyfunction!(io_convert, m)?)?;
@@ -260,6 +261,6 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(files::io_writer, m)?)?;
     m.add_function(wrap_pyfunction!(files::parse_time, m)?)?;
     m.add_function(wrap_pyfunction!(files::format_time, m)?)?;
-    m.add_function(wrap_pyfunction!(files::repr_columns, m)?)?;
+    m.add_function(wrap_pyfunction!(files::parse_repr, m)?)?;
     Ok(())
 }

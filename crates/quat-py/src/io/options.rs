@@ -2,6 +2,7 @@
 //! into quat-io's types, each option once.
 
 use super::py_err;
+use crate::conversion::{MethodArg, OrderArg};
 use numpy::PyReadonlyArray1;
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
@@ -21,10 +22,7 @@ pub(super) struct Opts<'a, 'py>(pub(super) &'a Bound<'py, PyDict>);
 impl<'py> Opts<'_, 'py> {
     fn get<T: for<'a> FromPyObject<'a, 'py>>(&self, key: &str) -> PyResult<Option<T>> {
         match self.0.get_item(key)? {
-            Some(v) if !v.is_none() => v
-                .extract::<T>()
-                .map(Some)
-                .map_err(|_| PyValueError::new_err(format!("option {key}: wrong type"))),
+            Some(v) if !v.is_none() => v.extract::<T>().map(Some).map_err(Into::into),
             _ => Ok(None),
         }
     }
@@ -50,22 +48,9 @@ impl<'py> Opts<'_, 'py> {
     }
 }
 
-fn order_of(s: &str) -> Option<Order> {
-    match s {
-        "wxyz" => Some(Order::Wxyz),
-        "xyzw" => Some(Order::Xyzw),
-        _ => None,
-    }
-}
-
 pub(super) fn read_options(o: &Opts, format: Format) -> PyResult<ReadOptions> {
     let mut r = ReadOptions::new(format);
-    r.order = match o.str("in_order")? {
-        Some(s) => Some(order_of(&s).ok_or_else(|| {
-            PyValueError::new_err(format!("in_order must be wxyz or xyzw, not {s:?}"))
-        })?),
-        None => None,
-    };
+    r.order = o.get::<OrderArg>("in_order")?.map(|a| a.0);
     r.times = o.str("times")?;
     r.columns = o.str("columns")?;
     r.time_unit = match o.str("time_unit")? {
@@ -171,17 +156,9 @@ pub(super) fn convert_options(
         },
         "keep, unflip, canonical",
     )?;
-    let method = o.choice(
-        "method",
-        ResampleMethod::Slerp,
-        |s| match s {
-            "slerp" => Some(ResampleMethod::Slerp),
-            "nlerp" => Some(ResampleMethod::Nlerp),
-            "nearest" => Some(ResampleMethod::Nearest),
-            _ => None,
-        },
-        "slerp, nlerp, nearest",
-    )?;
+    let method = o
+        .get::<MethodArg>("method")?
+        .map_or(ResampleMethod::Slerp, |m| m.0);
     let gaps = o.choice(
         "gap_policy",
         GapPolicy::Split,

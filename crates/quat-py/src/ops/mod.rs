@@ -1,0 +1,100 @@
+//! The bindings, by topic, and the generic drivers they share: borrow the arrays as rows, run the
+//! kernel on [`par::run`], or, for one float64 row, run it on that row and return a new array.
+//!
+//! Every binding takes its arrays first (inputs, then outputs), then `order`, then its other
+//! options; the options are parsed in the signature ([`crate::conversion`]).
+
+pub mod algebra;
+pub mod convert;
+pub mod interp;
+pub mod row_maps;
+pub mod series;
+pub mod stats;
+pub mod threads;
+
+use numpy::{PyArray1, PyArrayDyn, PyArrayMethods, PyUntypedArrayMethods};
+use pyo3::prelude::*;
+use quat_core::batch::BatchError;
+
+use crate::arrays::{read, row_shape, rows, rows_mut, write, Arr, Float};
+use crate::error::batch_err;
+use crate::par;
+
+/// `f` on the rows of an input array (rows of `A` values) and of an output array (rows of `B`),
+/// both borrowed and checked for as long as `f` runs.
+pub fn with_rows<T: Float, const A: usize, const B: usize, R>(
+    (x, name): (&Arr, &str),
+    out: &Arr,
+    f: impl FnOnce(&[[T; A]], &mut [[T; B]]) -> PyResult<R>,
+) -> PyResult<R> {
+    let xa = read::<T, A>(x, name)?;
+    let mut oa = write::<T, B>(out, "out")?;
+    f(rows(&xa), rows_mut(&mut oa))
+}
+
+/// One input array of rows of `A` values into one output of rows of `B`, on [`par::run`].
+pub fn map<T: Float, const A: usize, const B: usize>(
+    py: Python<'_>,
+    x: (&Arr, &str),
+    out: &Arr,
+    kernel: impl Fn(&[[T; A]], &mut [[T; B]]) -> Result<(), BatchError> + Sync + Send,
+) -> PyResult<()> {
+    with_rows(x, out, |x, o| par::run(py, x, o, kernel).map(drop))
+}
+
+/// Two input arrays (rows of `A` and of `B` values, the same number) into one output of rows of
+/// `C`, on [`par::run`].
+pub fn map2<T: Float, const A: usize, const B: usize, const C: usize>(
+    py: Python<'_>,
+    (x, xname): (&Arr, &str),
+    (y, yname): (&Arr, &str),
+    out: &Arr,
+    kernel: impl Fn(&[[T; A]], &[[T; B]], &mut [[T; C]]) -> Result<(), BatchError> + Sync + Send,
+) -> PyResult<()> {
+    let (xa, ya) = (read::<T, A>(x, xname)?, read::<T, B>(y, yname)?);
+    let mut oa = write::<T, C>(out, "out")?;
+    let ins = (rows(&xa), rows(&ya));
+    par::run(py, ins, rows_mut(&mut oa), |(x, y), o| kernel(x, y, o))?;
+    Ok(())
+}
+
+/// The single-rotation test, the one for every fast path: the `N` values of `x` if it is one
+/// rotation, a C-contiguous float64 array of exactly the row shape of `N` (`(4,)`, `(3,)`,
+/// `(3, 3)`), else `None`: the single-row functions then return `None`, and Python takes the
+/// general path, which handles or reports everything else.
+pub fn row<const N: usize>(x: &Arr) -> Option<[f64; N]> {
+    let a = x.cast::<PyArrayDyn<f64>>().ok()?;
+    if a.shape() != row_shape(N) {
+        return None;
+    }
+    let r = a.try_readonly().ok()?;
+    <[f64; N]>::try_from(r.as_slice().ok()?).ok()
+}
+
+/// A new float64 array of shape `shape` holding `v`.
+pub fn new_array<'py, const N: usize>(
+    py: Python<'py>,
+    v: [f64; N],
+    shape: &[usize],
+) -> PyResult<Arr<'py>> {
+    let a = PyArray1::from_slice(py, &v);
+    if shape.len() == 1 {
+        return Ok(a.into_any());
+    }
+    Ok(a.reshape(shape)?.into_any())
+}
+
+/// The result of a single-row function: a new array, or `None` to take the general path.
+pub type One<'py> = PyResult<Option<Arr<'py>>>;
+
+/// A batch kernel run on one row (the GIL kept: the work is tens of nanoseconds), its result as
+/// a new float64 array of shape `shape`. The same kernel as the batch call, so the same bits.
+pub fn single<'py, const B: usize>(
+    py: Python<'py>,
+    shape: &[usize],
+    kernel: impl FnOnce(&mut [[f64; B]]) -> Result<(), BatchError>,
+) -> One<'py> {
+    let mut r = [[0.0; B]];
+    kernel(&mut r).map_err(batch_err)?;
+    new_array(py, r[0], shape).map(Some)
+}

@@ -1,0 +1,80 @@
+//! Time series: keyframe resampling on int64 times and sign continuity. Each walks its whole
+//! series in order, so it runs on the calling thread ([`par::serial`]).
+
+use pyo3::prelude::*;
+use quat_core::batch::{self, Order, ResampleMethod, UnflipState};
+use quat_core::Quat;
+
+use super::with_rows;
+use crate::arrays::{dtype, flat, read, Arr, Dtype, Float};
+use crate::conversion::{MethodArg, OrderArg};
+use crate::par;
+
+type Arrays<'a, 'py> = (&'a Arr<'py>, &'a Arr<'py>, &'a Arr<'py>, &'a Arr<'py>);
+
+fn resample_t<T: Float>(
+    py: Python<'_>,
+    (times, q, new_times, out): Arrays<'_, '_>,
+    o: Order,
+    m: ResampleMethod,
+) -> PyResult<usize> {
+    let ta = read::<i64, 1>(times, "times")?;
+    let na = read::<i64, 1>(new_times, "new_times")?;
+    let (ts, ns) = (flat(&ta), flat(&na));
+    with_rows::<T, 4, 4, _>((q, "q"), out, |q, out| {
+        par::serial(py, ns.len(), || batch::resample(ts, q, o, ns, out, o, m))
+    })
+}
+
+/// Keyframes `(times, q)` resampled at `new_times` (int64, sorted); returns the rows outside.
+#[pyfunction]
+pub fn resample(
+    py: Python<'_>,
+    times: &Arr,
+    q: &Arr,
+    new_times: &Arr,
+    out: &Arr,
+    order: OrderArg,
+    method: MethodArg,
+) -> PyResult<usize> {
+    let arrays = (times, q, new_times, out);
+    match dtype(q, "q")? {
+        Dtype::F64 => resample_t::<f64>(py, arrays, order.0, method.0),
+        Dtype::F32 => resample_t::<f32>(py, arrays, order.0, method.0),
+    }
+}
+
+/// The reference row carried between chunks, as Python holds it: wxyz float64.
+type State = Option<[f64; 4]>;
+
+fn unflip_t<T: Float>(
+    py: Python<'_>,
+    (q, out): (&Arr, &Arr),
+    o: Order,
+    state: State,
+) -> PyResult<(usize, State)> {
+    let mut st = UnflipState::<T> {
+        last: state.map(|s| Quat::from_wxyz(s.map(T::from_f64))),
+    };
+    let flips = with_rows::<T, 4, 4, _>((q, "q"), out, |q, out| {
+        par::serial(py, q.len(), || batch::unflip(q, o, out, &mut st))
+    })?;
+    Ok((flips, st.last.map(|p| p.to_wxyz().map(|v| v.to_f64()))))
+}
+
+/// Sign continuity of a series into `out`; `state` is the last reference (wxyz, float64) or
+/// None. Returns `(flips, new state or None)`.
+#[pyfunction]
+#[pyo3(signature = (q, out, order, state=None))]
+pub fn unflip(
+    py: Python<'_>,
+    q: &Arr,
+    out: &Arr,
+    order: OrderArg,
+    state: State,
+) -> PyResult<(usize, State)> {
+    match dtype(q, "q")? {
+        Dtype::F64 => unflip_t::<f64>(py, (q, out), order.0, state),
+        Dtype::F32 => unflip_t::<f32>(py, (q, out), order.0, state),
+    }
+}
