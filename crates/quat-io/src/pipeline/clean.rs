@@ -9,25 +9,19 @@ use crate::{Error, Result};
 use quat_core::batch::{self, Order};
 use quat_core::Quat;
 
-/// Orthogonality tolerance under which a matrix is converted by the exact formula; above it,
-/// the nearest rotation is taken (a text log's rounded matrices are a few 1e-7 off).
+/// Orthogonality tolerance under which a matrix is converted by the exact formula (the default of
+/// `quatkit.from_matrix` for float64); above it, the nearest rotation is taken (a text log's
+/// rounded matrices are a few 1e-7 off).
 const MATRIX_TOL: f64 = 1e-12;
 
-/// Replaces matrix rows by quaternions: exact (Shepperd/Markley) for rotations within
-/// [`MATRIX_TOL`], the nearest rotation (Bar-Itzhack) for other finite matrices with `det > 0`,
-/// NaN for the rest.
+/// Replaces matrix rows by quaternions, by quat-core's checked conversion: exact
+/// (Shepperd/Markley) for rotations within [`MATRIX_TOL`], the nearest rotation (Bar-Itzhack)
+/// for other finite matrices with `det > 0`, NaN for the rest.
 pub(crate) fn to_quats(c: &mut Chunk) {
     let Rot::Matrix(m) = &c.rot else { return };
     let mut q = vec![[0.0; 4]; m.len()];
-    let mut ok = vec![false; m.len()];
-    // The lengths match by construction, so these kernels cannot fail.
-    let bad = batch::matrix_validity(m, MATRIX_TOL, &mut ok).unwrap_or(0);
-    let _ = batch::matrix_to_quat(m, &mut q, Order::Wxyz);
-    if bad > 0 {
-        for (i, _) in ok.iter().enumerate().filter(|(_, ok)| !**ok) {
-            let _ = batch::matrix_to_quat_nearest(&m[i..i + 1], &mut q[i..i + 1], Order::Wxyz);
-        }
-    }
+    // The lengths match by construction, so the kernel cannot fail.
+    let _ = batch::matrix_to_quat_checked(m, MATRIX_TOL, &mut q, Order::Wxyz);
     c.rot = Rot::Quat(q);
 }
 
