@@ -173,3 +173,46 @@ def test_input_unlinked_while_open_is_still_read(tmp_path):
     first = next(it)
     os.unlink(src)
     assert len(first) + sum(len(c) for c in it) == 1000
+
+
+def test_a_one_gigabyte_line_is_refused_in_bounded_memory(tmp_path):
+    fifo = tmp_path / "huge.tum"
+    os.mkfifo(fifo)
+
+    def feed():  # 1 GB of digits with no line end, streamed: nothing this big is ever on disk
+        try:
+            with open(fifo, "wb") as f:
+                chunk = b"9" * (1 << 20)
+                for _ in range(1024):
+                    f.write(chunk)
+        except BrokenPipeError:
+            pass
+
+    feeder = threading.Thread(target=feed)
+    feeder.start()
+    t0 = time.perf_counter()
+    cmd = [
+        sys.executable,
+        "-c",
+        "import resource, sys\nfrom quatkit.cli import main\nrc = main(sys.argv[1:])\n"
+        "print(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss, file=sys.stderr)\nsys.exit(rc)",
+        "convert",
+        str(fifo),
+        "--from",
+        "tum",
+        "--to",
+        "euroc",
+        "-q",
+        "-o",
+        str(tmp_path / "o.csv"),
+    ]
+    r = subprocess.run(cmd, capture_output=True, text=True, timeout=60)
+    feeder.join()
+    err, rss_kb = r.stderr.strip().rsplit("\n", 1)
+    assert r.returncode == 2
+    assert (
+        err
+        == f"quatkit: {fifo}:1: the line is longer than 8388608 bytes (the block size): is this a text log?"
+    )
+    assert int(rss_kb) < 200_000 and time.perf_counter() - t0 < 30
+    assert not (tmp_path / "o.csv").exists()

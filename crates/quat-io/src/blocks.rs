@@ -49,20 +49,18 @@ impl<R: Read> Blocks<R> {
     /// a file gets a line end if it lacks one.
     pub fn next_block(&mut self) -> Result<Option<(u64, Vec<u8>)>> {
         let mut buf = std::mem::take(&mut self.carry);
-        buf.reserve(self.size.saturating_sub(buf.len()));
-        while !self.eof && buf.len() < self.size {
-            let start = buf.len();
-            buf.resize(self.size, 0);
-            match self.src.read(&mut buf[start..]) {
-                Ok(0) => {
-                    buf.truncate(start);
-                    self.eof = true;
-                }
-                Ok(n) => buf.truncate(start + n),
-                Err(e) if e.kind() == std::io::ErrorKind::Interrupted => buf.truncate(start),
+        let mut filled = buf.len();
+        // Zeroed once per block: a pipe hands out 64 KiB a read.
+        buf.resize(self.size.max(filled), 0);
+        while !self.eof && filled < self.size {
+            match self.src.read(&mut buf[filled..]) {
+                Ok(0) => self.eof = true,
+                Ok(n) => filled += n,
+                Err(e) if e.kind() == std::io::ErrorKind::Interrupted => {}
                 Err(e) => return Err(Error::io(&self.path, e)),
             }
         }
+        buf.truncate(filled);
         if buf.is_empty() {
             return Ok(None);
         }
