@@ -29,6 +29,16 @@ pub(crate) fn two_product<T: Real>(x: T, y: T) -> (T, T) {
     (p, ((xh * yh - p) + xh * yl + xl * yh) + xl * yl)
 }
 
+/// `a b - c d` within about 1.5 ulp of the exact value, however much it cancels (Kahan's
+/// difference of products; the exact products come from [`two_product`] instead of an FMA, so
+/// the baseline instruction set gets the same result). Same range as [`two_product`].
+#[inline(always)]
+pub(crate) fn diff_of_products<T: Real>(a: T, b: T, c: T, d: T) -> T {
+    let (ph, pl) = two_product(a, b);
+    let (rh, rl) = two_product(c, d);
+    (ph - rh) + (pl - rl)
+}
+
 /// `(s, e)` with `s = fl(a + b)` and `s + e = a + b` exactly (Knuth's TwoSum, no ordering needed).
 #[inline(always)]
 pub(crate) fn two_sum<T: Real>(a: T, b: T) -> (T, T) {
@@ -54,4 +64,18 @@ pub(crate) fn hypot_accurate<T: Real>(a: T, b: T) -> T {
     } else {
         h_fixed
     }
+}
+
+/// `v 2^-e` with `2^e <= n < 2^(e+1)`, exact (a power-of-two scaling): for `n` the norm or the
+/// largest `|component|` of `v`, the result has that size in `[1, 2)` (below 1 only for a
+/// subnormal `f64` `n`), so that products of its components neither overflow nor lose bits to
+/// underflow. Two factors, because `2^-e` alone may be out of range for `f32`. `n` must be finite
+/// and positive.
+#[inline]
+pub(crate) fn pow2_scale<T: Real, const N: usize>(v: [T; N], n: T) -> [T; N] {
+    let e = ((n.to_f64().to_bits() >> 52) & 0x7ff) as i64 - 1023;
+    let h = -e / 2;
+    let pow2 = |k: i64| T::from_f64(f64::from_bits(((k + 1023) as u64) << 52));
+    let (f, g) = (pow2(h), pow2(-e - h));
+    v.map(|x| x * f * g)
 }

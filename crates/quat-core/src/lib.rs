@@ -20,6 +20,14 @@
 //! those bounds in the hard bands (near identity, near 180 degrees, gimbal lock, tiny slerp angles).
 //! See `ACCURACY.md` in the crate for the measured table.
 //!
+//! ## Targets
+//!
+//! The batch kernels are written once as plain loops over rows and compiled per instruction set:
+//! on x86_64 three times (baseline SSE2, AVX2 + FMA, AVX-512), the best chosen at run time. On
+//! aarch64 (checked in CI with `cargo check --target aarch64-unknown-linux-gnu`) and every other
+//! target, the same generic body runs as the compiler vectorises it for the target's baseline
+//! (NEON on aarch64); there is no hand-written NEON or other intrinsic code.
+//!
 //! ## Bad input
 //!
 //! NaN or infinity in gives NaN out. A zero quaternion or zero axis gives NaN; the `try_*` forms

@@ -373,26 +373,57 @@ impl<T: Real> Quat<T> {
     }
 
     /// The angle of the rotation that takes `self` to `other`, in `[0, pi]`, treating `q` and `-q`
-    /// as one rotation: `4 atan2(|b - a|, |b + a|)` on the normalised inputs, after flipping `b` into
-    /// `a`'s hemisphere (Kahan's angle between vectors). Error within 2.5 eps relative above 1 rad
-    /// and 2.5 eps absolute below: rounding the two normalised inputs leaves about 1 eps of absolute
-    /// error whatever the angle (an `acos` of the dot product loses `sqrt(eps)` there). NaN for zero
-    /// or non-finite input.
+    /// as one rotation: `2 atan2(|a ^ b|, |a . b|)`, where `|a ^ b|^2 = sum_{i<j} (a_i b_j - a_j b_i)^2`
+    /// (the wedge product; Lagrange's identity makes this `2 acos(|a . b| / (|a| |b|))`). The ratio
+    /// does not depend on the norms, so nothing is normalised (inputs far from unit size are scaled
+    /// by a power of two, exactly), and each 2x2 term is a difference of exact products (about
+    /// 1.5 ulp however much it cancels). Relative error within 2.5 eps at every angle, 0 and pi
+    /// included (an `acos` of the dot product loses `sqrt(eps)` near 0). NaN for zero or non-finite
+    /// input.
     ///
     /// ```
     /// use quat_core::Quat;
     /// let a = Quat::from_axis_angle([0.0, 1.0, 0.0], 0.25f64);
     /// let b = Quat::from_axis_angle([0.0, 1.0, 0.0], 0.75f64);
     /// assert!((a.angle_between(-b) - 0.5).abs() < 1e-15);
+    /// let c = Quat::from_axis_angle([0.0, 1.0, 0.0], 0.25 + 1e-12);
+    /// assert!((a.angle_between(c) / 1e-12 - 1.0).abs() < 1e-3); // relative, not absolute
     /// ```
     #[inline]
     pub fn angle_between(self, other: Self) -> T {
-        let a = self.normalize();
-        let mut b = other.normalize();
-        if a.dot(b) < T::ZERO {
-            b = -b;
+        let (Some(a), Some(b)) = (self.exact_scale(), other.exact_scale()) else {
+            return T::NAN;
+        };
+        let (w, d) = wedge_dot(a, b);
+        let ww = w.iter().fold(T::ZERO, |s, &x| s + x * x);
+        // Below this some squares underflow (or all do, for angles under ~1e-150 in f64).
+        let n = if ww >= T::MIN_POSITIVE / T::EPSILON {
+            ww.sqrt()
+        } else {
+            vec3::scaled_norm(&w)
+        };
+        T::TWO * n.atan2(d.abs())
+    }
+
+    /// The components as `[w, x, y, z]`, multiplied by a power of two (exactly) when `|q|^2` is
+    /// outside `[eps, 1/eps]`, so that [`wedge_dot`]'s exact products stay exact; `None` when `q`
+    /// is zero or not finite.
+    #[inline]
+    fn exact_scale(self) -> Option<[T; 4]> {
+        let s = self.norm_squared();
+        let q = self.to_wxyz();
+        if s >= T::EPSILON && s <= T::ONE / T::EPSILON {
+            return Some(q);
         }
-        T::TWO * T::TWO * (b - a).norm().atan2((b + a).norm())
+        if !self.is_finite() {
+            return None;
+        }
+        let m = q.iter().fold(T::ZERO, |m, x| m.max(x.abs()));
+        if m == T::ZERO {
+            None
+        } else {
+            Some(crate::exact::pow2_scale(q, m))
+        }
     }
 
     /// True when `self` and `other` are the same rotation within `tol` radians (q and -q equal).
@@ -542,4 +573,15 @@ impl<T: Real> From<Quat<T>> for [T; 4] {
     fn from(q: Quat<T>) -> Self {
         q.to_wxyz()
     }
+}
+
+/// The six terms `a_i b_j - a_j b_i` (`i < j`) of the wedge product of two 4-vectors, each a
+/// difference of exact products (within about 1.5 ulp however much it cancels), and the dot
+/// product `a . b`. Exact products need `|a|^2`, `|b|^2` within `[eps, 1/eps]`.
+#[inline(always)]
+pub(crate) fn wedge_dot<T: Real>(a: [T; 4], b: [T; 4]) -> ([T; 6], T) {
+    let d = |i: usize, j: usize| crate::exact::diff_of_products(a[i], b[j], a[j], b[i]);
+    let w = [d(0, 1), d(0, 2), d(0, 3), d(1, 2), d(1, 3), d(2, 3)];
+    let dot = a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3];
+    (w, dot)
 }

@@ -318,16 +318,10 @@ fn angle_between_tiny<T: Real + RealField>(a: [f64; 4], axis: [f64; 3], log_t: f
     }
     let reference = (&hp(4.0) * &dm.sqrt().atan2(&dp.sqrt())).to_f64();
     let got = a.angle_between(b).to_f64();
-    // angle_between normalises its inputs in T first; that rounding moves each component by up to
-    // about 1 eps independently for a and b, an absolute error that relative accuracy cannot hide
-    // at tiny angles. Measured: within 2 eps relative plus 2 eps absolute.
-    let e = (got - reference).abs() / eps::<T>();
-    check(
-        "angle_between tiny (vs Hp)",
-        ty::<T>(),
-        e,
-        2.0 * reference + 2.0,
-    )
+    // Relative at every angle: the wedge terms are exact differences of products of the inputs
+    // as given (no normalisation in T), so the error is a few ulps of the angle itself.
+    let e = (got - reference).abs() / reference.max(f64::MIN_POSITIVE) / eps::<T>();
+    check("angle_between tiny (vs Hp, relative)", ty::<T>(), e, 4.0)
 }
 
 fn canonical<T: Real + RealField>(q: [f64; 4], zero_mask: u8) -> R {

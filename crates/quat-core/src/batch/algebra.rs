@@ -3,8 +3,29 @@
 //! These are short, branch-free loops over rows; LLVM vectorises them across rows, and at large
 //! sizes they run at the memory bandwidth.
 
-use super::{kernel, same_len, BatchError, Order, LANES};
+use super::rows::{by_lane_groups, normal_norm2, RowKernel};
+use super::{kernel, same_len, BatchError, Order};
 use crate::{Quat, Real};
+
+/// `Quat::normalize` per row: the scalar formula `q / sqrt(|q|^2)`, branch-free while `|q|^2` is
+/// a normal float; a group with another row (zero, tiny, huge, non-finite) is redone by the
+/// scalar function.
+struct Normalize(Order);
+
+impl<T: Real> RowKernel<T> for Normalize {
+    type In = [T; 4];
+    type Out = [T; 4];
+    #[inline(always)]
+    fn fast(&self, r: [T; 4]) -> ([T; 4], bool) {
+        let q = self.0.load(&r);
+        let s = q.norm_squared();
+        (self.0.store(q.scale(T::ONE / s.sqrt())), normal_norm2(s))
+    }
+    #[inline(always)]
+    fn exact(&self, r: [T; 4]) -> [T; 4] {
+        self.0.store(self.0.load(&r).normalize())
+    }
+}
 
 kernel! {
     /// `out[i] = a[i] * b[i]` (Hamilton product; rotation `b[i]` first, then `a[i]`), each slice in
@@ -110,22 +131,7 @@ kernel! {
         out: &mut [[T; 4]],
     ) -> Result<(), BatchError> {
         same_len("out", q.len(), out.len())?;
-        for (qc, oc) in q.chunks(LANES).zip(out.chunks_mut(LANES)) {
-            // The scalar formula `q / sqrt(|q|^2)`, branch-free while |q|^2 is a normal float;
-            // a group with another row (zero, tiny, huge, non-finite) is redone by the scalar.
-            let mut ok = true;
-            for (o, r) in oc.iter_mut().zip(qc) {
-                let q = order.load(r);
-                let s = q.norm_squared();
-                ok &= (s >= T::MIN_POSITIVE) & (s <= T::MAX);
-                *o = order.store(q.scale(T::ONE / s.sqrt()));
-            }
-            if !ok {
-                for (o, r) in oc.iter_mut().zip(qc) {
-                    *o = order.store(order.load(r).normalize());
-                }
-            }
-        }
+        by_lane_groups::<T, _, _, _>(&Normalize(order), q, out);
         Ok(())
     }
 }
@@ -159,9 +165,9 @@ kernel! {
 
 kernel! {
     /// `out[i]` = the angle of the rotation taking `a[i]` to `b[i]`, in `[0, pi]`, with `q` and
-    /// `-q` one rotation ([`Quat::angle_between`]: `4 atan2(|b - a|, |b + a|)` on the normalised
-    /// rows after the hemisphere flip; 2.5 eps relative above 1 rad, 2.5 eps absolute below, no
-    /// `acos` loss near 0). Zero or non-finite rows give NaN. Each slice has its own [`Order`].
+    /// `-q` one rotation ([`Quat::angle_between`]: `2 atan2(|a ^ b|, |a . b|)` with the wedge
+    /// terms as exact differences of products, no normalisation; 2.5 eps relative at every angle).
+    /// Zero or non-finite rows give NaN. Each slice has its own [`Order`].
     pub fn angle_between<T: Real>(
         a: &[[T; 4]],
         a_order: Order,

@@ -7,7 +7,7 @@
 
 use super::vmath::VMath;
 use super::{kernel, same_len, BatchError, Order, LANES};
-use crate::convert::euler::{cyclic, third_axis, Axis, EulerPlan};
+use crate::convert::euler::{cyclic, third_axis, wrap, Axis, EulerPlan};
 use crate::exact::hypot_accurate;
 use crate::{EulerSeq, Frame, Quat, Real};
 
@@ -17,16 +17,6 @@ const fn slot(a: Axis) -> usize {
         Axis::X => 1,
         Axis::Y => 2,
         Axis::Z => 3,
-    }
-}
-
-/// `(x + pi) mod 2 pi - pi` for `x` in `[-pi, pi]`: only `-pi` moves, to `pi`.
-#[inline(always)]
-fn wrap<T: Real>(x: T) -> T {
-    if x <= -T::PI {
-        x + T::TAU
-    } else {
-        x
     }
 }
 
@@ -84,7 +74,7 @@ fn load_group<T: Real>(p: &EulerPlan, order: Order, rows: &[[T; 4]]) -> [[T; LAN
     let (si, sj, sk) = (slot(p.i), slot(p.j), slot(p.k));
     let mut abcd = [[T::ZERO; LANES]; 4];
     for (l, r) in rows.iter().enumerate().take(LANES) {
-        let q = wxyz(order, r);
+        let q = order.row_to_wxyz(r);
         let (w, qi, qj, qk) = (q[0], q[si], q[sj], e * q[sk]);
         let (a, b, c, d) = if p.proper {
             (w, qi, qj, qk)
@@ -134,11 +124,6 @@ fn in_fast_range<T: Real>(q: &[T; 4]) -> bool {
     let n2 = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3];
     let e3 = T::EPSILON * T::EPSILON * T::EPSILON;
     n2 < T::MAX * e3 && n2 > T::MIN_POSITIVE / e3
-}
-
-#[inline(always)]
-fn wxyz<T: Real>(order: Order, q: &[T; 4]) -> [T; 4] {
-    order.load(q).to_wxyz()
 }
 
 kernel! {

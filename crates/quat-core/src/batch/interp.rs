@@ -54,22 +54,6 @@ pub(super) fn slerp_lane<T: Real>(a: [T; 4], b: [T; 4], t: T) -> [T; 4] {
     }
 }
 
-#[inline(always)]
-pub(super) fn wxyz<T: Real>(order: Order, r: &[T; 4]) -> [T; 4] {
-    match order {
-        Order::Wxyz => *r,
-        Order::Xyzw => [r[3], r[0], r[1], r[2]],
-    }
-}
-
-#[inline(always)]
-pub(super) fn from_wxyz<T: Real>(order: Order, r: [T; 4]) -> [T; 4] {
-    match order {
-        Order::Wxyz => r,
-        Order::Xyzw => [r[1], r[2], r[3], r[0]],
-    }
-}
-
 /// Rows per fallback group of the slerp loops: several vectors' worth, so that the long
 /// polynomial dependency chains of independent vectors overlap.
 pub(super) const GROUP: usize = 2 * LANES;
@@ -104,8 +88,8 @@ fn slerp_rows<T: Real>(
                 .fold(true, |ok, ((p, q), &tl)| ok & fast_ok(*p, *q, tl));
             if ok {
                 for (((o, p), q), &tl) in oc.iter_mut().zip(ac).zip(bc).zip(&t) {
-                    let r = slerp_lane(wxyz(a_order, p), wxyz(b_order, q), tl);
-                    *o = from_wxyz(out_order, r);
+                    let r = slerp_lane(a_order.row_to_wxyz(p), b_order.row_to_wxyz(q), tl);
+                    *o = out_order.row_from_wxyz(r);
                 }
                 continue;
             }

@@ -8,7 +8,8 @@
 //! whose chosen column has a squared norm outside the normal range (a non-finite or huge entry, a
 //! zero column) is redone by the scalar function, so each row equals the scalar result.
 
-use super::{kernel, same_len, BatchError, Order, LANES};
+use super::rows::{by_lane_groups, normal_norm2, RowKernel};
+use super::{kernel, same_len, BatchError, Order};
 use crate::vec3::Mat3;
 use crate::{Quat, Real};
 
@@ -44,8 +45,24 @@ fn shepperd<T: Real>(m: &[T; 9]) -> (Quat<T>, bool) {
         cz
     };
     let s = col.norm_squared();
-    let ok = (s >= T::MIN_POSITIVE) & (s <= T::MAX);
-    (col.scale(T::ONE / s.sqrt()), ok)
+    (col.scale(T::ONE / s.sqrt()), normal_norm2(s))
+}
+
+/// `Quat::from_matrix` per row, the result in the given storage order.
+struct FromMatrix(Order);
+
+impl<T: Real> RowKernel<T> for FromMatrix {
+    type In = [T; 9];
+    type Out = [T; 4];
+    #[inline(always)]
+    fn fast(&self, m: [T; 9]) -> ([T; 4], bool) {
+        let (q, ok) = shepperd(&m);
+        (self.0.store(q), ok)
+    }
+    #[inline(always)]
+    fn exact(&self, m: [T; 9]) -> [T; 4] {
+        self.0.store(Quat::from_matrix(&mat3(&m)))
+    }
 }
 
 kernel! {
@@ -79,19 +96,7 @@ kernel! {
         order: Order,
     ) -> Result<(), BatchError> {
         same_len("out", m.len(), out.len())?;
-        for (mc, oc) in m.chunks(LANES).zip(out.chunks_mut(LANES)) {
-            let mut ok = true;
-            for (o, r) in oc.iter_mut().zip(mc) {
-                let (q, good) = shepperd(r);
-                *o = order.store(q);
-                ok &= good;
-            }
-            if !ok {
-                for (o, r) in oc.iter_mut().zip(mc) {
-                    *o = order.store(Quat::from_matrix(&mat3(r)));
-                }
-            }
-        }
+        by_lane_groups::<T, _, _, _>(&FromMatrix(order), m, out);
         Ok(())
     }
 }

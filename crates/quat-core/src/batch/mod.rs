@@ -21,6 +21,7 @@ mod interp;
 mod matrix;
 mod mrp;
 mod rotvec;
+mod rows;
 mod series;
 mod stats;
 mod valid;
@@ -78,6 +79,34 @@ impl Order {
         match self {
             Order::Wxyz => q.to_wxyz(),
             Order::Xyzw => q.to_xyzw(),
+        }
+    }
+
+    /// A row's components rearranged as `[w, x, y, z]` (a copy for [`Order::Wxyz`]).
+    ///
+    /// ```
+    /// use quat_core::batch::Order;
+    /// assert_eq!(Order::Xyzw.row_to_wxyz(&[1, 2, 3, 4]), [4, 1, 2, 3]);
+    /// ```
+    #[inline(always)]
+    pub fn row_to_wxyz<T: Copy>(self, r: &[T; 4]) -> [T; 4] {
+        match self {
+            Order::Wxyz => *r,
+            Order::Xyzw => [r[3], r[0], r[1], r[2]],
+        }
+    }
+
+    /// `[w, x, y, z]` components as a row in this order: the inverse of [`Order::row_to_wxyz`].
+    ///
+    /// ```
+    /// use quat_core::batch::Order;
+    /// assert_eq!(Order::Xyzw.row_from_wxyz([4, 1, 2, 3]), [1, 2, 3, 4]);
+    /// ```
+    #[inline(always)]
+    pub fn row_from_wxyz<T: Copy>(self, r: [T; 4]) -> [T; 4] {
+        match self {
+            Order::Wxyz => r,
+            Order::Xyzw => [r[1], r[2], r[3], r[0]],
         }
     }
 }

@@ -4,7 +4,8 @@
 //! scalar function treats apart (zero, non-finite, or a squared norm outside the normal range) is
 //! redone by the scalar function, so each row equals the scalar result exactly.
 
-use super::{kernel, same_len, BatchError, Order, LANES};
+use super::rows::{by_lane_groups, normal_norm2, RowKernel};
+use super::{kernel, same_len, BatchError, Order};
 use crate::vec3::{self, Vec3};
 use crate::{Quat, Real};
 
@@ -19,8 +20,7 @@ fn to_mrp<T: Real>(q: Quat<T>) -> (Vec3<T>, bool) {
     } else {
         v
     };
-    let ok = (s >= T::MIN_POSITIVE) & (s <= T::MAX);
-    ([v[0] / d, v[1] / d, v[2] / d], ok)
+    ([v[0] / d, v[1] / d, v[2] / d], normal_norm2(s))
 }
 
 /// Branch-free `Quat::from_mrp` and whether the row is in its fast range.
@@ -30,6 +30,38 @@ fn from_mrp<T: Real>(p: Vec3<T>) -> (Quat<T>, bool) {
     let k = T::ONE / (T::ONE + s);
     let q = Quat::from_parts((T::ONE - s) * k, vec3::scale(p, T::TWO * k));
     (q, s <= T::MAX)
+}
+
+/// `Quat::to_mrp` per row, in the given storage order.
+struct ToMrp(Order);
+/// `Quat::from_mrp` per row, in the given storage order.
+struct FromMrp(Order);
+
+impl<T: Real> RowKernel<T> for ToMrp {
+    type In = [T; 4];
+    type Out = Vec3<T>;
+    #[inline(always)]
+    fn fast(&self, r: [T; 4]) -> (Vec3<T>, bool) {
+        to_mrp(self.0.load(&r))
+    }
+    #[inline(always)]
+    fn exact(&self, r: [T; 4]) -> Vec3<T> {
+        self.0.load(&r).to_mrp()
+    }
+}
+
+impl<T: Real> RowKernel<T> for FromMrp {
+    type In = Vec3<T>;
+    type Out = [T; 4];
+    #[inline(always)]
+    fn fast(&self, p: Vec3<T>) -> ([T; 4], bool) {
+        let (q, ok) = from_mrp(p);
+        (self.0.store(q), ok)
+    }
+    #[inline(always)]
+    fn exact(&self, p: Vec3<T>) -> [T; 4] {
+        self.0.store(Quat::from_mrp(p))
+    }
 }
 
 kernel! {
@@ -43,19 +75,7 @@ kernel! {
         out: &mut [[T; 3]],
     ) -> Result<(), BatchError> {
         same_len("out", q.len(), out.len())?;
-        for (qc, oc) in q.chunks(LANES).zip(out.chunks_mut(LANES)) {
-            let mut ok = true;
-            for (o, r) in oc.iter_mut().zip(qc) {
-                let good;
-                (*o, good) = to_mrp(order.load(r));
-                ok &= good;
-            }
-            if !ok {
-                for (o, r) in oc.iter_mut().zip(qc) {
-                    *o = order.load(r).to_mrp();
-                }
-            }
-        }
+        by_lane_groups::<T, _, _, _>(&ToMrp(order), q, out);
         Ok(())
     }
 }
@@ -71,19 +91,7 @@ kernel! {
         order: Order,
     ) -> Result<(), BatchError> {
         same_len("out", p.len(), out.len())?;
-        for (pc, oc) in p.chunks(LANES).zip(out.chunks_mut(LANES)) {
-            let mut ok = true;
-            for (o, v) in oc.iter_mut().zip(pc) {
-                let (q, good) = from_mrp(*v);
-                *o = order.store(q);
-                ok &= good;
-            }
-            if !ok {
-                for (o, v) in oc.iter_mut().zip(pc) {
-                    *o = order.store(Quat::from_mrp(*v));
-                }
-            }
-        }
+        by_lane_groups::<T, _, _, _>(&FromMrp(order), p, out);
         Ok(())
     }
 }

@@ -6,7 +6,8 @@
 //! finite, has a norm whose square is not a normal float (the scalar path rescales those), or a
 //! half angle beyond `TRIG_LIMIT`, is redone by the scalar function.
 
-use super::{kernel, same_len, BatchError, Order, LANES};
+use super::rows::{by_lane_groups, normal_norm2, RowKernel};
+use super::{kernel, same_len, BatchError, Order};
 use crate::vec3::{self, Vec3};
 use crate::{Quat, Real};
 
@@ -14,13 +15,7 @@ use crate::{Quat, Real};
 #[inline(always)]
 fn plain_norm<T: Real>(a: Vec3<T>, aa: T) -> bool {
     let zero = (a[0] == T::ZERO) & (a[1] == T::ZERO) & (a[2] == T::ZERO);
-    ((aa >= T::MIN_POSITIVE) & (aa <= T::MAX)) | zero
-}
-
-/// `|q|^2` is a normal float (finite, not zero, no rescaling needed).
-#[inline(always)]
-fn normal_norm2<T: Real>(s: T) -> bool {
-    (s >= T::MIN_POSITIVE) & (s <= T::MAX)
+    normal_norm2(aa) | zero
 }
 
 /// Branch-free `Quat::to_rotvec` and whether the row is in its fast range.
@@ -82,6 +77,70 @@ fn from_axis_angle<T: Real>(axis: Vec3<T>, angle: T) -> (Quat<T>, bool) {
     (Quat::from_parts(c, vec3::scale(axis, s / n)), ok)
 }
 
+/// `Quat::to_rotvec` per row, in the given storage order.
+struct ToRotvec(Order);
+/// `Quat::from_rotvec` per row, in the given storage order.
+struct FromRotvec(Order);
+/// `Quat::to_axis_angle` per row, in the given storage order.
+struct ToAxisAngle(Order);
+/// `Quat::from_axis_angle` per row, in the given storage order.
+struct FromAxisAngle(Order);
+
+impl<T: Real> RowKernel<T> for ToRotvec {
+    type In = [T; 4];
+    type Out = Vec3<T>;
+    #[inline(always)]
+    fn fast(&self, r: [T; 4]) -> (Vec3<T>, bool) {
+        to_rotvec(self.0.load(&r))
+    }
+    #[inline(always)]
+    fn exact(&self, r: [T; 4]) -> Vec3<T> {
+        self.0.load(&r).to_rotvec()
+    }
+}
+
+impl<T: Real> RowKernel<T> for FromRotvec {
+    type In = Vec3<T>;
+    type Out = [T; 4];
+    #[inline(always)]
+    fn fast(&self, v: Vec3<T>) -> ([T; 4], bool) {
+        let (q, ok) = from_rotvec(v);
+        (self.0.store(q), ok)
+    }
+    #[inline(always)]
+    fn exact(&self, v: Vec3<T>) -> [T; 4] {
+        self.0.store(Quat::from_rotvec(v))
+    }
+}
+
+impl<T: Real> RowKernel<T> for ToAxisAngle {
+    type In = [T; 4];
+    type Out = (Vec3<T>, T);
+    #[inline(always)]
+    fn fast(&self, r: [T; 4]) -> ((Vec3<T>, T), bool) {
+        let (axis, angle, ok) = to_axis_angle(self.0.load(&r));
+        ((axis, angle), ok)
+    }
+    #[inline(always)]
+    fn exact(&self, r: [T; 4]) -> (Vec3<T>, T) {
+        self.0.load(&r).to_axis_angle()
+    }
+}
+
+impl<T: Real> RowKernel<T> for FromAxisAngle {
+    type In = (Vec3<T>, T);
+    type Out = [T; 4];
+    #[inline(always)]
+    fn fast(&self, (axis, angle): (Vec3<T>, T)) -> ([T; 4], bool) {
+        let (q, ok) = from_axis_angle(axis, angle);
+        (self.0.store(q), ok)
+    }
+    #[inline(always)]
+    fn exact(&self, (axis, angle): (Vec3<T>, T)) -> [T; 4] {
+        self.0.store(Quat::from_axis_angle(axis, angle))
+    }
+}
+
 kernel! {
     /// `out[i]` = the rotation vector `angle * axis` of `q[i]`, angle in `[0, pi]`
     /// ([`Quat::to_rotvec`]: `w >= 0` chosen, `r = v (2 atan2(|v|, w) / |v|)`, the limit `2/w` at
@@ -93,19 +152,7 @@ kernel! {
         out: &mut [[T; 3]],
     ) -> Result<(), BatchError> {
         same_len("out", q.len(), out.len())?;
-        for (qc, oc) in q.chunks(LANES).zip(out.chunks_mut(LANES)) {
-            let mut ok = true;
-            for (o, r) in oc.iter_mut().zip(qc) {
-                let (v, good) = to_rotvec(order.load(r));
-                *o = v;
-                ok &= good;
-            }
-            if !ok {
-                for (o, r) in oc.iter_mut().zip(qc) {
-                    *o = order.load(r).to_rotvec();
-                }
-            }
-        }
+        by_lane_groups::<T, _, _, _>(&ToRotvec(order), q, out);
         Ok(())
     }
 }
@@ -120,19 +167,7 @@ kernel! {
         order: Order,
     ) -> Result<(), BatchError> {
         same_len("out", r.len(), out.len())?;
-        for (rc, oc) in r.chunks(LANES).zip(out.chunks_mut(LANES)) {
-            let mut ok = true;
-            for (o, v) in oc.iter_mut().zip(rc) {
-                let (q, good) = from_rotvec(*v);
-                *o = order.store(q);
-                ok &= good;
-            }
-            if !ok {
-                for (o, v) in oc.iter_mut().zip(rc) {
-                    *o = order.store(Quat::from_rotvec(*v));
-                }
-            }
-        }
+        by_lane_groups::<T, _, _, _>(&FromRotvec(order), r, out);
         Ok(())
     }
 }
@@ -149,20 +184,7 @@ kernel! {
     ) -> Result<(), BatchError> {
         same_len("axis_out", q.len(), axis_out.len())?;
         same_len("angle_out", q.len(), angle_out.len())?;
-        let outs = axis_out.chunks_mut(LANES).zip(angle_out.chunks_mut(LANES));
-        for (qc, (ac, tc)) in q.chunks(LANES).zip(outs) {
-            let mut ok = true;
-            for ((a, t), r) in ac.iter_mut().zip(tc.iter_mut()).zip(qc) {
-                let good;
-                (*a, *t, good) = to_axis_angle(order.load(r));
-                ok &= good;
-            }
-            if !ok {
-                for ((a, t), r) in ac.iter_mut().zip(tc.iter_mut()).zip(qc) {
-                    (*a, *t) = order.load(r).to_axis_angle();
-                }
-            }
-        }
+        by_lane_groups::<T, _, _, _>(&ToAxisAngle(order), q, (axis_out, angle_out));
         Ok(())
     }
 }
@@ -181,20 +203,7 @@ kernel! {
     ) -> Result<(), BatchError> {
         same_len("angle", axis.len(), angle.len())?;
         same_len("out", axis.len(), out.len())?;
-        let ins = axis.chunks(LANES).zip(angle.chunks(LANES));
-        for ((ac, tc), oc) in ins.zip(out.chunks_mut(LANES)) {
-            let mut ok = true;
-            for ((o, a), t) in oc.iter_mut().zip(ac).zip(tc) {
-                let (q, good) = from_axis_angle(*a, *t);
-                *o = order.store(q);
-                ok &= good;
-            }
-            if !ok {
-                for ((o, a), t) in oc.iter_mut().zip(ac).zip(tc) {
-                    *o = order.store(Quat::from_axis_angle(*a, *t));
-                }
-            }
-        }
+        by_lane_groups::<T, _, _, _>(&FromAxisAngle(order), (axis, angle), out);
         Ok(())
     }
 }

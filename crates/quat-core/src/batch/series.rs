@@ -3,7 +3,7 @@
 //! Times are `i64` counts of a fixed unit; nanoseconds (numpy's `datetime64[ns]` and
 //! `timedelta64[ns]`, ROS stamps) are the intended one, but only differences and order matter.
 
-use super::interp::{fast_ok, from_wxyz, slerp_lane, GROUP};
+use super::interp::{fast_ok, slerp_lane, GROUP};
 use super::{kernel, same_len, BatchError, Order, LANES};
 use crate::{Quat, Real};
 
@@ -149,11 +149,11 @@ kernel! {
                 if ok {
                     if method == ResampleMethod::Slerp {
                         for (((o, a), b), &ul) in oc.iter_mut().zip(&ra).zip(&rb).zip(&u) {
-                            *o = from_wxyz(out_order, slerp_lane(*a, *b, ul));
+                            *o = out_order.row_from_wxyz(slerp_lane(*a, *b, ul));
                         }
                     } else {
                         for (((o, a), b), &ul) in oc.iter_mut().zip(&ra).zip(&rb).zip(&u) {
-                            *o = from_wxyz(out_order, nlerp_lane(*a, *b, ul));
+                            *o = out_order.row_from_wxyz(nlerp_lane(*a, *b, ul));
                         }
                     }
                     done = true;

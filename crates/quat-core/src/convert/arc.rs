@@ -1,6 +1,6 @@
 //! The shortest-arc rotation taking one direction onto another.
 
-use crate::exact::two_product;
+use crate::exact::{diff_of_products, pow2_scale};
 use crate::vec3::{self, Vec3};
 use crate::{Quat, Real};
 
@@ -49,8 +49,8 @@ impl<T: Real> Quat<T> {
         if !(na > T::ZERO && na.is_finite() && nb > T::ZERO && nb.is_finite()) {
             return None;
         }
-        let a = pow2_normalize(from, na);
-        let b = pow2_normalize(to, nb);
+        let a = pow2_scale(from, na);
+        let b = pow2_scale(to, nb);
         let n = exact_cross(a, b);
         let d = vec3::dot(a, b);
         let ab = vec3::norm(a) * vec3::norm(b);
@@ -66,25 +66,10 @@ impl<T: Real> Quat<T> {
     }
 }
 
-/// `v 2^-e` with `2^e <= n = |v| < 2^(e+1)`, exact: `|result|` in `[1, 2)` (below 1 only for a
-/// subnormal `f64` norm), so that the products of [`exact_cross`] neither overflow nor lose
-/// bits to underflow. Two factors, because `2^-e` alone may be out of range for `f32`.
-#[inline]
-fn pow2_normalize<T: Real>(v: Vec3<T>, n: T) -> Vec3<T> {
-    let e = ((n.to_f64().to_bits() >> 52) & 0x7ff) as i64 - 1023;
-    let h = -e / 2;
-    let pow2 = |k: i64| T::from_f64(f64::from_bits(((k + 1023) as u64) << 52));
-    vec3::scale(vec3::scale(v, pow2(h)), pow2(-e - h))
-}
-
 /// `a x b` with each component within about 1 ulp of its exact value, however much it cancels.
 #[inline]
 fn exact_cross<T: Real>(a: Vec3<T>, b: Vec3<T>) -> Vec3<T> {
-    let det = |p: T, q: T, r: T, s: T| {
-        let (ph, pl) = two_product(p, q);
-        let (rh, rl) = two_product(r, s);
-        (ph - rh) + (pl - rl)
-    };
+    let det = diff_of_products;
     [
         det(a[1], b[2], a[2], b[1]),
         det(a[2], b[0], a[0], b[2]),

@@ -416,9 +416,10 @@ fn mul_axis<T: Real>(p: Quat<T>, axis: Axis, c: T, s: T) -> Quat<T> {
     }
 }
 
-/// `(x + pi) mod 2 pi - pi` for `x` in `[-pi, pi]`: only `-pi` moves, to `pi`.
-#[inline]
-fn wrap<T: Real>(x: T) -> T {
+/// `(x + pi) mod 2 pi - pi` for `x` in `[-pi, pi]`: only `-pi` moves, to `pi`. Branch-free
+/// once inlined (a select), so the batch kernels share it.
+#[inline(always)]
+pub(crate) fn wrap<T: Real>(x: T) -> T {
     if x <= -T::PI {
         x + T::TAU
     } else {

@@ -122,29 +122,28 @@ fn rotate_band<T: Real>() {
 fn angle_between_band<T: Real>() {
     let mut rng = Rng::new(15);
     for (band, angles) in angle_bands(&mut rng, 300) {
-        let mut errs = vec![];
+        let (mut errs, mut angle_errs) = (vec![], vec![]);
         for &a in &angles {
             let p: Quat<T> = quat_t(rng.uniform_quat());
             let d: Quat<T> = quat_t(rng.quat_with_angle(a));
             let q = (p * d).normalize();
             let q = if rng.sign() < 0.0 { -q } else { q };
-            let d = hmul(&hconj(&hq(p)), &hq(q));
-            let vn = (&(&(&d[1] * &d[1]) + &(&d[2] * &d[2])) + &(&d[3] * &d[3])).sqrt();
-            let reference = &hp(2.0) * &vn.atan2(&d[0].abs());
+            let reference = h_angle(&hmul(&hconj(&hq(p)), &hq(q)));
             let got = p.angle_between(q);
-            // Relative above 1 rad, absolute below: normalising the inputs in working precision
-            // leaves an absolute error of about 1 eps, whatever the angle.
-            let scale = reference.to_f64().max(1.0);
-            errs.push((&hp(got.to_f64()) - &reference).abs().to_f64() / scale / eps::<T>());
+            // Relative at every angle (the exact angle 0 must give 0 exactly).
+            errs.push(rel_err(got, &reference));
+            angle_errs.push(rel_err(d.angle(), &h_angle(&hq(d))));
         }
-        check_band(
-            "angle_between (rel. to max(angle, 1))",
-            band,
-            type_name::<T>(),
-            errs,
-            2.5,
-        );
+        let ty = type_name::<T>();
+        check_band("angle_between (relative)", band, ty, errs, 2.5);
+        check_band("angle (relative)", band, ty, angle_errs, 2.0);
     }
+}
+
+/// The rotation angle `2 atan2(|v|, |w|)` of a quaternion, exactly.
+fn h_angle(d: &HQ) -> Hp {
+    let vn = (&(&(&d[1] * &d[1]) + &(&d[2] * &d[2])) + &(&d[3] * &d[3])).sqrt();
+    &hp(2.0) * &vn.atan2(&d[0].abs())
 }
 
 #[test]
