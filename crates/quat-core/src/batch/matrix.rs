@@ -4,12 +4,14 @@
 //!
 //! `quat_to_matrix` is a straight polynomial (no branch, no fallback). `matrix_to_quat` is the
 //! scalar Shepperd + Markley method written branch-free: the four candidate columns are computed
-//! and the one of the largest of `tr, m00, m11, m22` is selected, then normalised; a lane group
-//! whose chosen column has a squared norm outside the normal range (a non-finite or huge entry, a
-//! zero column) is redone by the scalar function, so each row equals the scalar result.
+//! and the one of the largest of `tr, m00, m11, m22` is selected, normalised, refined by one
+//! power step and normalised again; a lane group in which a squared norm leaves the normal range
+//! (a non-finite or huge entry, a zero column) is redone by the scalar function, so each row
+//! equals the scalar result.
 
 use super::rows::{by_lane_groups, normal_norm2, RowKernel};
 use super::{kernel, same_len, BatchError, Order};
+use crate::convert::matrix::{markley_columns, power_step};
 use crate::vec3::Mat3;
 use crate::{Quat, Real};
 
@@ -19,33 +21,32 @@ fn mat3<T: Real>(m: &[T; 9]) -> Mat3<T> {
 }
 
 /// The branch-free `Quat::from_matrix`: the unit quaternion, and whether the scalar function
-/// would have taken the same arithmetic (the column's squared norm is a normal float).
+/// would have taken the same arithmetic (both squared norms are normal floats).
 #[inline(always)]
 fn shepperd<T: Real>(m: &[T; 9]) -> (Quat<T>, bool) {
+    let k = markley_columns(&mat3(m));
     let (m00, m11, m22) = (m[0], m[4], m[8]);
     let tr = m00 + m11 + m22;
-    let (a01, a02, a12) = (m[3] - m[1], m[2] - m[6], m[7] - m[5]);
-    let (s01, s02, s12) = (m[3] + m[1], m[2] + m[6], m[7] + m[5]);
-    let one = T::ONE;
-    let cw = Quat::new(one + tr, a12, a02, a01);
-    let cx = Quat::new(a12, (one + m00) - (m11 + m22), s01, s02);
-    let cy = Quat::new(a02, s01, (one + m11) - (m00 + m22), s12);
-    let cz = Quat::new(a01, s02, s12, (one + m22) - (m00 + m11));
     // `&` (not `&&`): no short-circuit branches, so the choice becomes selects.
     let pick_w = (tr >= m00) & (tr >= m11) & (tr >= m22);
     let pick_x = (m00 >= m11) & (m00 >= m22);
     let pick_y = m11 >= m22;
     let col = if pick_w {
-        cw
+        k[0]
     } else if pick_x {
-        cx
+        k[1]
     } else if pick_y {
-        cy
+        k[2]
     } else {
-        cz
+        k[3]
     };
     let s = col.norm_squared();
-    (col.scale(T::ONE / s.sqrt()), normal_norm2(s))
+    let q = power_step(&k, col.scale(T::ONE / s.sqrt()));
+    let s2 = q.norm_squared();
+    (
+        q.scale(T::ONE / s2.sqrt()),
+        normal_norm2(s) & normal_norm2(s2),
+    )
 }
 
 /// `Quat::from_matrix` per row, the result in the given storage order.

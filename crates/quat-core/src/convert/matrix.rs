@@ -42,9 +42,15 @@ impl<T: Real> Quat<T> {
     /// The unit quaternion of a rotation matrix (orthonormal, det +1). Shepperd's choice (1978, JGC
     /// 1(3):223) of the largest of `tr, m00, m11, m22` picks the largest `|q_i|`; Markley's
     /// unnormalised column `4 q_i q` (2008, JGCD 31(2):440) is built from the diagonal and
-    /// off-diagonal identities, e.g. for `w`: `(1 + tr, m21 - m12, m02 - m20, m10 - m01)`, then
-    /// normalised. Within 2 eps (rotation angle) of the exact answer everywhere, 180 degrees
-    /// included.
+    /// off-diagonal identities, e.g. for `w`: `(1 + tr, m21 - m12, m02 - m20, m10 - m01)`, and
+    /// normalised. That column is column `i` of `K + I`, with `K` the symmetric matrix of
+    /// [`Quat::from_matrix_nearest`] (eigenvalues 3, -1, -1, -1 for a rotation), i.e. one power
+    /// step from `e_i`; one more power step `q <- (K + I) q`, normalised, follows. For a rotation it
+    /// changes nothing but rounding; for a matrix `R + E` that is a rotation up to a small `E`
+    /// (rounding, drift, noise) it takes the result from `O(|E|)` to `O(|E|^2)` of the nearest
+    /// rotation. Within 2 eps (rotation angle) of the exact answer everywhere, 180 degrees
+    /// included, and within 2 eps of the nearest rotation while `|M^T M - I|_F` is below about
+    /// `1e-9` in f64 (`1e-4` in f32).
     ///
     /// Sign: as computed, i.e. the chosen largest component is positive; not canonicalised.
     /// The input is not checked: a finite non-rotation gives some unit quaternion (use
@@ -58,21 +64,19 @@ impl<T: Real> Quat<T> {
     /// ```
     #[inline]
     pub fn from_matrix(m: &Mat3<T>) -> Self {
+        let k = markley_columns(m);
         let (m00, m11, m22) = (m[0][0], m[1][1], m[2][2]);
         let tr = m00 + m11 + m22;
-        let (a01, a02, a12) = (m[1][0] - m[0][1], m[0][2] - m[2][0], m[2][1] - m[1][2]);
-        let (s01, s02, s12) = (m[1][0] + m[0][1], m[0][2] + m[2][0], m[2][1] + m[1][2]);
-        let one = T::ONE;
         let col = if tr >= m00 && tr >= m11 && tr >= m22 {
-            Self::new(one + tr, a12, a02, a01)
+            k[0]
         } else if m00 >= m11 && m00 >= m22 {
-            Self::new(a12, (one + m00) - (m11 + m22), s01, s02)
+            k[1]
         } else if m11 >= m22 {
-            Self::new(a02, s01, (one + m11) - (m00 + m22), s12)
+            k[2]
         } else {
-            Self::new(a01, s02, s12, (one + m22) - (m00 + m11))
+            k[3]
         };
-        col.normalize()
+        power_step(&k, col.normalize()).normalize()
     }
 
     /// As [`Quat::from_matrix`], but `None` unless `m` is a rotation within `tol`: every entry
@@ -186,6 +190,31 @@ impl<T: Real> Quat<T> {
         .normalize();
         Some(if q.w.is_sign_negative() { -q } else { q })
     }
+}
+
+/// The columns of `K + I` (order w, x, y, z; `K` as in [`Quat::from_matrix_nearest`]), which
+/// are Markley's columns `4 q_i q` of an exact rotation: `(1 + tr, m21 - m12, m02 - m20,
+/// m10 - m01)` for `w`, and for `x, y, z` the diagonal `(1 + m_ii) - (m_jj + m_kk)` with the
+/// sums and differences of the off-diagonal pairs.
+#[inline(always)]
+pub(crate) fn markley_columns<T: Real>(m: &Mat3<T>) -> [Quat<T>; 4] {
+    let (m00, m11, m22) = (m[0][0], m[1][1], m[2][2]);
+    let tr = m00 + m11 + m22;
+    let (a01, a02, a12) = (m[1][0] - m[0][1], m[0][2] - m[2][0], m[2][1] - m[1][2]);
+    let (s01, s02, s12) = (m[1][0] + m[0][1], m[0][2] + m[2][0], m[2][1] + m[1][2]);
+    let one = T::ONE;
+    [
+        Quat::new(one + tr, a12, a02, a01),
+        Quat::new(a12, (one + m00) - (m11 + m22), s01, s02),
+        Quat::new(a02, s01, (one + m11) - (m00 + m22), s12),
+        Quat::new(a01, s02, s12, (one + m22) - (m00 + m11)),
+    ]
+}
+
+/// `(K + I) u` from the columns of the symmetric `K + I` ([`markley_columns`]).
+#[inline(always)]
+pub(crate) fn power_step<T: Real>(k: &[Quat<T>; 4], u: Quat<T>) -> Quat<T> {
+    k[0].scale(u.w) + k[1].scale(u.x) + k[2].scale(u.y) + k[3].scale(u.z)
 }
 
 /// The Rodrigues formula `R = c I + (1 - c) u u^T + s [u]x` for the rotation by `angle` radians

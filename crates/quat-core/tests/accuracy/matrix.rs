@@ -111,6 +111,34 @@ fn nearest_noise_band<T: Real>() {
         }
         check_band("from_matrix_nearest", band, ty, errs, 10.0);
     }
+    // Matrices that pass as rotations (`|M^T M - I|` within the usual tolerance, 1e-12 in f64,
+    // 1e-5 in f32): from_matrix itself must give their nearest rotation.
+    let (lo, hi, tol) = if ty == "f32" {
+        (1e-9, 1e-5, 1e-5)
+    } else {
+        (1e-17, 1e-12, 1e-12)
+    };
+    let mut errs = vec![];
+    while errs.len() < 300 {
+        let sigma = rng.log_uniform(lo, hi);
+        let r = h_rot(&h_quat(rng.uniform_quat()));
+        let noisy: HM = std::array::from_fn(|i| {
+            std::array::from_fn(|j| &r[i][j] + &hp(sigma * normal(&mut rng)))
+        });
+        let m: Mat3<T> = round_m(&noisy);
+        if quat_core::ortho::orthogonality_error(&m).to_f64() > tol {
+            continue;
+        }
+        let reference = h_quat_of(&h_polar(&hm(&m)));
+        errs.push(rot_err(Quat::from_matrix(&m), &reference));
+    }
+    check_band(
+        "from_matrix vs nearest rotation",
+        "passes as a rotation",
+        ty,
+        errs,
+        2.5,
+    );
     // Uniform scales, including nalgebra's hang case (#1529) and scales that need the prescaling.
     let big = 1.0 / eps::<T>();
     for (band, s) in [
