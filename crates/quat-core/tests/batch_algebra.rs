@@ -9,9 +9,6 @@ use common::*;
 use quat_core::batch::{self, BatchError, Order};
 use quat_core::{EulerSeq, Quat, Real};
 
-const ORDERS: [Order; 2] = [Order::Wxyz, Order::Xyzw];
-const LENGTHS: [usize; 9] = [0, 1, 7, 8, 9, 15, 16, 17, 1000];
-
 /// Random unit quaternions, with a NaN row at index 3 (inside the first lane group) when `n > 3`.
 fn rows<T: Real>(rng: &mut Rng, n: usize) -> Vec<Quat<T>> {
     (0..n)
@@ -33,7 +30,7 @@ fn same<T: Real>(a: &[T], b: &[T]) -> bool {
 
 fn algebra_matches_scalar<T: Real>() {
     let mut rng = Rng::new(71);
-    on_each_path(|path| {
+    on_paths(|path| {
         for n in LENGTHS {
             let a = rows::<T>(&mut rng, n);
             let b = rows::<T>(&mut rng, n);
@@ -120,7 +117,7 @@ fn algebra_matches_scalar<T: Real>() {
 
 fn euler_rows_match_scalar<T: Real>() {
     let mut rng = Rng::new(72);
-    on_each_path(|path| {
+    on_paths(|path| {
         for seq in EulerSeq::ALL {
             for n in LENGTHS {
                 let q = rows::<T>(&mut rng, n);

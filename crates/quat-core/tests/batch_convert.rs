@@ -16,22 +16,10 @@ mod common;
 
 use common::hmat::*;
 use common::*;
-use quat_core::batch::{self, force_path, BatchError, Order, SimdPath};
+use quat_core::batch::{self, BatchError, Order, SimdPath};
 use quat_core::{Mat3, Quat, Real};
 
-const ORDERS: [Order; 2] = [Order::Wxyz, Order::Xyzw];
-const LENGTHS: [usize; 9] = [0, 1, 7, 8, 9, 15, 16, 17, 1000];
-
 /// Runs `f` once on every supported path (forced on this thread), then restores the default.
-fn on_paths(mut f: impl FnMut(SimdPath)) {
-    for p in SimdPath::ALL {
-        if p.is_supported() {
-            force_path(Some(p)).unwrap();
-            f(p);
-        }
-    }
-    force_path(None).unwrap();
-}
 
 fn band_name(path: SimdPath, band: &str, order: Order) -> String {
     format!("{band}, {path}, {order:?}")

@@ -4,27 +4,9 @@
 mod common;
 
 use common::*;
-use quat_core::batch::{self, BatchError, Order, ResampleMethod, SimdPath, UnflipState};
+use quat_core::batch::{self, BatchError, Order, ResampleMethod, UnflipState};
 use quat_core::ortho::is_rotation;
 use quat_core::{Quat, Real};
-
-const ORDERS: [Order; 2] = [Order::Wxyz, Order::Xyzw];
-const LENGTHS: [usize; 9] = [0, 1, 7, 8, 9, 15, 16, 17, 1000];
-
-fn paths() -> Vec<SimdPath> {
-    SimdPath::ALL
-        .into_iter()
-        .filter(|p| p.is_supported())
-        .collect()
-}
-
-fn on_paths(mut f: impl FnMut(SimdPath)) {
-    for p in paths() {
-        batch::force_path(Some(p)).unwrap();
-        f(p);
-    }
-    batch::force_path(None).unwrap();
-}
 
 fn row<T: Real>(q: Quat<T>, o: Order) -> [T; 4] {
     o.store(q)

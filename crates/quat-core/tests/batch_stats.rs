@@ -5,21 +5,8 @@
 mod common;
 
 use common::*;
-use quat_core::batch::{self, force_path, BatchError, Order, SimdPath};
+use quat_core::batch::{self, BatchError, Order};
 use quat_core::{stats, Quat, Real};
-
-const ORDERS: [Order; 2] = [Order::Wxyz, Order::Xyzw];
-const LENGTHS: [usize; 9] = [0, 1, 7, 8, 9, 15, 16, 17, 1000];
-
-fn on_paths(mut f: impl FnMut(SimdPath)) {
-    for p in SimdPath::ALL {
-        if p.is_supported() {
-            force_path(Some(p)).unwrap();
-            f(p);
-        }
-    }
-    force_path(None).unwrap();
-}
 
 fn quats<T: Real>(rng: &mut Rng, n: usize) -> Vec<Quat<T>> {
     (0..n)

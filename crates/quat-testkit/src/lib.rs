@@ -1,8 +1,11 @@
 //! Test support shared by quat-core's test suite and the benchmarks' accuracy probe: the
 //! high-precision reference number `Hp` (192-bit binary floats from astro-float, about 57 decimal
 //! digits), reference quaternions, the rotation error between a result and its reference, and a
-//! deterministic input generator.
+//! deterministic input generator, and the case grid of the batch tests (paths, orders, lengths).
 #![allow(missing_docs)]
+
+mod cases;
+pub use cases::*;
 
 use std::cell::RefCell;
 use std::ops::{Add, Div, Mul, Neg, Sub};

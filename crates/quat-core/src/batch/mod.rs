@@ -40,7 +40,7 @@ pub use interp::{slerp, slerp_scalar_t};
 pub use matrix::{matrix_to_quat, matrix_to_quat_nearest, quat_to_matrix};
 pub use mrp::{mrp_to_quat, quat_to_mrp};
 pub use rotvec::{axis_angle_to_quat, quat_to_axis_angle, quat_to_rotvec, rotvec_to_quat};
-pub use series::{resample, unflip, ResampleMethod, UnflipState};
+pub use series::{resample, resample_f64_times, unflip, ResampleMethod, UnflipState};
 pub use stats::mean;
 pub use valid::{matrix_validity, validity};
 
@@ -130,6 +130,13 @@ pub enum BatchError {
         /// The first index whose value is smaller than the one before it.
         index: usize,
     },
+    /// A slice that must hold finite values (float times) holds a NaN or an infinity.
+    NotFinite {
+        /// Which argument (for example `"times"`).
+        argument: &'static str,
+        /// The first index whose value is not finite.
+        index: usize,
+    },
 }
 
 impl fmt::Display for BatchError {
@@ -144,6 +151,9 @@ impl fmt::Display for BatchError {
                 f,
                 "`{argument}` is not sorted: element {index} is smaller than the one before it"
             ),
+            BatchError::NotFinite { argument, index } => {
+                write!(f, "`{argument}` is not finite at element {index}")
+            }
         }
     }
 }

@@ -1,7 +1,9 @@
 //! Time series of rotations: resampling keyframes at new times, and hemisphere continuity.
 //!
-//! Times are `i64` counts of a fixed unit; nanoseconds (numpy's `datetime64[ns]` and
-//! `timedelta64[ns]`, ROS stamps) are the intended one, but only differences and order matter.
+//! Times are `i64` counts of a fixed unit ([`resample`]; nanoseconds, as numpy's
+//! `datetime64[ns]` and `timedelta64[ns]` and ROS stamps, are the intended one, but only
+//! differences and order matter), or `f64` in any unit ([`resample_f64_times`], for float
+//! seconds, hours or microseconds, interpolated in f64 without rounding to a grid).
 
 use super::interp::{fast_ok, slerp_lane, GROUP};
 use super::{kernel, same_len, BatchError, Order, LANES};
@@ -20,10 +22,54 @@ pub enum ResampleMethod {
     Nearest,
 }
 
-/// The index of the first element smaller than its predecessor, if any.
+/// A time stamp of the resampling walk: ordered, with the fraction of an interval.
+trait Time: Copy + PartialOrd {
+    /// `(s - t0) / (t1 - t0)` in f64, for `t0 < s < t1`.
+    fn fraction(s: Self, t0: Self, t1: Self) -> f64;
+    /// False for a NaN or infinite float time.
+    fn is_finite(self) -> bool;
+}
+
+impl Time for i64 {
+    /// Both differences are positive and exact in `u64`; one rounding each to f64, one division.
+    #[inline(always)]
+    fn fraction(s: i64, t0: i64, t1: i64) -> f64 {
+        let num = s.wrapping_sub(t0) as u64 as f64;
+        let den = t1.wrapping_sub(t0) as u64 as f64;
+        num / den
+    }
+    #[inline(always)]
+    fn is_finite(self) -> bool {
+        true
+    }
+}
+
+impl Time for f64 {
+    /// Two roundings of the differences and one of the division: within about 1.5 ulp (f64) of the
+    /// exact fraction of the given times, and within `[0, 1]`.
+    #[inline(always)]
+    fn fraction(s: f64, t0: f64, t1: f64) -> f64 {
+        (s - t0) / (t1 - t0)
+    }
+    #[inline(always)]
+    fn is_finite(self) -> bool {
+        f64::is_finite(self)
+    }
+}
+
+/// The first index whose time is not finite, or smaller than its predecessor.
 #[inline]
-fn first_unsorted(x: &[i64]) -> Option<usize> {
-    x.windows(2).position(|w| w[1] < w[0]).map(|i| i + 1)
+fn check_times<S: Time>(argument: &'static str, x: &[S]) -> Result<(), BatchError> {
+    if let Some(index) = x.iter().position(|t| !t.is_finite()) {
+        return Err(BatchError::NotFinite { argument, index });
+    }
+    match x.windows(2).position(|w| w[1] < w[0]) {
+        Some(i) => Err(BatchError::Unsorted {
+            argument,
+            index: i + 1,
+        }),
+        None => Ok(()),
+    }
 }
 
 /// What a query time is, relative to the keyframes.
@@ -58,6 +104,109 @@ fn nlerp_lane<T: Real>(a: [T; 4], b: [T; 4], t: T) -> [T; 4] {
     [r[0] * k, r[1] * k, r[2] * k, r[3] * k]
 }
 
+/// The walk and interpolation of [`resample`] and [`resample_f64_times`], for either time type.
+#[inline(always)]
+fn resample_rows<T: Real, S: Time>(
+    times: &[S],
+    q: &[[T; 4]],
+    order: Order,
+    new_times: &[S],
+    out: &mut [[T; 4]],
+    out_order: Order,
+    method: ResampleMethod,
+) -> Result<usize, BatchError> {
+    same_len("q", times.len(), q.len())?;
+    same_len("out", new_times.len(), out.len())?;
+    check_times("times", times)?;
+    check_times("new_times", new_times)?;
+    let n = times.len();
+    let (first, last) = match (times.first(), times.last()) {
+        (Some(&f), Some(&l)) => (f, l),
+        _ => {
+            out.fill([T::NAN; 4]);
+            return Ok(out.len());
+        }
+    };
+    let nan = [T::NAN; 4];
+    let mut outside = 0usize;
+    let mut j = 0usize;
+    let mut idx = [0usize; GROUP];
+    let mut u = [T::ZERO; GROUP];
+    let mut kind = [Query::Outside; GROUP];
+    let mut ra = [[T::ZERO; 4]; GROUP];
+    let mut rb = [[T::ZERO; 4]; GROUP];
+    for (sc, oc) in new_times.chunks(GROUP).zip(out.chunks_mut(GROUP)) {
+        // The walk: j only moves forward, by at most n - 1 steps over the whole call.
+        for (l, &s) in sc.iter().enumerate() {
+            if s < first || s > last {
+                (kind[l], idx[l], u[l]) = (Query::Outside, 0, T::ZERO);
+                continue;
+            }
+            while j + 1 < n && times[j + 1] <= s {
+                j += 1;
+            }
+            if times[j] == s {
+                (kind[l], idx[l], u[l]) = (Query::AtKey, j, T::ZERO);
+            } else {
+                let f = S::fraction(s, times[j], times[j + 1]);
+                (kind[l], idx[l], u[l]) = (Query::Between, j, T::from_f64(f));
+            }
+        }
+        let len = sc.len();
+        let key = |l: usize| order.load(&q[idx[l]]);
+        let next = |l: usize| {
+            if kind[l] == Query::Between {
+                order.load(&q[idx[l] + 1])
+            } else {
+                order.load(&q[idx[l]])
+            }
+        };
+        let mut done = false;
+        if len == GROUP && method != ResampleMethod::Nearest {
+            let mut ok = true;
+            for l in 0..GROUP {
+                ra[l] = key(l).to_wxyz();
+                rb[l] = next(l).to_wxyz();
+                ok &= fast_ok(ra[l], rb[l], u[l]);
+            }
+            if ok {
+                if method == ResampleMethod::Slerp {
+                    for (((o, a), b), &ul) in oc.iter_mut().zip(&ra).zip(&rb).zip(&u) {
+                        *o = out_order.row_from_wxyz(slerp_lane(*a, *b, ul));
+                    }
+                } else {
+                    for (((o, a), b), &ul) in oc.iter_mut().zip(&ra).zip(&rb).zip(&u) {
+                        *o = out_order.row_from_wxyz(nlerp_lane(*a, *b, ul));
+                    }
+                }
+                done = true;
+            }
+        }
+        for (l, o) in oc.iter_mut().enumerate() {
+            *o = match kind[l] {
+                Query::Outside => {
+                    outside += 1;
+                    nan
+                }
+                Query::AtKey => out_order.store(key(l)),
+                Query::Between if done => *o,
+                Query::Between => out_order.store(match method {
+                    ResampleMethod::Slerp => key(l).slerp(next(l), u[l]),
+                    ResampleMethod::Nlerp => key(l).nlerp(next(l), u[l]),
+                    ResampleMethod::Nearest => {
+                        if u[l] < T::HALF {
+                            key(l)
+                        } else {
+                            next(l)
+                        }
+                    }
+                }),
+            };
+        }
+    }
+    Ok(outside)
+}
+
 kernel! {
     /// Resamples the keyframes `(times[k], q[k])` at the query times `new_times`: a merge walk
     /// over both sorted arrays, O(N + M).
@@ -86,102 +235,29 @@ kernel! {
         out_order: Order,
         method: ResampleMethod,
     ) -> Result<usize, BatchError> {
-        same_len("q", times.len(), q.len())?;
-        same_len("out", new_times.len(), out.len())?;
-        if let Some(index) = first_unsorted(times) {
-            return Err(BatchError::Unsorted { argument: "times", index });
-        }
-        if let Some(index) = first_unsorted(new_times) {
-            return Err(BatchError::Unsorted { argument: "new_times", index });
-        }
-        let n = times.len();
-        let (first, last) = match (times.first(), times.last()) {
-            (Some(&f), Some(&l)) => (f, l),
-            _ => {
-                out.fill([T::NAN; 4]);
-                return Ok(out.len());
-            }
-        };
-        let nan = [T::NAN; 4];
-        let mut outside = 0usize;
-        let mut j = 0usize;
-        let mut idx = [0usize; GROUP];
-        let mut u = [T::ZERO; GROUP];
-        let mut kind = [Query::Outside; GROUP];
-        let mut ra = [[T::ZERO; 4]; GROUP];
-        let mut rb = [[T::ZERO; 4]; GROUP];
-        for (sc, oc) in new_times.chunks(GROUP).zip(out.chunks_mut(GROUP)) {
-            // The walk: j only moves forward, by at most n - 1 steps over the whole call.
-            for (l, &s) in sc.iter().enumerate() {
-                if s < first || s > last {
-                    (kind[l], idx[l], u[l]) = (Query::Outside, 0, T::ZERO);
-                    continue;
-                }
-                while j + 1 < n && times[j + 1] <= s {
-                    j += 1;
-                }
-                if times[j] == s {
-                    (kind[l], idx[l], u[l]) = (Query::AtKey, j, T::ZERO);
-                } else {
-                    // times[j] < s < times[j + 1]: both differences positive and exact in u64.
-                    let num = s.wrapping_sub(times[j]) as u64 as f64;
-                    let den = times[j + 1].wrapping_sub(times[j]) as u64 as f64;
-                    (kind[l], idx[l], u[l]) = (Query::Between, j, T::from_f64(num / den));
-                }
-            }
-            let len = sc.len();
-            let key = |l: usize| order.load(&q[idx[l]]);
-            let next = |l: usize| {
-                if kind[l] == Query::Between {
-                    order.load(&q[idx[l] + 1])
-                } else {
-                    order.load(&q[idx[l]])
-                }
-            };
-            let mut done = false;
-            if len == GROUP && method != ResampleMethod::Nearest {
-                let mut ok = true;
-                for l in 0..GROUP {
-                    ra[l] = key(l).to_wxyz();
-                    rb[l] = next(l).to_wxyz();
-                    ok &= fast_ok(ra[l], rb[l], u[l]);
-                }
-                if ok {
-                    if method == ResampleMethod::Slerp {
-                        for (((o, a), b), &ul) in oc.iter_mut().zip(&ra).zip(&rb).zip(&u) {
-                            *o = out_order.row_from_wxyz(slerp_lane(*a, *b, ul));
-                        }
-                    } else {
-                        for (((o, a), b), &ul) in oc.iter_mut().zip(&ra).zip(&rb).zip(&u) {
-                            *o = out_order.row_from_wxyz(nlerp_lane(*a, *b, ul));
-                        }
-                    }
-                    done = true;
-                }
-            }
-            for (l, o) in oc.iter_mut().enumerate() {
-                *o = match kind[l] {
-                    Query::Outside => {
-                        outside += 1;
-                        nan
-                    }
-                    Query::AtKey => out_order.store(key(l)),
-                    Query::Between if done => *o,
-                    Query::Between => out_order.store(match method {
-                        ResampleMethod::Slerp => key(l).slerp(next(l), u[l]),
-                        ResampleMethod::Nlerp => key(l).nlerp(next(l), u[l]),
-                        ResampleMethod::Nearest => {
-                            if u[l] < T::HALF {
-                                key(l)
-                            } else {
-                                next(l)
-                            }
-                        }
-                    }),
-                };
-            }
-        }
-        Ok(outside)
+        resample_rows(times, q, order, new_times, out, out_order, method)
+    }
+}
+
+kernel! {
+    /// [`resample`] with `f64` times in any unit (float seconds, hours, microseconds): the walk,
+    /// the key and outside rules and the bounds are those of [`resample`]; the fraction of a query
+    /// `s` strictly between keys `j` and `j + 1` is `(s - times[j]) / (times[j + 1] - times[j])`
+    /// computed in f64 (within about 1.5 ulp of f64 of the exact fraction of the given times) and
+    /// then rounded to `T`, so no time is rounded to a grid first. NaN or infinite times are
+    /// refused with [`BatchError::NotFinite`] (before the sort check), unsorted ones with
+    /// [`BatchError::Unsorted`]; nothing is written on error. Returns the number of NaN rows from
+    /// queries outside the keyframe range.
+    pub fn resample_f64_times<T: Real>(
+        times: &[f64],
+        q: &[[T; 4]],
+        order: Order,
+        new_times: &[f64],
+        out: &mut [[T; 4]],
+        out_order: Order,
+        method: ResampleMethod,
+    ) -> Result<usize, BatchError> {
+        resample_rows(times, q, order, new_times, out, out_order, method)
     }
 }
 

@@ -123,23 +123,6 @@ pub fn type_name<T: Real>() -> &'static str {
     }
 }
 
-/// The SIMD paths of the batch kernels that this CPU supports.
-pub fn supported_paths() -> Vec<quat_core::batch::SimdPath> {
-    quat_core::batch::SimdPath::ALL
-        .into_iter()
-        .filter(|p| p.is_supported())
-        .collect()
-}
-
-/// Runs `f` once on each supported batch path (forced on this thread), then restores the best.
-pub fn on_each_path(mut f: impl FnMut(quat_core::batch::SimdPath)) {
-    for p in supported_paths() {
-        quat_core::batch::force_path(Some(p)).unwrap();
-        f(p);
-    }
-    quat_core::batch::force_path(None).unwrap();
-}
-
 /// Quaternion arithmetic and slerp in `Hp` (the interpolation references).
 pub fn hadd(a: &HQ, b: &HQ) -> HQ {
     [&a[0] + &b[0], &a[1] + &b[1], &a[2] + &b[2], &a[3] + &b[3]]
