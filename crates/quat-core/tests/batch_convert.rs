@@ -19,8 +19,6 @@ use common::*;
 use quat_core::batch::{self, BatchError, Order, SimdPath};
 use quat_core::{Mat3, Quat, Real};
 
-/// Runs `f` once on every supported path (forced on this thread), then restores the default.
-
 fn band_name(path: SimdPath, band: &str, order: Order) -> String {
     format!("{band}, {path}, {order:?}")
 }
