@@ -1,8 +1,8 @@
 //! Batch Euler angles, all 24 conventions: `Quat::to_euler` and `Quat::from_euler` over rows.
 //!
-//! The same Bernardes & Viollet 2022 method as the scalar path, written branch-free (selects for
-//! the gimbal cases, the polynomial `atan2` of `vmath`) so that rows are processed in vector lanes.
-//! A lane group that holds a non-finite row or a norm outside the safe range falls back to the
+//! The same Bernardes & Viollet 2022 method as the scalar path, written branch-free (the
+//! polynomial `atan2` of `vmath`) so that rows are processed in vector lanes. A lane group that
+//! holds a non-finite row, a norm outside the safe range or a row at gimbal lock falls back to the
 //! scalar function for that group, so every row meets the scalar bounds.
 
 use super::vmath::VMath;
@@ -22,9 +22,12 @@ const fn slot(a: Axis) -> usize {
 
 /// One lane group in component arrays (structure of arrays, so that the lane loop vectorises):
 /// the Bernardes & Viollet decomposition of `Quat::try_to_euler`, branch-free, from the permuted
-/// components `(a, b, c, d)`. Outputs the extrinsic `(first, middle, third)` and the lock flags.
+/// components `(a, b, c, d)`, for rows away from gimbal lock. Outputs the extrinsic
+/// `(first, middle, third)` and the lock flags; a locked row's angles are not the locked
+/// convention's, so the caller redoes a group with a locked row by the scalar function (the
+/// locked rows' own atan2 would cost every row a fourth polynomial).
 #[inline(always)]
-fn group<T: Real, const PROPER: bool, const INTRINSIC: bool>(
+fn group<T: Real, const PROPER: bool>(
     e: T,
     abcd: &[[T; LANES]; 4],
     out: &mut [[T; LANES]; 3],
@@ -41,25 +44,10 @@ fn group<T: Real, const PROPER: bool, const INTRINSIC: bool>(
         } else {
             T::TWO * (n_cd - n_ab).v_atan2(n_cd + n_ab)
         };
-        let lock_zero = n_cd <= tol * n_ab;
-        let lock_pi = n_ab <= tol * n_cd;
-        let lock = lock_zero | lock_pi;
-        let (wy, wx) = if lock_zero {
-            (T::TWO * a * b, (a - b) * (a + b))
-        } else {
-            (T::TWO * c * d, (c - d) * (c + d))
-        };
-        let whole = wy.v_atan2(wx);
-        let whole = if lock_zero | INTRINSIC { whole } else { -whole };
+        let lock = (n_cd <= tol * n_ab) | (n_ab <= tol * n_cd);
         let first = (b * c - a * d).v_atan2(a * c + b * d);
         let third = (b * c + a * d).v_atan2(a * c - b * d);
         let third = if PROPER { third } else { e * third };
-        let locked_third = if PROPER { whole } else { e * whole };
-        let (first, third) = match (lock, INTRINSIC) {
-            (false, _) => (first, third),
-            (true, false) => (whole, T::ZERO),
-            (true, true) => (T::ZERO, locked_third),
-        };
         out[0][l] = wrap(first);
         out[1][l] = middle;
         out[2][l] = wrap(third);
@@ -101,11 +89,10 @@ fn fast_group<T: Real>(
     let e = if p.positive { T::ONE } else { -T::ONE };
     let abcd = load_group(p, order, rows);
     let mut ang = [[T::ZERO; LANES]; 3];
-    match (p.proper, p.intrinsic) {
-        (false, false) => group::<T, false, false>(e, &abcd, &mut ang, locked),
-        (false, true) => group::<T, false, true>(e, &abcd, &mut ang, locked),
-        (true, false) => group::<T, true, false>(e, &abcd, &mut ang, locked),
-        (true, true) => group::<T, true, true>(e, &abcd, &mut ang, locked),
+    if p.proper {
+        group::<T, true>(e, &abcd, &mut ang, locked);
+    } else {
+        group::<T, false>(e, &abcd, &mut ang, locked);
     }
     for (l, o) in out.iter_mut().enumerate().take(LANES) {
         *o = if p.intrinsic {
@@ -150,7 +137,8 @@ kernel! {
             let fast = qc.len() == LANES && qc.iter().fold(true, |ok, r| ok & in_fast_range(r));
             if fast {
                 fast_group(&plan, order, qc, oc, &mut flags);
-            } else {
+            }
+            if !fast || flags.iter().any(|&f| f) {
                 for ((o, f), r) in oc.iter_mut().zip(flags.iter_mut()).zip(qc) {
                     (*o, *f) = order.load(r).to_euler(seq);
                 }

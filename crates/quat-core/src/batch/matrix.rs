@@ -4,14 +4,17 @@
 //!
 //! `quat_to_matrix` is a straight polynomial (no branch, no fallback). `matrix_to_quat` is the
 //! scalar Shepperd + Markley method written branch-free: the four candidate columns are computed
-//! and the one of the largest of `tr, m00, m11, m22` is selected, normalised, refined by one
-//! power step and normalised again; a lane group in which a squared norm leaves the normal range
-//! (a non-finite or huge entry, a zero column) is redone by the scalar function, so each row
-//! equals the scalar result.
+//! and the one of the largest of `tr, m00, m11, m22` is selected, then normalised; a lane group
+//! whose chosen column has a squared norm outside the normal range (a non-finite or huge entry, a
+//! zero column) is redone by the scalar function, so each row equals the scalar result.
+//! `matrix_to_quat_checked` is the conversion of matrices that should be rotations: those within
+//! the tolerance through `Quat::from_matrix_refined` (the same loop), the others through the
+//! nearest rotation.
 
 use super::rows::{by_lane_groups, normal_norm2, RowKernel};
 use super::{kernel, same_len, BatchError, Order};
-use crate::convert::matrix::{markley_columns, power_step};
+use crate::convert::matrix::{markley_columns, power_step, shepperd_column};
+use crate::ortho::is_rotation;
 use crate::vec3::Mat3;
 use crate::{Quat, Real};
 
@@ -20,33 +23,16 @@ fn mat3<T: Real>(m: &[T; 9]) -> Mat3<T> {
     [[m[0], m[1], m[2]], [m[3], m[4], m[5]], [m[6], m[7], m[8]]]
 }
 
-/// The branch-free `Quat::from_matrix`: the unit quaternion, and whether the scalar function
-/// would have taken the same arithmetic (both squared norms are normal floats).
+/// The branch-free `Quat::from_matrix` (`refined`: `Quat::from_matrix_refined`): the unit
+/// quaternion, and whether the scalar function would have taken the same arithmetic (the squared
+/// norm of the column is a normal float).
 #[inline(always)]
-fn shepperd<T: Real>(m: &[T; 9]) -> (Quat<T>, bool) {
-    let k = markley_columns(&mat3(m));
-    let (m00, m11, m22) = (m[0], m[4], m[8]);
-    let tr = m00 + m11 + m22;
-    // `&` (not `&&`): no short-circuit branches, so the choice becomes selects.
-    let pick_w = (tr >= m00) & (tr >= m11) & (tr >= m22);
-    let pick_x = (m00 >= m11) & (m00 >= m22);
-    let pick_y = m11 >= m22;
-    let col = if pick_w {
-        k[0]
-    } else if pick_x {
-        k[1]
-    } else if pick_y {
-        k[2]
-    } else {
-        k[3]
-    };
+fn shepperd<T: Real>(m: &Mat3<T>, refined: bool) -> (Quat<T>, bool) {
+    let k = markley_columns(m);
+    let col = shepperd_column(m, &k);
+    let col = if refined { power_step(&k, col) } else { col };
     let s = col.norm_squared();
-    let q = power_step(&k, col.scale(T::ONE / s.sqrt()));
-    let s2 = q.norm_squared();
-    (
-        q.scale(T::ONE / s2.sqrt()),
-        normal_norm2(s) & normal_norm2(s2),
-    )
+    (col.scale(T::ONE / s.sqrt()), normal_norm2(s))
 }
 
 /// `Quat::from_matrix` per row, the result in the given storage order.
@@ -57,7 +43,7 @@ impl<T: Real> RowKernel<T> for FromMatrix {
     type Out = [T; 4];
     #[inline(always)]
     fn fast(&self, m: [T; 9]) -> ([T; 4], bool) {
-        let (q, ok) = shepperd(&m);
+        let (q, ok) = shepperd(&mat3(&m), false);
         (self.0.store(q), ok)
     }
     #[inline(always)]
@@ -118,5 +104,58 @@ kernel! {
             *o = order.store(Quat::from_matrix_nearest(&mat3(r)));
         }
         Ok(())
+    }
+}
+
+/// `Quat::from_matrix_refined` of rotations within `tol`, `Quat::from_matrix_nearest` of the
+/// others, with the validity flag.
+struct Checked<T> {
+    tol: T,
+    order: Order,
+}
+
+impl<T: Real> RowKernel<T> for Checked<T> {
+    type In = [T; 9];
+    type Out = ([T; 4], bool);
+    #[inline(always)]
+    fn fast(&self, m: [T; 9]) -> (([T; 4], bool), bool) {
+        let a = mat3(&m);
+        let valid = m.iter().fold(true, |f, v| f & v.is_finite())
+            & (crate::ortho::orthogonality_error(&a) <= self.tol)
+            & (crate::ortho::determinant(&a) > T::ZERO);
+        let (q, ok) = shepperd(&a, true);
+        ((self.order.store(q), valid), ok & valid)
+    }
+    #[inline(always)]
+    fn exact(&self, m: [T; 9]) -> ([T; 4], bool) {
+        let a = mat3(&m);
+        if is_rotation(&a, self.tol) {
+            (self.order.store(Quat::from_matrix_refined(&a)), true)
+        } else {
+            (self.order.store(Quat::from_matrix_nearest(&a)), false)
+        }
+    }
+}
+
+kernel! {
+    /// The conversion of matrices that should be rotations (row-major): where `m[i]` is a rotation
+    /// within `tol` ([`crate::ortho::is_rotation`]: finite, `|M^T M - I|_F <= tol`, `det > 0`),
+    /// `out[i]` = [`Quat::from_matrix_refined`] (within 2.5 eps of its nearest rotation) and
+    /// `valid[i] = true`; elsewhere `out[i]` = [`Quat::from_matrix_nearest`] (noise, drift or
+    /// scale absorbed; NaN for a non-finite entry or `det <= 0`) and `valid[i] = false`. So every
+    /// row is within a few eps of the nearest rotation of its matrix, and `valid` tells which rows
+    /// were rotations. `tol = 1e-12` (f64) or `1e-5` (f32) accepts stored rotations. Returns the
+    /// number of rows that were not.
+    pub fn matrix_to_quat_checked<T: Real>(
+        m: &[[T; 9]],
+        tol: T,
+        out: &mut [[T; 4]],
+        order: Order,
+        valid: &mut [bool],
+    ) -> Result<usize, BatchError> {
+        same_len("out", m.len(), out.len())?;
+        same_len("valid", m.len(), valid.len())?;
+        by_lane_groups::<T, _, _, _>(&Checked { tol, order }, m, (&mut *out, &mut *valid));
+        Ok(valid.iter().filter(|&&v| !v).count())
     }
 }

@@ -37,7 +37,7 @@ pub(crate) use dispatch::kernel;
 pub use dispatch::{active_path, best_path, SimdPath, UnsupportedPath};
 pub use euler::{euler_to_quat, quat_to_euler};
 pub use interp::{slerp, slerp_scalar_t};
-pub use matrix::{matrix_to_quat, matrix_to_quat_nearest, quat_to_matrix};
+pub use matrix::{matrix_to_quat, matrix_to_quat_checked, matrix_to_quat_nearest, quat_to_matrix};
 pub use mrp::{mrp_to_quat, quat_to_mrp};
 pub use rotvec::{axis_angle_to_quat, quat_to_axis_angle, quat_to_rotvec, rotvec_to_quat};
 pub use series::{resample, resample_f64_times, unflip, ResampleMethod, UnflipState};

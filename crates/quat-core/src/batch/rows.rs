@@ -27,30 +27,66 @@ pub(crate) trait RowKernel<T: Real> {
 pub(crate) trait Rows: Copy {
     /// One row.
     type Row: Copy;
+    /// The rows in order.
+    type Iter: Iterator<Item = Self::Row>;
     /// The number of rows.
     fn rows(&self) -> usize;
     /// Rows `start..start + len`.
     fn part(self, start: usize, len: usize) -> Self;
-    /// Row `i`.
-    fn row(&self, i: usize) -> Self::Row;
+    /// The rows in order.
+    fn iter(self) -> Self::Iter;
 }
 
 /// Output rows: a slice, or a pair of slices written in step.
 pub(crate) trait RowsMut {
     /// One row.
     type Row: Copy;
+    /// A place for one row.
+    type Slot<'s>: Slot<Row = Self::Row>
+    where
+        Self: 's;
+    /// The places of the rows in order.
+    type Slots<'s>: Iterator<Item = Self::Slot<'s>>
+    where
+        Self: 's;
     /// The part of rows `start..start + len`.
     type Part<'p>: RowsMut<Row = Self::Row>
     where
         Self: 'p;
     /// Rows `start..start + len`.
     fn part(&mut self, start: usize, len: usize) -> Self::Part<'_>;
-    /// Writes row `i`.
-    fn set(&mut self, i: usize, r: Self::Row);
+    /// The places of the rows in order.
+    fn slots(&mut self) -> Self::Slots<'_>;
 }
 
-impl<R: Copy> Rows for &[R] {
+/// A place for one output row.
+pub(crate) trait Slot {
+    /// The row.
+    type Row;
+    /// Writes the row.
+    fn set(&mut self, r: Self::Row);
+}
+
+impl<R: Copy> Slot for &mut R {
     type Row = R;
+    #[inline(always)]
+    fn set(&mut self, r: R) {
+        **self = r;
+    }
+}
+
+impl<A: Slot, B: Slot> Slot for (A, B) {
+    type Row = (A::Row, B::Row);
+    #[inline(always)]
+    fn set(&mut self, r: Self::Row) {
+        self.0.set(r.0);
+        self.1.set(r.1);
+    }
+}
+
+impl<'a, R: Copy> Rows for &'a [R] {
+    type Row = R;
+    type Iter = core::iter::Copied<core::slice::Iter<'a, R>>;
     #[inline(always)]
     fn rows(&self) -> usize {
         self.len()
@@ -60,13 +96,14 @@ impl<R: Copy> Rows for &[R] {
         &self[start..start + len]
     }
     #[inline(always)]
-    fn row(&self, i: usize) -> R {
-        self[i]
+    fn iter(self) -> Self::Iter {
+        <[R]>::iter(self).copied()
     }
 }
 
 impl<A: Rows, B: Rows> Rows for (A, B) {
     type Row = (A::Row, B::Row);
+    type Iter = core::iter::Zip<A::Iter, B::Iter>;
     #[inline(always)]
     fn rows(&self) -> usize {
         self.0.rows()
@@ -76,13 +113,21 @@ impl<A: Rows, B: Rows> Rows for (A, B) {
         (self.0.part(start, len), self.1.part(start, len))
     }
     #[inline(always)]
-    fn row(&self, i: usize) -> Self::Row {
-        (self.0.row(i), self.1.row(i))
+    fn iter(self) -> Self::Iter {
+        self.0.iter().zip(self.1.iter())
     }
 }
 
 impl<R: Copy> RowsMut for &mut [R] {
     type Row = R;
+    type Slot<'s>
+        = &'s mut R
+    where
+        Self: 's;
+    type Slots<'s>
+        = core::slice::IterMut<'s, R>
+    where
+        Self: 's;
     type Part<'p>
         = &'p mut [R]
     where
@@ -92,13 +137,21 @@ impl<R: Copy> RowsMut for &mut [R] {
         &mut self[start..start + len]
     }
     #[inline(always)]
-    fn set(&mut self, i: usize, r: R) {
-        self[i] = r;
+    fn slots(&mut self) -> core::slice::IterMut<'_, R> {
+        self.iter_mut()
     }
 }
 
 impl<A: RowsMut, B: RowsMut> RowsMut for (A, B) {
     type Row = (A::Row, B::Row);
+    type Slot<'s>
+        = (A::Slot<'s>, B::Slot<'s>)
+    where
+        Self: 's;
+    type Slots<'s>
+        = core::iter::Zip<A::Slots<'s>, B::Slots<'s>>
+    where
+        Self: 's;
     type Part<'p>
         = (A::Part<'p>, B::Part<'p>)
     where
@@ -108,15 +161,15 @@ impl<A: RowsMut, B: RowsMut> RowsMut for (A, B) {
         (self.0.part(start, len), self.1.part(start, len))
     }
     #[inline(always)]
-    fn set(&mut self, i: usize, r: Self::Row) {
-        self.0.set(i, r.0);
-        self.1.set(i, r.1);
+    fn slots(&mut self) -> Self::Slots<'_> {
+        self.0.slots().zip(self.1.slots())
     }
 }
 
 /// Runs `k` over all rows of `input` into `out` by lane groups of `LANES` rows (the last one
 /// shorter): the fast body for the whole group, then the exact one for every row of a group in
-/// which a row was refused (`T` names the kernel's float type). The caller has checked that `out` has as many rows as `input`.
+/// which a row was refused (`T` names the kernel's float type). The caller has checked that
+/// `out` has as many rows as `input`.
 #[inline(always)]
 pub(crate) fn by_lane_groups<T, K, I, O>(k: &K, input: I, mut out: O)
 where
@@ -132,14 +185,14 @@ where
         let ic = input.part(start, len);
         let mut oc = out.part(start, len);
         let mut ok = true;
-        for l in 0..len {
-            let (r, good) = k.fast(ic.row(l));
-            oc.set(l, r);
+        for (mut o, x) in oc.slots().zip(ic.iter()) {
+            let (r, good) = k.fast(x);
+            o.set(r);
             ok &= good;
         }
         if !ok {
-            for l in 0..len {
-                oc.set(l, k.exact(ic.row(l)));
+            for (mut o, x) in oc.slots().zip(ic.iter()) {
+                o.set(k.exact(x));
             }
         }
         start += len;

@@ -42,15 +42,10 @@ impl<T: Real> Quat<T> {
     /// The unit quaternion of a rotation matrix (orthonormal, det +1). Shepperd's choice (1978, JGC
     /// 1(3):223) of the largest of `tr, m00, m11, m22` picks the largest `|q_i|`; Markley's
     /// unnormalised column `4 q_i q` (2008, JGCD 31(2):440) is built from the diagonal and
-    /// off-diagonal identities, e.g. for `w`: `(1 + tr, m21 - m12, m02 - m20, m10 - m01)`, and
-    /// normalised. That column is column `i` of `K + I`, with `K` the symmetric matrix of
-    /// [`Quat::from_matrix_nearest`] (eigenvalues 3, -1, -1, -1 for a rotation), i.e. one power
-    /// step from `e_i`; one more power step `q <- (K + I) q`, normalised, follows. For a rotation it
-    /// changes nothing but rounding; for a matrix `R + E` that is a rotation up to a small `E`
-    /// (rounding, drift, noise) it takes the result from `O(|E|)` to `O(|E|^2)` of the nearest
-    /// rotation. Within 2 eps (rotation angle) of the exact answer everywhere, 180 degrees
-    /// included, and within 2 eps of the nearest rotation while `|M^T M - I|_F` is below about
-    /// `1e-9` in f64 (`1e-4` in f32).
+    /// off-diagonal identities, e.g. for `w`: `(1 + tr, m21 - m12, m02 - m20, m10 - m01)`, then
+    /// normalised. Within 2 eps (rotation angle) of the exact answer everywhere, 180 degrees
+    /// included. For a matrix that is a rotation only up to drift or noise `E`, the result is
+    /// `O(|E|)` from its nearest rotation: [`Quat::from_matrix_refined`] takes it to `O(|E|^2)`.
     ///
     /// Sign: as computed, i.e. the chosen largest component is positive; not canonicalised.
     /// The input is not checked: a finite non-rotation gives some unit quaternion (use
@@ -64,19 +59,40 @@ impl<T: Real> Quat<T> {
     /// ```
     #[inline]
     pub fn from_matrix(m: &Mat3<T>) -> Self {
+        shepperd_column(m, &markley_columns(m)).normalize()
+    }
+
+    /// [`Quat::from_matrix`] followed by one power step: Markley's column is column `i` of `K + I`,
+    /// with `K` the symmetric matrix of [`Quat::from_matrix_nearest`] (eigenvalues 3, -1, -1, -1
+    /// for a rotation), i.e. one power step from `e_i`; one more, `q <- (K + I) q`, normalised,
+    /// takes a matrix `R + E` that is a rotation up to a small `E` (drift, noise, a stored matrix
+    /// with a few digits) from `O(|E|)` to `O(|E|^2)` of its nearest rotation, for a 4x4
+    /// matrix-vector product more. Within 2.5 eps (rotation angle) of the exact answer for a
+    /// rounded rotation (2.2 measured; the step mixes the rounding of all of `K`), and within 2.5
+    /// eps of the nearest rotation while `|M^T M - I|_F` is below about `1e-9` in f64 (`1e-4` in
+    /// f32), which covers every matrix that passes [`Quat::try_from_matrix`] with the usual
+    /// tolerances. Same sign rule and NaN behaviour as [`Quat::from_matrix`].
+    ///
+    /// ```
+    /// use quat_core::Quat;
+    /// let q = Quat::from_axis_angle([1.0, 2.0, 3.0], 0.5f64);
+    /// let mut m = q.to_matrix();
+    /// m[0][1] += 4e-13; // passes as a rotation within 1e-12
+    /// let nearest = Quat::from_matrix_nearest(&m);
+    /// assert!(Quat::from_matrix_refined(&m).angle_between(nearest) < 1e-15);
+    /// assert!(Quat::from_matrix(&m).angle_between(nearest) > 1e-14);
+    /// ```
+    #[inline]
+    pub fn from_matrix_refined(m: &Mat3<T>) -> Self {
         let k = markley_columns(m);
-        let (m00, m11, m22) = (m[0][0], m[1][1], m[2][2]);
-        let tr = m00 + m11 + m22;
-        let col = if tr >= m00 && tr >= m11 && tr >= m22 {
-            k[0]
-        } else if m00 >= m11 && m00 >= m22 {
-            k[1]
-        } else if m11 >= m22 {
-            k[2]
+        let q = power_step(&k, shepperd_column(m, &k));
+        let s = q.norm_squared();
+        if s >= T::MIN_POSITIVE && s <= T::MAX {
+            q.normalize()
         } else {
-            k[3]
-        };
-        power_step(&k, col.normalize()).normalize()
+            // Huge entries overflow the unnormalised step (tiny ones underflow it): scale first.
+            power_step(&k, shepperd_column(m, &k).normalize()).normalize()
+        }
     }
 
     /// As [`Quat::from_matrix`], but `None` unless `m` is a rotation within `tol`: every entry
@@ -209,6 +225,24 @@ pub(crate) fn markley_columns<T: Real>(m: &Mat3<T>) -> [Quat<T>; 4] {
         Quat::new(a02, s01, (one + m11) - (m00 + m22), s12),
         Quat::new(a01, s02, s12, (one + m22) - (m00 + m11)),
     ]
+}
+
+/// Shepperd's choice among the [`markley_columns`] `k`: the column of the largest of
+/// `tr, m00, m11, m22` (the largest `|q_i|`, at least 1/2).
+#[inline(always)]
+pub(crate) fn shepperd_column<T: Real>(m: &Mat3<T>, k: &[Quat<T>; 4]) -> Quat<T> {
+    let (m00, m11, m22) = (m[0][0], m[1][1], m[2][2]);
+    let tr = m00 + m11 + m22;
+    // `&` (not `&&`): no short-circuit branches, so that the batch kernels get selects.
+    if (tr >= m00) & (tr >= m11) & (tr >= m22) {
+        k[0]
+    } else if (m00 >= m11) & (m00 >= m22) {
+        k[1]
+    } else if m11 >= m22 {
+        k[2]
+    } else {
+        k[3]
+    }
 }
 
 /// `(K + I) u` from the columns of the symmetric `K + I` ([`markley_columns`]).

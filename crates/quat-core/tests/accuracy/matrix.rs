@@ -63,7 +63,7 @@ fn to_matrix_band<T: Real>() {
 fn from_matrix_band<T: Real>() {
     let mut rng = Rng::new(22);
     for (band, qs) in rotation_bands(&mut rng, 300) {
-        let (mut errs, mut norms, mut nearest) = (vec![], vec![], vec![]);
+        let (mut errs, mut norms, mut nearest, mut refined) = (vec![], vec![], vec![], vec![]);
         for &q0 in &qs {
             let m: Mat3<T> = round_m(&h_rot(&h_quat(q0)));
             let reference = h_quat_of(&h_polar(&hm(&m)));
@@ -71,10 +71,12 @@ fn from_matrix_band<T: Real>() {
             errs.push(rot_err(q, &reference));
             norms.push(norm_err(q));
             nearest.push(rot_err(Quat::from_matrix_nearest(&m), &reference));
+            refined.push(rot_err(Quat::from_matrix_refined(&m), &reference));
         }
         let ty = type_name::<T>();
         check_band("from_matrix", band, ty, errs, 2.0);
         check_band("from_matrix |norm - 1|", band, ty, norms, 2.0);
+        check_band("from_matrix_refined", band, ty, refined, 2.5);
         check_band("from_matrix_nearest (orthonormal)", band, ty, nearest, 10.0);
     }
 }
@@ -112,7 +114,7 @@ fn nearest_noise_band<T: Real>() {
         check_band("from_matrix_nearest", band, ty, errs, 10.0);
     }
     // Matrices that pass as rotations (`|M^T M - I|` within the usual tolerance, 1e-12 in f64,
-    // 1e-5 in f32): from_matrix itself must give their nearest rotation.
+    // 1e-5 in f32): from_matrix_refined must give their nearest rotation.
     let (lo, hi, tol) = if ty == "f32" {
         (1e-9, 1e-5, 1e-5)
     } else {
@@ -130,10 +132,10 @@ fn nearest_noise_band<T: Real>() {
             continue;
         }
         let reference = h_quat_of(&h_polar(&hm(&m)));
-        errs.push(rot_err(Quat::from_matrix(&m), &reference));
+        errs.push(rot_err(Quat::from_matrix_refined(&m), &reference));
     }
     check_band(
-        "from_matrix vs nearest rotation",
+        "from_matrix_refined vs nearest rotation",
         "passes as a rotation",
         ty,
         errs,
