@@ -42,7 +42,7 @@ fn matrices<T: Real>(rng: &mut Rng, n: usize, all_good: bool) -> Vec<[T; 9]> {
                 *v += T::from_f64(sigma * rng.range(-1.0, 1.0));
             }
             match kind {
-                2 => m.iter_mut().for_each(|v| *v = *v * T::TWO),
+                2 => m.iter_mut().for_each(|v| *v *= T::TWO),
                 3 => m[0..3].iter_mut().for_each(|v| *v = -*v),
                 5 => m[4] = T::NAN,
                 _ => {}
