@@ -179,23 +179,39 @@ where
     O: RowsMut<Row = K::Out>,
 {
     let n = input.rows();
-    let mut start = 0;
-    while start < n {
-        let len = LANES.min(n - start);
-        let ic = input.part(start, len);
-        let mut oc = out.part(start, len);
-        let mut ok = true;
+    let full = n / LANES;
+    // Full groups first, with a constant trip count for the vectoriser, then the short tail.
+    for g in 0..full {
+        group(k, input.part(g * LANES, LANES), out.part(g * LANES, LANES));
+    }
+    if n > full * LANES {
+        group(
+            k,
+            input.part(full * LANES, n - full * LANES),
+            out.part(full * LANES, n - full * LANES),
+        );
+    }
+}
+
+/// One lane group of [`by_lane_groups`].
+#[inline(always)]
+fn group<T, K, I, O>(k: &K, ic: I, mut oc: O)
+where
+    T: Real,
+    K: RowKernel<T>,
+    I: Rows<Row = K::In>,
+    O: RowsMut<Row = K::Out>,
+{
+    let mut ok = true;
+    for (mut o, x) in oc.slots().zip(ic.iter()) {
+        let (r, good) = k.fast(x);
+        o.set(r);
+        ok &= good;
+    }
+    if !ok {
         for (mut o, x) in oc.slots().zip(ic.iter()) {
-            let (r, good) = k.fast(x);
-            o.set(r);
-            ok &= good;
+            o.set(k.exact(x));
         }
-        if !ok {
-            for (mut o, x) in oc.slots().zip(ic.iter()) {
-                o.set(k.exact(x));
-            }
-        }
-        start += len;
     }
 }
 
