@@ -276,7 +276,8 @@ impl<T: Real> Quat<T> {
     /// The natural logarithm `ln q = ln|q| + (v/|v|) atan2(|v|, w)`: the principal value, with the
     /// vector part of length in `[0, pi]`. For a unit quaternion with `w >= 0` the vector part is
     /// half the rotation vector. The angle uses `atan2(|v|, w)`, never `acos`, so its relative error
-    /// stays within 2 eps down to the smallest angles. A negative real `q` has no unique axis: its
+    /// stays within 2 eps down to the smallest angles (the vector part's length within 2.5 eps,
+    /// after the scaling of its components). A negative real `q` has no unique axis: its
     /// log takes the `i` axis (`ln|w| + pi i`). Zero gives `-inf` in the scalar part.
     ///
     /// ```

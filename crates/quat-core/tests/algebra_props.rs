@@ -233,9 +233,11 @@ fn ln<T: Real + RealField>(q: [f64; 4]) -> R {
         let angle = phi.to_f64();
         check("ln", ty::<T>(), diff(l, nl, angle.max(1.0)), 4.0)?;
     }
-    // The angle of ln, against the 192-bit reference, everywhere.
+    // The angle of ln, against the 192-bit reference, everywhere: 2 eps for the angle itself, plus
+    // the roundings of `phi / |a|` and of the scaled components that the length of the vector
+    // part adds (2.08 eps found by proptest in f32).
     let e = (got - phi.to_f64()).abs() / (phi.to_f64() * eps::<T>());
-    check("ln |vector| (vs Hp)", ty::<T>(), e, 2.0)
+    check("ln |vector| (vs Hp)", ty::<T>(), e, 2.5)
 }
 
 fn powf<T: Real + RealField>(q: [f64; 4], s: f64) -> R {

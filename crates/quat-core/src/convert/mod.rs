@@ -3,6 +3,7 @@
 mod arc;
 mod axis_angle;
 pub(crate) mod euler;
+mod euler_seq;
 pub(crate) mod matrix;
 mod mrp;
 mod rotvec;
