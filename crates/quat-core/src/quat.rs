@@ -378,9 +378,10 @@ impl<T: Real> Quat<T> {
     /// (the wedge product; Lagrange's identity makes this `2 acos(|a . b| / (|a| |b|))`). The ratio
     /// does not depend on the norms, so nothing is normalised (inputs far from unit size are scaled
     /// by a power of two, exactly), and each 2x2 term is a difference of exact products (about
-    /// 1.5 ulp however much it cancels). Relative error within 2.5 eps at every angle, 0 and pi
-    /// included (an `acos` of the dot product loses `sqrt(eps)` near 0). NaN for zero or non-finite
-    /// input.
+    /// 1.5 ulp however much it cancels); the `atan2` is the batch kernels' branch-free polynomial,
+    /// so that `batch::angle_between` gives these bits. Relative error within 2.5 eps at every
+    /// angle, 0 and pi included (an `acos` of the dot product loses `sqrt(eps)` near 0). NaN for
+    /// zero or non-finite input.
     ///
     /// ```
     /// use quat_core::Quat;
@@ -396,14 +397,14 @@ impl<T: Real> Quat<T> {
             return T::NAN;
         };
         let (w, d) = wedge_dot(a, b);
-        let ww = w.iter().fold(T::ZERO, |s, &x| s + x * x);
+        let ww = wedge_norm2(&w);
         // Below this some squares underflow (or all do, for angles under ~1e-150 in f64).
         let n = if ww >= T::MIN_POSITIVE / T::EPSILON {
             ww.sqrt()
         } else {
             vec3::scaled_norm(&w)
         };
-        T::TWO * n.atan2(d.abs())
+        wedge_angle(n, d)
     }
 
     /// The components as `[w, x, y, z]`, multiplied by a power of two (exactly) when `|q|^2` is
@@ -574,6 +575,19 @@ impl<T: Real> From<Quat<T>> for [T; 4] {
     fn from(q: Quat<T>) -> Self {
         q.to_wxyz()
     }
+}
+
+/// `sum w_i^2` of the wedge terms.
+#[inline(always)]
+pub(crate) fn wedge_norm2<T: Real>(w: &[T; 6]) -> T {
+    w.iter().fold(T::ZERO, |s, &x| s + x * x)
+}
+
+/// `2 atan2(|a ^ b|, |a . b|)` with the polynomial `atan2` of the batch kernels (within 1.5 ulp,
+/// branch-free), so that the scalar and batch paths give the same bits.
+#[inline(always)]
+pub(crate) fn wedge_angle<T: Real>(wedge: T, dot: T) -> T {
+    T::TWO * wedge.v_atan2(dot.abs())
 }
 
 /// The six terms `a_i b_j - a_j b_i` (`i < j`) of the wedge product of two 4-vectors, each a

@@ -1,11 +1,41 @@
 //! Batch algebra: compose, rotate, inverse, normalise, canonical sign, angle, angle between.
 //!
 //! These are short, branch-free loops over rows; LLVM vectorises them across rows, and at large
-//! sizes they run at the memory bandwidth.
+//! sizes the short ones run at the memory bandwidth.
 
 use super::rows::{by_lane_groups, normal_norm2, RowKernel};
 use super::{kernel, same_len, BatchError, Order};
+use crate::quat::{wedge_angle, wedge_dot, wedge_norm2};
 use crate::{Quat, Real};
+
+/// `Quat::angle_between` per pair of rows: the wedge and the angle without the power-of-two
+/// scaling while both squared norms are within `[eps, 1/eps]` and the wedge's squares do not
+/// underflow, which is the scalar function's own arithmetic there.
+struct AngleBetween {
+    a_order: Order,
+    b_order: Order,
+}
+
+impl<T: Real> RowKernel<T> for AngleBetween {
+    type In = ([T; 4], [T; 4]);
+    type Out = T;
+    #[inline(always)]
+    fn fast(&self, (a, b): ([T; 4], [T; 4])) -> (T, bool) {
+        let (a, b) = (self.a_order.row_to_wxyz(&a), self.b_order.row_to_wxyz(&b));
+        let in_range = |q: [T; 4]| {
+            let s = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3];
+            (s >= T::EPSILON) & (s <= T::ONE / T::EPSILON)
+        };
+        let (w, d) = wedge_dot(a, b);
+        let ww = wedge_norm2(&w);
+        let ok = in_range(a) & in_range(b) & (ww >= T::MIN_POSITIVE / T::EPSILON);
+        (wedge_angle(ww.sqrt(), d), ok)
+    }
+    #[inline(always)]
+    fn exact(&self, (a, b): ([T; 4], [T; 4])) -> T {
+        self.a_order.load(&a).angle_between(self.b_order.load(&b))
+    }
+}
 
 /// `Quat::normalize` per row: the scalar formula `q / sqrt(|q|^2)`, branch-free while `|q|^2` is
 /// a normal float; a group with another row (zero, tiny, huge, non-finite) is redone by the
@@ -166,8 +196,10 @@ kernel! {
 kernel! {
     /// `out[i]` = the angle of the rotation taking `a[i]` to `b[i]`, in `[0, pi]`, with `q` and
     /// `-q` one rotation ([`Quat::angle_between`]: `2 atan2(|a ^ b|, |a . b|)` with the wedge
-    /// terms as exact differences of products, no normalisation; 2.5 eps relative at every angle).
-    /// Zero or non-finite rows give NaN. Each slice has its own [`Order`].
+    /// terms as exact differences of products, no normalisation; 2.5 eps relative at every angle;
+    /// the same bits). Branch-free across rows; a lane group with a row far from unit size, zero,
+    /// non-finite, or with an angle so small that the wedge's squares underflow is redone by the
+    /// scalar function. Zero or non-finite rows give NaN. Each slice has its own [`Order`].
     pub fn angle_between<T: Real>(
         a: &[[T; 4]],
         a_order: Order,
@@ -177,9 +209,8 @@ kernel! {
     ) -> Result<(), BatchError> {
         same_len("b", a.len(), b.len())?;
         same_len("out", a.len(), out.len())?;
-        for ((o, p), q) in out.iter_mut().zip(a).zip(b) {
-            *o = a_order.load(p).angle_between(b_order.load(q));
-        }
+        let k = AngleBetween { a_order, b_order };
+        by_lane_groups::<T, _, _, _>(&k, (a, b), out);
         Ok(())
     }
 }
