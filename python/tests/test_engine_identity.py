@@ -3,7 +3,8 @@
 The expected files were made by data/engine/generate.py with that release's Python engine on the
 bundled sample and a corpus with tiny and huge numbers, signed zeros, flips, duplicate and
 out-of-order stamps, a PX4 reset, KITTI matrices and a phone CSV; every case names its policies,
-which is what 0.1.0 required.
+which is what 0.1.0 required. Where quat-core's maths has changed since (each such case says why),
+the times and positions stay byte for byte and the rotations agree within a few eps.
 """
 
 import json
@@ -32,8 +33,8 @@ def test_same_bytes_as_the_python_engine(case, tmp_path):
     for name in files:
         want = open(os.path.join(HERE, "expected", name), "rb").read()
         got = (tmp_path / name).read_bytes()
-        if "same_rotations" in case:
-            same_rotations(got, want)
+        if "numeric" in case:
+            same_numbers(got, want, case["numeric"])
         else:
             assert got == want, f"{name}: first difference at byte {first_difference(got, want)}"
 
@@ -42,15 +43,26 @@ def first_difference(a: bytes, b: bytes) -> int:
     return next(i for i, (x, y) in enumerate(zip(a + b"~", b + b"~")) if x != y)
 
 
-def same_rotations(got: bytes, want: bytes):
-    """EuRoC rows: the same stamps and positions, rotations within 8 eps, norms 1 within 2 eps."""
-    g, w = (
-        np.array([line.split(",") for line in f.decode().splitlines()[1:]]) for f in (got, want)
-    )
-    assert g.shape == w.shape
-    assert (g[:, :4] == w[:, :4]).all()
-    qg, qw = g[:, 4:].astype(float), w[:, 4:].astype(float)
-    qw = qw * np.where(np.sum(qg * qw, axis=1) < 0, -1.0, 1.0)[:, None]
-    angle = 4 * np.arctan2(np.linalg.norm(qg - qw, axis=1), np.linalg.norm(qg + qw, axis=1))
-    assert angle.max() <= 8 * np.finfo(float).eps
-    assert np.abs(np.linalg.norm(qg, axis=1) - 1).max() <= 2 * np.finfo(float).eps
+def same_numbers(got: bytes, want: bytes, how: dict):
+    """Where the maths changed since 0.1.0 (``how["why"]``): the same header, the first
+    ``how["exact"]`` columns byte for byte (times, positions), and the rest within a few eps:
+    quaternion columns ``how["rotation"]`` as rotations (8 eps, norm 1 within 2 eps), or value
+    columns ``how["values"]`` relative to their size (8 eps)."""
+    eps = np.finfo(float).eps
+    g, w = (f.decode().splitlines() for f in (got, want))
+    assert g[0] == w[0] and len(g) == len(w)
+    sep = "," if "," in w[1] else " "
+    g, w = (np.array([line.split(sep) for line in rows[1:]]) for rows in (g, w))
+    k = how["exact"]
+    assert (g[:, :k] == w[:, :k]).all()
+    if "rotation" in how:
+        a, b = how["rotation"]
+        qg, qw = g[:, a:b].astype(float), w[:, a:b].astype(float)
+        qw = qw * np.where(np.sum(qg * qw, axis=1) < 0, -1.0, 1.0)[:, None]
+        angle = 4 * np.arctan2(np.linalg.norm(qg - qw, axis=1), np.linalg.norm(qg + qw, axis=1))
+        assert angle.max() <= 8 * eps
+        assert np.abs(np.linalg.norm(qg, axis=1) - 1).max() <= 2 * eps
+    else:
+        a, b = how["values"]
+        vg, vw = g[:, a:b].astype(float), w[:, a:b].astype(float)
+        assert (np.abs(vg - vw) <= 8 * eps * np.maximum(1.0, np.abs(vw))).all()

@@ -19,9 +19,9 @@ mod dispatch;
 mod euler;
 mod interp;
 mod matrix;
-mod matrix_checked;
 mod mrp;
 mod rotvec;
+mod rows;
 mod series;
 mod stats;
 mod valid;
@@ -37,11 +37,10 @@ pub(crate) use dispatch::kernel;
 pub use dispatch::{active_path, best_path, SimdPath, UnsupportedPath};
 pub use euler::{euler_to_quat, quat_to_euler};
 pub use interp::{slerp, slerp_scalar_t};
-pub use matrix::{matrix_to_quat, matrix_to_quat_nearest, quat_to_matrix};
-pub use matrix_checked::{matrix_to_quat_checked, MatrixCheck};
+pub use matrix::{matrix_to_quat, matrix_to_quat_checked, matrix_to_quat_nearest, quat_to_matrix};
 pub use mrp::{mrp_to_quat, quat_to_mrp};
 pub use rotvec::{axis_angle_to_quat, quat_to_axis_angle, quat_to_rotvec, rotvec_to_quat};
-pub use series::{resample, unflip, ResampleMethod, UnflipState};
+pub use series::{resample, resample_f64_times, unflip, ResampleMethod, UnflipState};
 pub use stats::mean;
 pub use valid::{matrix_validity, validity};
 
@@ -89,6 +88,34 @@ impl Order {
             Order::Xyzw => q.to_xyzw(),
         }
     }
+
+    /// A row's components rearranged as `[w, x, y, z]` (a copy for [`Order::Wxyz`]).
+    ///
+    /// ```
+    /// use quat_core::batch::Order;
+    /// assert_eq!(Order::Xyzw.row_to_wxyz(&[1, 2, 3, 4]), [4, 1, 2, 3]);
+    /// ```
+    #[inline(always)]
+    pub fn row_to_wxyz<T: Copy>(self, r: &[T; 4]) -> [T; 4] {
+        match self {
+            Order::Wxyz => *r,
+            Order::Xyzw => [r[3], r[0], r[1], r[2]],
+        }
+    }
+
+    /// `[w, x, y, z]` components as a row in this order: the inverse of [`Order::row_to_wxyz`].
+    ///
+    /// ```
+    /// use quat_core::batch::Order;
+    /// assert_eq!(Order::Xyzw.row_from_wxyz([4, 1, 2, 3]), [1, 2, 3, 4]);
+    /// ```
+    #[inline(always)]
+    pub fn row_from_wxyz<T: Copy>(self, r: [T; 4]) -> [T; 4] {
+        match self {
+            Order::Wxyz => r,
+            Order::Xyzw => [r[1], r[2], r[3], r[0]],
+        }
+    }
 }
 
 /// Why a batch kernel refused its arguments. Nothing was written.
@@ -110,6 +137,13 @@ pub enum BatchError {
         /// The first index whose value is smaller than the one before it.
         index: usize,
     },
+    /// A slice that must hold finite values (float times) holds a NaN or an infinity.
+    NotFinite {
+        /// Which argument (for example `"times"`).
+        argument: &'static str,
+        /// The first index whose value is not finite.
+        index: usize,
+    },
 }
 
 impl fmt::Display for BatchError {
@@ -124,6 +158,9 @@ impl fmt::Display for BatchError {
                 f,
                 "`{argument}` is not sorted: element {index} is smaller than the one before it"
             ),
+            BatchError::NotFinite { argument, index } => {
+                write!(f, "`{argument}` is not finite at element {index}")
+            }
         }
     }
 }

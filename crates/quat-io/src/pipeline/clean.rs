@@ -14,14 +14,16 @@ use quat_core::Quat;
 /// rounded matrices are a few 1e-7 off).
 const MATRIX_TOL: f64 = 1e-12;
 
-/// Replaces matrix rows by quaternions, by quat-core's checked conversion: exact
-/// (Shepperd/Markley) for rotations within [`MATRIX_TOL`], the nearest rotation (Bar-Itzhack)
-/// for other finite matrices with `det > 0`, NaN for the rest.
+/// Replaces matrix rows by quaternions, by quat-core's checked conversion: for rotations within
+/// [`MATRIX_TOL`] Markley's formula refined by a power step, the nearest rotation (Bar-Itzhack)
+/// for other finite matrices with `det > 0`, NaN for the rest; each within a few eps of the
+/// nearest rotation of its matrix.
 pub(crate) fn to_quats(c: &mut Chunk) {
     let Rot::Matrix(m) = &c.rot else { return };
     let mut q = vec![[0.0; 4]; m.len()];
+    let mut valid = vec![false; m.len()];
     // The lengths match by construction, so the kernel cannot fail.
-    let _ = batch::matrix_to_quat_checked(m, MATRIX_TOL, &mut q, Order::Wxyz);
+    let _ = batch::matrix_to_quat_checked(m, MATRIX_TOL, &mut q, Order::Wxyz, &mut valid);
     c.rot = Rot::Quat(q);
 }
 

@@ -2,7 +2,7 @@
 //! mask), matrices (the checked conversion), axis-angle (two arrays), and the validity masks.
 
 use pyo3::prelude::*;
-use quat_core::batch::{self, MatrixCheck, Order};
+use quat_core::batch::{self, Order};
 use quat_core::EulerSeq;
 
 use super::{map, map2, new_array, row, single, with_rows, One};
@@ -91,6 +91,21 @@ pub fn one_as_euler<'py>(
     Ok(Some((new_array(py, a[0], &[3])?, locked > 0)))
 }
 
+/// What the matrix test found in one chunk of rows.
+struct MatrixCheck {
+    invalid: usize,
+    first_invalid: Option<usize>,
+}
+
+impl MatrixCheck {
+    fn of(invalid: usize, valid: &[bool]) -> Self {
+        MatrixCheck {
+            invalid,
+            first_invalid: valid.iter().position(|ok| !ok),
+        }
+    }
+}
+
 /// The checks of the chunks of one call as `(invalid rows, first invalid row or -1)`.
 fn fold(parts: Vec<(MatrixCheck, usize)>) -> (usize, i64) {
     let (mut bad, mut first, mut base) = (0, None, 0);
@@ -116,7 +131,9 @@ fn matrix_to_quat_t<T: Float>(
         }
         MatrixMode::Checked => {
             let parts = par::run(py, m, out, |m, r| {
-                Ok((batch::matrix_to_quat_checked(m, tol, r, o)?, m.len()))
+                let mut valid = vec![false; m.len()];
+                let invalid = batch::matrix_to_quat_checked(m, tol, r, o, &mut valid)?;
+                Ok((MatrixCheck::of(invalid, &valid), m.len()))
             })?;
             Ok(fold(parts))
         }
@@ -148,7 +165,7 @@ pub fn one_from_matrix<'py>(py: Python<'py>, m: &Arr, order: OrderArg, tol: f64)
         return Ok(None);
     };
     single::<4>(py, &[4], |r| {
-        batch::matrix_to_quat_checked(&[m], tol, r, order.0).map(|_| ())
+        batch::matrix_to_quat_checked(&[m], tol, r, order.0, &mut [false]).map(|_| ())
     })
 }
 
@@ -158,14 +175,7 @@ fn matrix_validity_t<T: Float>(py: Python<'_>, m: &Arr, tol: T) -> PyResult<(usi
     let mut mask = vec![false; mi.len()];
     let parts = par::run(py, mi, mask.as_mut_slice(), |m, mask| {
         let invalid = batch::matrix_validity(m, tol, mask)?;
-        let first_invalid = mask.iter().position(|ok| !ok);
-        Ok((
-            MatrixCheck {
-                invalid,
-                first_invalid,
-            },
-            m.len(),
-        ))
+        Ok((MatrixCheck::of(invalid, mask), m.len()))
     })?;
     Ok(fold(parts))
 }
