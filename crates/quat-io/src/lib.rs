@@ -9,6 +9,7 @@
 //! - Memory is bounded by the block size (8 MiB by default; a longer line is an error naming it).
 //!   Blocks are parsed and formatted on all cores, with the same output for any thread count.
 //! - Errors are one line naming the file and line ([`Error`]).
+//! - [`bag`]: ROS 1 bags, ROS 2 bags (sqlite3, MCAP) and MCAP files, decoded without ROS.
 //! - [`pipeline`]: conventions (order, Hamilton/JPL, direction, frames), the invalid, duplicate
 //!   and unsorted policies, renormalisation, unflip/canonical signs, resampling, and
 //!   representations ([`Repr`]); [`info`]: the statistics of `quatkit info`.
@@ -49,6 +50,7 @@
 
 #![deny(missing_docs)]
 
+pub mod bag;
 pub mod blocks;
 mod chunk;
 pub mod conventions;

@@ -15,6 +15,8 @@ examples:
   quatkit convert poses.txt --from kitti --times times.txt --to tum -o poses.tum
   quatkit convert log.ulg --from ulog --to csv --repr euler:ZYX:deg:unwrap -o rpy.csv
   quatkit info sample.tum --from tum
+  quatkit convert run.bag --topic /pose --to tum -o run.tum
+  quatkit convert run_ros2/ --tf map:base_link --to parquet -o base.parquet
   quatkit plot sample.tum --from tum -o sample.png
 
 Run 'quatkit COMMAND --help' for each command's options. The bundled sample log:
@@ -72,7 +74,20 @@ def _add_input(p, with_times=True):
     if with_times:
         p.add_argument("--times", help="KITTI: the times file (seconds, one per line)")
     p.add_argument(
-        "--topic", default="vehicle_attitude", help="ulog: topic (default vehicle_attitude)"
+        "--topic",
+        help="ulog: topic (default vehicle_attitude); rosbag: topic (default: the only one of a "
+        "decoded type)",
+    )
+    p.add_argument(
+        "--tf",
+        metavar="PARENT:CHILD",
+        help="rosbag: the transform PARENT<-CHILD through the tf tree (/tf, /tf_static)",
+    )
+    p.add_argument(
+        "--stamp",
+        choices=["header", "bag"],
+        default="header",
+        help="rosbag: time from header.stamp (default) or the bag's receive time",
     )
     p.add_argument(
         "--instance", type=int, default=0, help="ulog: topic instance (multi_id, default 0)"
@@ -135,6 +150,11 @@ def build_parser() -> argparse.ArgumentParser:
         choices=[f for f in FORMATS if f != "ulog"],
         required=True,
         help="output format",
+    )
+    c.add_argument(
+        "--bag-storage",
+        choices=["mcap", "sqlite3"],
+        help="rosbag output not ending in .bag: a ROS 2 bag folder in mcap (default) or sqlite3",
     )
     c.add_argument("--times-out", help="kitti output: the times file (default OUT with _times.txt)")
     c.add_argument(

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import sys
 import time
 
@@ -23,6 +24,10 @@ def note(args, msg: str) -> None:
 
 def guess_format(path: str):
     low = path.lower()
+    if low.endswith((".bag", ".mcap", ".db3")) or os.path.isfile(os.path.join(path, "metadata.yaml")):
+        return "rosbag"
+    if low.endswith(".parquet"):
+        return "parquet"
     return "ulog" if low.endswith(".ulg") else "tum" if low.endswith(".tum") else None
 
 

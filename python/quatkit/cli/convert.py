@@ -6,12 +6,13 @@ import os
 import sys
 
 from .. import _quatkit as _rs
+from . import _bags
 from ..io.formats import FORMAT_DEFAULTS, read, read_ulog
 from ._common import CliError, Progress, meaning_opts, note, reader_kwargs, reader_opts, src_format
 
 
 def _repr(args, dst: str) -> str:
-    if dst != "csv":
+    if dst not in ("csv", "parquet"):
         if args.repr != "quat":
             raise CliError(f"--repr is for --to csv; {dst} has a fixed layout")
         return "quat"
@@ -30,6 +31,8 @@ def _at_stamps(args, src: str):
     fmt = args.at_from or src
     if fmt == "ulog":
         return read_ulog(args.at, args.topic, args.instance)[0]
+    if fmt in _bags.LOADED:
+        return _bags.at_stamps(args, fmt)
     return read(args.at, fmt, **reader_kwargs(args)).t
 
 
@@ -121,12 +124,20 @@ def convert(args) -> int:
         times_out = os.path.splitext(args.output)[0] + "_times.txt"
     opts = _options(args, src, rep, times_out)
     progress = Progress(not args.quiet and args.output not in (None, "-"))
-    try:
+
+    def run(opts):
         if src == "ulog":
             t, q, reset = read_ulog(args.input, args.topic, args.instance)
-            s = _rs.io_convert_arrays(args.input, t, q, reset, frame_in, opts, progress)
+            return _rs.io_convert_arrays(args.input, t, q, reset, frame_in, opts, progress)
+        if src in _bags.LOADED:
+            return _bags.convert_loaded(args, src, opts, progress)
+        return _rs.io_convert(args.input, src, opts, progress)
+
+    try:
+        if dst in _bags.LOADED:
+            s = _bags.write_output(args, opts, rep, run)
         else:
-            s = _rs.io_convert(args.input, src, opts, progress)
+            s = run(opts)
     finally:
         progress.done()
     if s["read"] == 0:

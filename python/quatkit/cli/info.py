@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from .. import _quatkit as _rs
+from . import _bags
 from ..io.formats import FORMAT_DEFAULTS, format_time_scalar, read_ulog
 from ._common import meaning_opts, reader_opts, src_format
 
@@ -18,6 +19,10 @@ def statistics(args, fmt: str) -> dict:
         t, q, reset = read_ulog(args.input, args.topic, args.instance)
         opts["frame_in"] = opts["frame_in"] or FORMAT_DEFAULTS["ulog"]["frame"]
         return _rs.io_info_arrays(t, q, reset, opts, args.gimbal_deg, gap_ns(args))
+    if fmt in _bags.LOADED:
+        log, implied = _bags.load(args, fmt)
+        opts.update({k: v for k, v in implied.items() if opts.get(k) is None})
+        return _rs.io_info_arrays(log.t, log.q, None, opts, args.gimbal_deg, gap_ns(args))
     return _rs.io_info(args.input, fmt, opts, args.gimbal_deg, gap_ns(args))
 
 
@@ -56,6 +61,10 @@ def report(r: dict, fmt: str) -> dict:
 
 def info(args) -> int:
     fmt = src_format(args)
+    if fmt == "rosbag":
+        _bags.print_topics(args.input)
+        if args.topic is None and args.tf is None and _bags.decoded_topics(args.input) != 1:
+            return 0
     r = report(statistics(args, fmt), fmt)
     w = max(len(k) for k in r)
     print(f"{'file':<{w}}  {args.input}")

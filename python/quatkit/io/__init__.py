@@ -2,7 +2,9 @@
 
 Formats: ``tum``, ``euroc``, ``kitti`` (+ a times file), ``px4`` (ulog2csv ``vehicle_attitude``),
 ``ulog`` (through pyulog, the optional ``quatkit[ulog]``), ``csv`` (any header, columns mapped by
-name). Times are int64 nanoseconds end to end, parsed from their decimal text without a float
+name), ``rosbag`` (ROS 1 bags, ROS 2 bags and MCAP files, decoded in Rust: :func:`read_rosbag`,
+:func:`write_rosbag`, :func:`topics`) and ``parquet`` (pyarrow, the optional ``quatkit[parquet]``:
+:func:`read_parquet`, :func:`write_parquet`). Times are int64 nanoseconds end to end, parsed from their decimal text without a float
 round trip and written back as the shortest exact decimal; floats are parsed correctly rounded and
 written as the shortest string that reads back to the same number. Files are read in blocks of
 8 MiB (a longer line is an error naming it) and written atomically.
@@ -15,6 +17,7 @@ written as the shortest string that reads back to the same number. Files are rea
 ...     pass
 """
 
+from .bags import read_rosbag, topics, write_rosbag
 from .formats import (
     FORMAT_DEFAULTS,
     FORMATS,
@@ -32,6 +35,7 @@ from .formats import (
     read,
     write,
 )
+from .parquet import read_parquet, write_parquet
 
 
 def sample_path() -> str:
@@ -56,6 +60,11 @@ __all__ = [
     "parse_columns",
     "parse_time_scalar",
     "read",
+    "read_parquet",
+    "read_rosbag",
     "sample_path",
+    "topics",
     "write",
+    "write_parquet",
+    "write_rosbag",
 ]

@@ -21,7 +21,7 @@ LogFormatError = _rs.LogFormatError
 # as its value times 10**digits, an int64 count of nanoseconds.
 TIME_DIGITS = {"s": 9, "ms": 6, "us": 3, "ns": 0}
 _UNIT_OF_DIGITS = {d: u for u, d in TIME_DIGITS.items()}
-FORMATS = ("tum", "euroc", "kitti", "px4", "ulog", "csv")
+FORMATS = ("tum", "euroc", "kitti", "px4", "ulog", "csv", "rosbag", "parquet")
 
 # What each format's numbers mean (printed by the CLI).
 FORMAT_DEFAULTS: Dict[str, Dict[str, str]] = {
@@ -52,6 +52,18 @@ FORMAT_DEFAULTS: Dict[str, Dict[str, str]] = {
         "convention": "hamilton",
         "direction": "body->world",
         "time": "--time-unit",
+    },
+    "rosbag": {
+        "order": "xyzw (geometry_msgs/Quaternion)",
+        "convention": "hamilton",
+        "direction": "body->world (child->parent)",
+        "time": "header.stamp ns (--stamp bag: receive time)",
+    },
+    "parquet": {
+        "order": "as its metadata says",
+        "convention": "as its metadata says",
+        "direction": "as its metadata says",
+        "time": "t int64 ns",
     },
 }
 
@@ -188,6 +200,8 @@ def read_ulog(path, topic="vehicle_attitude", instance=0):
         from pyulog import ULog
     except ImportError:
         raise ImportError("reading .ulg needs pyulog: pip install 'quatkit[ulog]'") from None
+    if topic is None:
+        topic = "vehicle_attitude"
     u = ULog(path, [topic])
     ds = [d for d in u.data_list if d.name == topic]
     if not ds:

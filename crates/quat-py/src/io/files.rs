@@ -9,7 +9,7 @@ use pyo3::types::PyDict;
 use quat_io::{Chunk, Error, Layout, LogWriter, Reader, Repr, Rot, TimeUnit};
 
 /// A chunk as a dict of numpy arrays, moved without copying.
-fn chunk_dict<'py>(py: Python<'py>, c: Chunk) -> PyResult<Bound<'py, PyDict>> {
+pub(super) fn chunk_dict<'py>(py: Python<'py>, c: Chunk) -> PyResult<Bound<'py, PyDict>> {
     let d = PyDict::new(py);
     let n = c.len();
     d.set_item("t", PyArray1::from_vec(py, c.t))?;

@@ -17,6 +17,7 @@ use quat_io::pipeline::{self, Summary};
 use quat_io::{Chunk, Error, Format, Reader};
 use std::sync::Mutex;
 
+mod bags;
 mod files;
 mod options;
 
@@ -261,5 +262,6 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(files::parse_time, m)?)?;
     m.add_function(wrap_pyfunction!(files::format_time, m)?)?;
     m.add_function(wrap_pyfunction!(files::repr_columns, m)?)?;
+    bags::register(m)?;
     Ok(())
 }

@@ -1,0 +1,88 @@
+"""Parquet logs: columns, the conventions in the metadata, exact round trips through the CLI."""
+
+import json
+
+import numpy as np
+import pytest
+
+pa = pytest.importorskip("pyarrow")
+import pyarrow.parquet as pq  # noqa: E402
+
+import quatkit.io as qio  # noqa: E402
+from quatkit.cli import main  # noqa: E402
+
+
+def _log(n=50, seed=1):
+    rng = np.random.default_rng(seed)
+    t = 1_600_000_000_123_456_789 + np.cumsum(rng.integers(1, 10**7, n))
+    q = rng.normal(size=(n, 4))
+    q /= np.linalg.norm(q, axis=1, keepdims=True)
+    return qio.Log(t=t.astype(np.int64), q=q, p=rng.normal(size=(n, 3)))
+
+
+def test_api_round_trip_and_columns(tmp_path):
+    log = _log()
+    path = tmp_path / "a.parquet"
+    assert qio.write_parquet(path, log, order="xyzw", frames="ENU/FLU") == len(log)
+    table = pq.read_table(path)
+    assert table.column_names == ["t", "px", "py", "pz", "qx", "qy", "qz", "qw"]
+    assert table.schema.field("t").type == pa.int64()
+    meta = json.loads(table.schema.metadata[b"quatkit"])
+    assert meta == {"repr": "quat:xyzw", "convention": "hamilton", "direction": "body->world",
+                    "frames": "ENU/FLU", "time": "int64 ns"}
+    back = qio.read_parquet(path)
+    assert np.array_equal(back.t, log.t) and np.array_equal(back.q, log.q)
+    assert np.array_equal(back.p, log.p)
+
+
+def test_cli_round_trip_exact(tmp_path):
+    log = _log()
+    src = tmp_path / "in.csv"
+    qio.write(src, "euroc", log)
+    pqf = tmp_path / "out.parquet"
+    assert main(["convert", str(src), "--from", "euroc", "--to", "parquet", "--out-order", "xyzw",
+                 "-o", str(pqf), "-q"]) == 0
+    again = tmp_path / "again.csv"
+    assert main(["convert", str(pqf), "--to", "euroc", "-o", str(again), "-q"]) == 0
+    assert again.read_bytes() == src.read_bytes()
+
+
+def test_conventions_are_read_back(tmp_path):
+    log = _log()
+    src = tmp_path / "in.csv"
+    qio.write(src, "euroc", log)
+    jpl = tmp_path / "jpl.parquet"
+    assert main(["convert", str(src), "--from", "euroc", "--to", "parquet", "--out-convention",
+                 "jpl", "-o", str(jpl), "-q"]) == 0
+    stored = qio.read_parquet(jpl).q
+    assert np.allclose(stored[:, 1:], -log.q[:, 1:], atol=0) and np.array_equal(stored[:, 0], log.q[:, 0])
+    back = tmp_path / "back.csv"
+    assert main(["convert", str(jpl), "--to", "euroc", "-o", str(back), "-q"]) == 0
+    assert back.read_bytes() == src.read_bytes()
+
+
+@pytest.mark.parametrize("rep", ["euler:ZYX:deg", "matrix", "rotvec", "mrp"])
+def test_other_representations(tmp_path, rep):
+    log = _log()
+    src = tmp_path / "in.csv"
+    qio.write(src, "euroc", log)
+    pqf = tmp_path / "r.parquet"
+    assert main(["convert", str(src), "--from", "euroc", "--to", "parquet", "--repr", rep,
+                 "-o", str(pqf), "-q"]) == 0
+    csv = tmp_path / "r.csv"
+    assert main(["convert", str(src), "--from", "euroc", "--to", "csv", "--repr", rep,
+                 "--out-time-unit", "ns", "-o", str(csv), "-q"]) == 0
+    table = pq.read_table(pqf)
+    want = np.loadtxt(csv, delimiter=",", skiprows=1)
+    names = table.column_names[4:]
+    assert np.array_equal(np.stack([table.column(c).to_numpy() for c in names], 1), want[:, 1:])
+    back = qio.read_parquet(pqf)
+    d = np.abs(np.sum(back.q * log.q, axis=1))
+    assert np.all(d > 1 - 1e-12)
+
+
+def test_bad_parquet(tmp_path):
+    bad = tmp_path / "bad.parquet"
+    bad.write_bytes(b"PAR1 not really")
+    with pytest.raises(qio.LogFormatError, match="bad.parquet"):
+        qio.read_parquet(bad)
