@@ -10,7 +10,7 @@ from rosbags.highlevel import AnyReader
 from rosbags.rosbag1 import Writer as Writer1
 from rosbags.rosbag2 import StoragePlugin
 from rosbags.rosbag2 import Writer as Writer2
-from rosbags.typesys import Stores, get_typestore
+from rosbags.typesys import Stores, get_types_from_msg, get_typestore
 
 STORAGES = ("ros1", "sqlite3", "mcap")
 TYPES = (
@@ -25,7 +25,11 @@ T0 = 1_700_000_000
 
 
 def typestore(storage):
-    return get_typestore(Stores.ROS1_NOETIC if storage == "ros1" else Stores.ROS2_HUMBLE)
+    ts = get_typestore(Stores.ROS1_NOETIC if storage == "ros1" else Stores.ROS2_HUMBLE)
+    if "tf2_msgs/msg/TFMessage" not in ts.types:
+        text = "geometry_msgs/TransformStamped[] transforms"
+        ts.register(get_types_from_msg(text, "tf2_msgs/msg/TFMessage"))
+    return ts
 
 
 class Msgs:

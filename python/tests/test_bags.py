@@ -122,7 +122,7 @@ def test_corrupt_ros1_record(tmp_path):
 def test_to_rosbag_round_trips(tmp_path, storage):
     t, q, p = random_log(N, 7)
     src = tmp_path / "in.csv"
-    qio.write(src, "euroc", qio.Log(t=t, q=q, p=p))
+    qio.write(str(src), "euroc", qio.Log(t=t, q=q, p=p))
     out = tmp_path / ("out.bag" if storage == "ros1" else "out")
     argv = ["convert", str(src), "--from", "euroc", "--to", "rosbag", "-o", str(out), "-q"]
     if storage != "ros1":

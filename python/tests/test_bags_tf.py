@@ -44,6 +44,9 @@ def _tf_bag(tmp_path, storage):
 def _at(edge, t):
     """An edge at times t by hand: scipy Slerp and linear positions."""
     te, r, p = edge
+    # Times relative to the first stamp: int64 ns near 1.7e18 are not exact as float64.
+    te = (te - T0 * S).astype(float)
+    t = (np.asarray(t, np.int64) - T0 * S).astype(float)
     rot = Slerp(te, r)(t)
     pos = np.stack([np.interp(t, te, p[:, k]) for k in range(3)], axis=1)
     return rot, pos
@@ -80,7 +83,7 @@ def test_tf_chain_through_the_tree(tmp_path, storage):
     want_t = np.unique(np.concatenate([t1, t2]))
     want_t = want_t[(want_t >= lo) & (want_t <= hi)]
     assert np.array_equal(log.t, want_t)
-    tt = want_t.astype(float)
+    tt = want_t
     m_o = _at(edges[("map", "odom")], tt)
     o_b = _at(edges[("odom", "base_link")], tt)
     (rs, ps) = static[("base_link", "camera")]
@@ -88,7 +91,7 @@ def test_tf_chain_through_the_tree(tmp_path, storage):
     _check(log, *chain)
     # Up and down the tree: camera <- odom is the inverse of odom <- camera.
     inv = qio.read_rosbag(path, tf="camera:odom")
-    _check(inv, *_inverse(_compose(_at(edges[("odom", "base_link")], inv.t.astype(float)), (rs, ps))))
+    _check(inv, *_inverse(_compose(_at(edges[("odom", "base_link")], inv.t), (rs, ps))))
 
 
 def test_tf_errors(tmp_path):

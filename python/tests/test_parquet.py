@@ -38,7 +38,7 @@ def test_api_round_trip_and_columns(tmp_path):
 def test_cli_round_trip_exact(tmp_path):
     log = _log()
     src = tmp_path / "in.csv"
-    qio.write(src, "euroc", log)
+    qio.write(str(src), "euroc", log)
     pqf = tmp_path / "out.parquet"
     assert main(["convert", str(src), "--from", "euroc", "--to", "parquet", "--out-order", "xyzw",
                  "-o", str(pqf), "-q"]) == 0
@@ -50,7 +50,7 @@ def test_cli_round_trip_exact(tmp_path):
 def test_conventions_are_read_back(tmp_path):
     log = _log()
     src = tmp_path / "in.csv"
-    qio.write(src, "euroc", log)
+    qio.write(str(src), "euroc", log)
     jpl = tmp_path / "jpl.parquet"
     assert main(["convert", str(src), "--from", "euroc", "--to", "parquet", "--out-convention",
                  "jpl", "-o", str(jpl), "-q"]) == 0
@@ -65,7 +65,7 @@ def test_conventions_are_read_back(tmp_path):
 def test_other_representations(tmp_path, rep):
     log = _log()
     src = tmp_path / "in.csv"
-    qio.write(src, "euroc", log)
+    qio.write(str(src), "euroc", log)
     pqf = tmp_path / "r.parquet"
     assert main(["convert", str(src), "--from", "euroc", "--to", "parquet", "--repr", rep,
                  "-o", str(pqf), "-q"]) == 0

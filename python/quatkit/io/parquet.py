@@ -113,16 +113,17 @@ def _to_quat(rep: str, v: np.ndarray) -> np.ndarray:
 
 def read_parquet_meta(path) -> Tuple[Log, dict]:
     """(the log as :func:`read_parquet` gives it, the conventions stored in the file)."""
-    _pa()
+    pa = _pa()
     import pyarrow.parquet as pq
 
     path = os.fspath(path)
+    if not os.path.exists(path):
+        raise FileNotFoundError(f"{path}: no such file")
     try:
         table = pq.read_table(path)
-    except OSError as e:
-        if not os.path.exists(path):
-            raise FileNotFoundError(f"{path}: no such file") from None
-        raise LogFormatError(f"{path}: not a readable Parquet file ({e})") from None
+    except (OSError, pa.ArrowException) as e:
+        why = str(e).split(". ")[-2] if ". " in str(e) else str(e)
+        raise LogFormatError(f"{path}: not a readable Parquet file ({why})") from None
     raw = (table.schema.metadata or {}).get(META_KEY)
     meta = json.loads(raw) if raw else {"repr": "quat:wxyz"}
     rep = meta.get("repr", "quat:wxyz")
