@@ -29,7 +29,11 @@ def make_log(n, seed=1):
     import quatkit.io as qio
 
     rng = np.random.default_rng(seed)
-    t = 1_700_000_000_000_000_000 + np.arange(n, dtype=np.int64) * 4_000_000 + rng.integers(0, 1000, n)
+    t = (
+        1_700_000_000_000_000_000
+        + np.arange(n, dtype=np.int64) * 4_000_000
+        + rng.integers(0, 1000, n)
+    )
     q = rng.normal(size=(n, 4))
     q /= np.linalg.norm(q, axis=1, keepdims=True)
     return qio.Log(t=t, q=q, p=rng.normal(size=(n, 3)))
@@ -60,7 +64,9 @@ def main():
             qio.write_rosbag(bag, log, storage=None if kind == "ros1" else "mcap")
             t_write = time.perf_counter() - t0
             out = os.path.join(tmp, f"{kind}.tum")
-            t_q = timed(quatkit + ["convert", bag, "--topic", "/pose", "--to", "tum", "-o", out, "-q"])
+            t_q = timed(
+                quatkit + ["convert", bag, "--topic", "/pose", "--to", "tum", "-o", out, "-q"]
+            )
             back = qio.read(out, "tum")
             assert np.array_equal(back.t, log.t) and np.array_equal(back.q, log.q)
             row = dict(kind=kind, write=t_write, quatkit=t_q, evo=None)
@@ -69,6 +75,9 @@ def main():
                 os.mkdir(evo_dir)
                 sub = "bag" if kind == "ros1" else "bag2"
                 row["evo"] = timed([evo_traj, sub, bag, "/pose", "--save_as_tum"], cwd=evo_dir)
+                (tum,) = [f for f in os.listdir(evo_dir) if f.endswith(".tum")]
+                evo_t = np.loadtxt(os.path.join(evo_dir, tum), usecols=0)
+                assert len(evo_t) == a.rows, "evo wrote every pose"
             lines.append(row)
             print(row, file=sys.stderr)
     cpu = platform.processor() or platform.machine()

@@ -71,7 +71,9 @@ class Msgs:
         return self.T["geometry_msgs/msg/TransformStamped"](
             header=self.header(t, parent),
             child_frame_id=child,
-            transform=Tr(translation=self.vec("geometry_msgs/msg/Vector3", p), rotation=self.quat(q)),
+            transform=Tr(
+                translation=self.vec("geometry_msgs/msg/Vector3", p), rotation=self.quat(q)
+            ),
         )
 
     def make(self, typ, t, q, p, frame="map", imu_cov0=0.01):
@@ -88,9 +90,7 @@ class Msgs:
         if typ.endswith("/Odometry"):
             V = "geometry_msgs/msg/Vector3"
             tw = T["geometry_msgs/msg/Twist"](linear=self.vec(V, p), angular=self.vec(V, p))
-            twc = T["geometry_msgs/msg/TwistWithCovariance"](
-                twist=tw, covariance=np.zeros(36)
-            )
+            twc = T["geometry_msgs/msg/TwistWithCovariance"](twist=tw, covariance=np.zeros(36))
             return T[typ](header=h, child_frame_id="base_link", pose=self.pose_cov(q, p), twist=twc)
         if typ.endswith("/Imu"):
             V = "geometry_msgs/msg/Vector3"
@@ -121,18 +121,23 @@ def bag_path(tmp, storage, name="bag"):
     return Path(tmp) / (f"{name}.bag" if storage == "ros1" else name)
 
 
-def write_bag(path, storage, topics):
-    """``topics``: ``[(topic, msgtype, [(bag_time_ns, msg), ...])]``."""
+def write_bag(path, storage, topics, compression=None):
+    """``topics``: ``[(topic, msgtype, [(bag_time_ns, msg), ...])]``; ``compression`` (ROS 1):
+    None, ``"BZ2"`` or ``"LZ4"``."""
     ts = typestore(storage)
     if storage == "ros1":
         w = Writer1(path)
+        if compression:
+            w.set_compression(Writer1.CompressionFormat[compression])
         ser = ts.serialize_ros1
     else:
         plugin = StoragePlugin.MCAP if storage == "mcap" else StoragePlugin.SQLITE3
         w = Writer2(path, version=9, storage_plugin=plugin)
         ser = ts.serialize_cdr
     with w:
-        conns = [(w.add_connection(topic, typ, typestore=ts), typ, msgs) for topic, typ, msgs in topics]
+        conns = [
+            (w.add_connection(topic, typ, typestore=ts), typ, msgs) for topic, typ, msgs in topics
+        ]
         rows = sorted(
             ((bt, k, i) for k, (_, _, msgs) in enumerate(conns) for i, (bt, _) in enumerate(msgs)),
         )

@@ -9,8 +9,6 @@ import pytest
 pytest.importorskip("rosbags")
 
 import quatkit.io as qio  # noqa: E402
-from quatkit.cli import main  # noqa: E402
-
 from bagmaker import (  # noqa: E402
     STORAGES,
     TYPES,
@@ -22,6 +20,7 @@ from bagmaker import (  # noqa: E402
     typestore,
     write_bag,
 )
+from quatkit.cli import main  # noqa: E402
 
 EPS = np.finfo(float).eps
 N = 40
@@ -37,10 +36,20 @@ def _typed_bag(tmp_path, storage, typ, imu_cov0=0.01):
     t, q, p = random_log(N, hash(typ) % 1000)
     ms = Msgs(typestore(storage))
     bag_t = t + 12345  # receive time, after the stamp
-    msgs = [(int(b), ms.make(typ, int(ti), qi, pi, imu_cov0=imu_cov0)) for b, ti, qi, pi in zip(bag_t, t, q, p)]
-    other = [(int(b) + 1, ms.make("geometry_msgs/msg/QuaternionStamped", int(b), qi, pi)) for b, qi, pi in zip(bag_t[:3], q, p)]
+    msgs = [
+        (int(b), ms.make(typ, int(ti), qi, pi, imu_cov0=imu_cov0))
+        for b, ti, qi, pi in zip(bag_t, t, q, p)
+    ]
+    other = [
+        (int(b) + 1, ms.make("geometry_msgs/msg/QuaternionStamped", int(b), qi, pi))
+        for b, qi, pi in zip(bag_t[:3], q, p)
+    ]
     path = bag_path(tmp_path, storage)
-    write_bag(path, storage, [("/data", typ, msgs), ("/other", "geometry_msgs/msg/QuaternionStamped", other)])
+    write_bag(
+        path,
+        storage,
+        [("/data", typ, msgs), ("/other", "geometry_msgs/msg/QuaternionStamped", other)],
+    )
     return path
 
 
@@ -66,11 +75,24 @@ def test_every_type_matches_rosbags(tmp_path, storage, typ):
         assert np.array_equal(qio.read_rosbag(path / mcap, topic="/data").q, want)
 
 
+@pytest.mark.parametrize("compression", ["BZ2", "LZ4"])
+def test_compressed_ros1_chunks(tmp_path, compression):
+    t, q, p = random_log(N, 11)
+    ms = Msgs(typestore("ros1"))
+    typ = "geometry_msgs/msg/PoseStamped"
+    msgs = [(int(ti), ms.make(typ, int(ti), qi, pi)) for ti, qi, pi in zip(t, q, p)]
+    path = write_bag(bag_path(tmp_path, "ros1"), "ros1", [("/p", typ, msgs)], compression)
+    log = qio.read_rosbag(path)
+    assert np.array_equal(log.t, t) and np.array_equal(log.q, q) and np.array_equal(log.p, p)
+
+
 def test_imu_without_orientation_is_invalid(tmp_path):
     path = _typed_bag(tmp_path, "ros1", "sensor_msgs/msg/Imu", imu_cov0=-1.0)
     assert np.isnan(qio.read_rosbag(path, topic="/data").q).all()
     out = tmp_path / "imu.tum"
-    assert main(["convert", str(path), "--topic", "/data", "--to", "tum", "-o", str(out), "-q"]) == 2
+    assert (
+        main(["convert", str(path), "--topic", "/data", "--to", "tum", "-o", str(out), "-q"]) == 2
+    )
     assert not out.exists()
 
 
@@ -97,7 +119,11 @@ def test_unknown_topic_lists_the_topics(tmp_path):
 @pytest.mark.parametrize("storage", STORAGES)
 def test_truncated_bag_is_an_error_and_nothing_is_written(tmp_path, storage):
     path = _typed_bag(tmp_path, storage, "geometry_msgs/msg/PoseStamped")
-    files = [path] if storage == "ros1" else [path / f for f in os.listdir(path) if not f.endswith(".yaml")]
+    files = (
+        [path]
+        if storage == "ros1"
+        else [path / f for f in os.listdir(path) if not f.endswith(".yaml")]
+    )
     for f in files:
         data = f.read_bytes()
         f.write_bytes(data[: len(data) * 2 // 3])
@@ -105,7 +131,9 @@ def test_truncated_bag_is_an_error_and_nothing_is_written(tmp_path, storage):
         qio.read_rosbag(path, topic="/data")
     assert str(files[0]) in str(e.value)
     out = tmp_path / "out.tum"
-    assert main(["convert", str(path), "--topic", "/data", "--to", "tum", "-o", str(out), "-q"]) == 2
+    assert (
+        main(["convert", str(path), "--topic", "/data", "--to", "tum", "-o", str(out), "-q"]) == 2
+    )
     assert not out.exists()
 
 
@@ -144,7 +172,10 @@ def test_other_types_through_rosbags(tmp_path):
     ms = Msgs(typestore("ros1"))
     T = ms.T
     t, q, _ = random_log(5, 3)
-    msgs = [(int(ti), T["geometry_msgs/msg/Quaternion"](x=qi[1], y=qi[2], z=qi[3], w=qi[0])) for ti, qi in zip(t, q)]
+    msgs = [
+        (int(ti), T["geometry_msgs/msg/Quaternion"](x=qi[1], y=qi[2], z=qi[3], w=qi[0]))
+        for ti, qi in zip(t, q)
+    ]
     path = bag_path(tmp_path, "ros1")
     write_bag(path, "ros1", [("/q", "geometry_msgs/msg/Quaternion", msgs)])
     log = qio.read_rosbag(path, topic="/q")

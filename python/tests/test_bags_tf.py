@@ -1,14 +1,12 @@
-"""tf chains of a bag composed through the tree, checked against composing them by hand with scipy."""
+"""tf chains of a bag composed through the tree, checked against composing by hand with scipy."""
 
 import numpy as np
 import pytest
 
 pytest.importorskip("rosbags")
-from scipy.spatial.transform import Rotation, Slerp  # noqa: E402
-
 import quatkit.io as qio  # noqa: E402
-
 from bagmaker import STORAGES, T0, Msgs, bag_path, typestore, write_bag  # noqa: E402
+from scipy.spatial.transform import Rotation, Slerp  # noqa: E402
 
 S = 1_000_000_000
 
@@ -28,16 +26,32 @@ def _tf_bag(tmp_path, storage):
         ("map", "odom"): _edge(rng, 12, T0 * S, S // 10),
         ("odom", "base_link"): _edge(rng, 30, T0 * S + 7_000_000, S // 25),
     }
-    static = {("base_link", "camera"): (Rotation.from_rotvec([0.1, -0.4, 1.2]), np.array([0.2, 0.0, 0.5]))}
+    static = {
+        ("base_link", "camera"): (Rotation.from_rotvec([0.1, -0.4, 1.2]), np.array([0.2, 0.0, 0.5]))
+    }
     tf, tf_static = [], []
     for (a, b), (t, r, p) in edges.items():
         for ti, qi, pi in zip(t, r.as_quat(scalar_first=True), p):
-            tf.append((int(ti), T["tf2_msgs/msg/TFMessage"](transforms=[ms.transform(int(ti), a, b, qi, pi)])))
+            tf.append(
+                (
+                    int(ti),
+                    T["tf2_msgs/msg/TFMessage"](transforms=[ms.transform(int(ti), a, b, qi, pi)]),
+                )
+            )
     for (a, b), (r, p) in static.items():
-        msg = T["tf2_msgs/msg/TFMessage"](transforms=[ms.transform(T0 * S, a, b, r.as_quat(scalar_first=True), p)])
+        msg = T["tf2_msgs/msg/TFMessage"](
+            transforms=[ms.transform(T0 * S, a, b, r.as_quat(scalar_first=True), p)]
+        )
         tf_static.append((T0 * S, msg))
     path = bag_path(tmp_path, storage)
-    write_bag(path, storage, [("/tf", "tf2_msgs/msg/TFMessage", tf), ("/tf_static", "tf2_msgs/msg/TFMessage", tf_static)])
+    write_bag(
+        path,
+        storage,
+        [
+            ("/tf", "tf2_msgs/msg/TFMessage", tf),
+            ("/tf_static", "tf2_msgs/msg/TFMessage", tf_static),
+        ],
+    )
     return path, edges, static
 
 
@@ -96,7 +110,10 @@ def test_tf_chain_through_the_tree(tmp_path, storage):
 
 def test_tf_errors(tmp_path):
     path, _, _ = _tf_bag(tmp_path, "ros1")
-    with pytest.raises(qio.LogFormatError, match="frame \"nowhere\" is not in the tf tree; frames: base_link, camera, map, odom"):
+    with pytest.raises(
+        qio.LogFormatError,
+        match='frame "nowhere" is not in the tf tree; frames: base_link, camera, map, odom',
+    ):
         qio.read_rosbag(path, tf="map:nowhere")
     with pytest.raises(ValueError, match="PARENT:CHILD"):
         qio.read_rosbag(path, tf="map")

@@ -7,9 +7,12 @@ import pytest
 
 pa = pytest.importorskip("pyarrow")
 import pyarrow.parquet as pq  # noqa: E402
-
 import quatkit.io as qio  # noqa: E402
 from quatkit.cli import main  # noqa: E402
+
+
+def run(*argv):
+    return main([str(a) for a in argv])
 
 
 def _log(n=50, seed=1):
@@ -28,8 +31,13 @@ def test_api_round_trip_and_columns(tmp_path):
     assert table.column_names == ["t", "px", "py", "pz", "qx", "qy", "qz", "qw"]
     assert table.schema.field("t").type == pa.int64()
     meta = json.loads(table.schema.metadata[b"quatkit"])
-    assert meta == {"repr": "quat:xyzw", "convention": "hamilton", "direction": "body->world",
-                    "frames": "ENU/FLU", "time": "int64 ns"}
+    assert meta == {
+        "repr": "quat:xyzw",
+        "convention": "hamilton",
+        "direction": "body->world",
+        "frames": "ENU/FLU",
+        "time": "int64 ns",
+    }
     back = qio.read_parquet(path)
     assert np.array_equal(back.t, log.t) and np.array_equal(back.q, log.q)
     assert np.array_equal(back.p, log.p)
@@ -40,10 +48,24 @@ def test_cli_round_trip_exact(tmp_path):
     src = tmp_path / "in.csv"
     qio.write(str(src), "euroc", log)
     pqf = tmp_path / "out.parquet"
-    assert main(["convert", str(src), "--from", "euroc", "--to", "parquet", "--out-order", "xyzw",
-                 "-o", str(pqf), "-q"]) == 0
+    assert (
+        run(
+            "convert",
+            src,
+            "--from",
+            "euroc",
+            "--to",
+            "parquet",
+            "--out-order",
+            "xyzw",
+            "-o",
+            pqf,
+            "-q",
+        )
+        == 0
+    )
     again = tmp_path / "again.csv"
-    assert main(["convert", str(pqf), "--to", "euroc", "-o", str(again), "-q"]) == 0
+    assert run("convert", pqf, "--to", "euroc", "-o", again, "-q") == 0
     assert again.read_bytes() == src.read_bytes()
 
 
@@ -52,12 +74,27 @@ def test_conventions_are_read_back(tmp_path):
     src = tmp_path / "in.csv"
     qio.write(str(src), "euroc", log)
     jpl = tmp_path / "jpl.parquet"
-    assert main(["convert", str(src), "--from", "euroc", "--to", "parquet", "--out-convention",
-                 "jpl", "-o", str(jpl), "-q"]) == 0
+    assert (
+        run(
+            "convert",
+            src,
+            "--from",
+            "euroc",
+            "--to",
+            "parquet",
+            "--out-convention",
+            "jpl",
+            "-o",
+            jpl,
+            "-q",
+        )
+        == 0
+    )
     stored = qio.read_parquet(jpl).q
-    assert np.allclose(stored[:, 1:], -log.q[:, 1:], atol=0) and np.array_equal(stored[:, 0], log.q[:, 0])
+    assert np.array_equal(stored[:, 1:], -log.q[:, 1:])
+    assert np.array_equal(stored[:, 0], log.q[:, 0])
     back = tmp_path / "back.csv"
-    assert main(["convert", str(jpl), "--to", "euroc", "-o", str(back), "-q"]) == 0
+    assert run("convert", jpl, "--to", "euroc", "-o", back, "-q") == 0
     assert back.read_bytes() == src.read_bytes()
 
 
@@ -67,11 +104,10 @@ def test_other_representations(tmp_path, rep):
     src = tmp_path / "in.csv"
     qio.write(str(src), "euroc", log)
     pqf = tmp_path / "r.parquet"
-    assert main(["convert", str(src), "--from", "euroc", "--to", "parquet", "--repr", rep,
-                 "-o", str(pqf), "-q"]) == 0
+    base = ("convert", src, "--from", "euroc", "--repr", rep, "-q")
+    assert run(*base, "--to", "parquet", "-o", pqf) == 0
     csv = tmp_path / "r.csv"
-    assert main(["convert", str(src), "--from", "euroc", "--to", "csv", "--repr", rep,
-                 "--out-time-unit", "ns", "-o", str(csv), "-q"]) == 0
+    assert run(*base, "--to", "csv", "--out-time-unit", "ns", "-o", csv) == 0
     table = pq.read_table(pqf)
     want = np.loadtxt(csv, delimiter=",", skiprows=1)
     names = table.column_names[4:]

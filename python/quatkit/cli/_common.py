@@ -24,7 +24,9 @@ def note(args, msg: str) -> None:
 
 def guess_format(path: str):
     low = path.lower()
-    if low.endswith((".bag", ".mcap", ".db3")) or os.path.isfile(os.path.join(path, "metadata.yaml")):
+    if low.endswith((".bag", ".mcap", ".db3")) or os.path.isfile(
+        os.path.join(path, "metadata.yaml")
+    ):
         return "rosbag"
     if low.endswith(".parquet"):
         return "parquet"

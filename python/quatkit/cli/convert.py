@@ -6,8 +6,8 @@ import os
 import sys
 
 from .. import _quatkit as _rs
-from . import _bags
 from ..io.formats import FORMAT_DEFAULTS, read, read_ulog
+from . import _bags
 from ._common import CliError, Progress, meaning_opts, note, reader_kwargs, reader_opts, src_format
 
 

@@ -3,8 +3,8 @@
 from __future__ import annotations
 
 from .. import _quatkit as _rs
-from . import _bags
 from ..io.formats import FORMAT_DEFAULTS, format_time_scalar, read_ulog
+from . import _bags
 from ._common import meaning_opts, reader_opts, src_format
 
 

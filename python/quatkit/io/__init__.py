@@ -4,10 +4,12 @@ Formats: ``tum``, ``euroc``, ``kitti`` (+ a times file), ``px4`` (ulog2csv ``veh
 ``ulog`` (through pyulog, the optional ``quatkit[ulog]``), ``csv`` (any header, columns mapped by
 name), ``rosbag`` (ROS 1 bags, ROS 2 bags and MCAP files, decoded in Rust: :func:`read_rosbag`,
 :func:`write_rosbag`, :func:`topics`) and ``parquet`` (pyarrow, the optional ``quatkit[parquet]``:
-:func:`read_parquet`, :func:`write_parquet`). Times are int64 nanoseconds end to end, parsed from their decimal text without a float
-round trip and written back as the shortest exact decimal; floats are parsed correctly rounded and
-written as the shortest string that reads back to the same number. Files are read in blocks of
-8 MiB (a longer line is an error naming it) and written atomically.
+:func:`read_parquet`, :func:`write_parquet`).
+
+Times are int64 nanoseconds end to end, parsed from their decimal text without a float round trip
+and written back as the shortest exact decimal; floats are parsed correctly rounded and written as
+the shortest string that reads back to the same number. Files are read in blocks of 8 MiB (a longer
+line is an error naming it) and written atomically.
 
 >>> import quatkit.io as qio
 >>> log = qio.read(qio.sample_path(), "tum")            # the bundled sample log

@@ -53,7 +53,7 @@ def _fallback(path, topic, stamp) -> Log:
     from rosbags.highlevel import AnyReader
     from rosbags.typesys import Stores, get_typestore
 
-    t, q, p = [], [], []
+    t, q = [], []
     with AnyReader([Path(path)], default_typestore=get_typestore(Stores.ROS2_HUMBLE)) as r:
         conns = [c for c in r.connections if c.topic == topic]
         for c, bag_t, raw in r.messages(connections=conns):

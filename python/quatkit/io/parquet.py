@@ -1,4 +1,4 @@
-"""Parquet orientation logs, for pandas, polars and DuckDB (pyarrow: the optional ``quatkit[parquet]``).
+"""Parquet orientation logs for pandas, polars and DuckDB (pyarrow: ``quatkit[parquet]``).
 
 Why pyarrow and not the Rust arrow/parquet crates: a Parquet log is read or written whole as
 columns, which is what pyarrow does at disk speed in C++; the crates would add a large
