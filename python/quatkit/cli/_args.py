@@ -69,7 +69,8 @@ def _add_input(p, with_times=True):
         "--from",
         dest="src",
         choices=FORMATS,
-        help="input format (default: from the extension, .ulg/.tum)",
+        help="input format (default: from the extension, .ulg/.tum/.bag/.mcap/.db3/.parquet, "
+        "or a ROS 2 bag folder)",
     )
     if with_times:
         p.add_argument("--times", help="KITTI: the times file (seconds, one per line)")

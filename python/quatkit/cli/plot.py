@@ -10,6 +10,7 @@ import numpy as np
 
 from .. import _quatkit as _rs
 from ..io.formats import read, read_ulog
+from . import _bags
 from ._common import CliError, reader_kwargs, src_format
 from .info import gap_ns
 
@@ -33,6 +34,9 @@ def plot(args) -> int:
     fmt = src_format(args)
     if fmt == "ulog":
         t_ns, q, reset = read_ulog(args.input, args.topic, args.instance)
+    elif fmt in _bags.LOADED:
+        log = _bags.load(args, fmt)[0]
+        t_ns, q, reset = log.t, log.q, None
     else:
         log = read(args.input, fmt, **reader_kwargs(args))
         t_ns, reset = log.t, log.reset
