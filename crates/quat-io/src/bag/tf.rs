@@ -167,3 +167,63 @@ impl Tree {
         Ok((stamps, q, p))
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::bag::decode::Sample;
+
+    fn tr(parent: &str, child: &str, t: i64, q: Quat<f64>, p: [f64; 3]) -> Transform {
+        Transform {
+            parent: parent.into(),
+            child: child.into(),
+            sample: Sample {
+                stamp: t,
+                q: [q.w, q.x, q.y, q.z],
+                p: Some(p),
+            },
+        }
+    }
+
+    #[test]
+    fn chain_static_dynamic_and_interpolation() {
+        let z = |a: f64| Quat::from_axis_angle([0.0, 0.0, 1.0], a);
+        let mut tree = Tree::default();
+        tree.add(tr("map", "odom", 0, z(0.0), [1.0, 0.0, 0.0]), 0, false)
+            .unwrap();
+        tree.add(tr("map", "odom", 100, z(1.0), [3.0, 0.0, 0.0]), 100, false)
+            .unwrap();
+        let cam = Rigid::new(z(0.5), [0.0, 1.0, 0.0]);
+        tree.add(tr("odom", "cam", 7, cam.rotation, cam.translation), 7, true)
+            .unwrap();
+        let (t, q, p) = tree.lookup("map", "cam").unwrap();
+        assert_eq!(t, vec![0, 100]);
+        let want = Rigid::new(z(1.0), [3.0, 0.0, 0.0]) * cam;
+        let got = Quat::from_wxyz(q[1]);
+        assert!(got.angle_between(want.rotation) < 1e-15);
+        assert!((p[1][0] - want.translation[0]).abs() < 1e-15);
+        // Interpolated: a second dynamic edge with a sample at t = 50.
+        let mut tree = Tree::default();
+        for (t, a) in [(0, 0.0), (100, 1.0)] {
+            tree.add(tr("map", "odom", t, z(a), [0.0; 3]), t, false)
+                .unwrap();
+        }
+        for t in [0, 50, 100] {
+            tree.add(tr("odom", "base", t, z(0.0), [0.0; 3]), t, false)
+                .unwrap();
+        }
+        let (t, q, _) = tree.lookup("map", "base").unwrap();
+        assert_eq!(t, vec![0, 50, 100]);
+        assert!(Quat::from_wxyz(q[1]).angle_between(z(0.5)) < 1e-15);
+        let e = tree_with_two_parents();
+        assert!(e.contains("two parents"), "{e}");
+    }
+
+    fn tree_with_two_parents() -> String {
+        let mut tree = Tree::default();
+        tree.add(tr("a", "c", 0, Quat::IDENTITY, [0.0; 3]), 0, false)
+            .unwrap();
+        tree.add(tr("b", "c", 0, Quat::IDENTITY, [0.0; 3]), 0, false)
+            .unwrap_err()
+    }
+}
