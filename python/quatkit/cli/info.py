@@ -64,6 +64,7 @@ def info(args) -> int:
     if fmt == "rosbag":
         _bags.print_topics(args.input)
         if args.topic is None and args.tf is None and _bags.decoded_topics(args.input) != 1:
+            print("give --topic TOPIC (or --tf PARENT:CHILD) for the statistics of one")
             return 0
     r = report(statistics(args, fmt), fmt)
     w = max(len(k) for k in r)

@@ -16,21 +16,52 @@ use std::io::Read;
 
 const MAGIC: &[u8] = b"#ROSBAG V2.0\n";
 
-/// The fields of a record header (or of a connection's data).
-fn fields(mut b: &[u8]) -> Option<HashMap<&[u8], &[u8]>> {
-    let mut out = HashMap::new();
-    while !b.is_empty() {
-        let n = u32::from_le_bytes(b.get(..4)?.try_into().ok()?) as usize;
-        let f = b.get(4..4 + n)?;
-        let eq = f.iter().position(|&c| c == b'=')?;
-        out.insert(&f[..eq], &f[eq + 1..]);
-        b = &b[4 + n..];
+/// The `len u32, name=value` fields of a record header (or of a connection's data), parsed as
+/// they are looked up: no allocation per record. An item is `None` where the fields are corrupt.
+struct Fields<'a>(&'a [u8]);
+
+impl<'a> Iterator for Fields<'a> {
+    type Item = Option<(&'a [u8], &'a [u8])>;
+
+    fn next(&mut self) -> Option<Self::Item> {
+        if self.0.is_empty() {
+            return None;
+        }
+        let b = self.0;
+        let field = b.get(..4).and_then(|w| {
+            let n = u32::from_le_bytes(w.try_into().ok()?) as usize;
+            let f = b.get(4..4 + n)?;
+            let eq = f.iter().position(|&c| c == b'=')?;
+            Some((&f[..eq], &f[eq + 1..], 4 + n))
+        });
+        Some(match field {
+            Some((k, v, len)) => {
+                self.0 = &b[len..];
+                Some((k, v))
+            }
+            None => {
+                self.0 = &[];
+                None
+            }
+        })
     }
-    Some(out)
 }
 
-fn u32_of(v: Option<&&[u8]>) -> Option<u32> {
-    Some(u32::from_le_bytes((*v?).try_into().ok()?))
+/// Whether `b` is a well-formed list of fields.
+fn valid(b: &[u8]) -> bool {
+    Fields(b).all(|f| f.is_some())
+}
+
+/// The value of field `name`.
+fn get<'a>(b: &'a [u8], name: &[u8]) -> Option<&'a [u8]> {
+    Fields(b)
+        .flatten()
+        .find(|(k, _)| *k == name)
+        .map(|(_, v)| v)
+}
+
+fn u32_of(v: Option<&[u8]>) -> Option<u32> {
+    Some(u32::from_le_bytes(v?.try_into().ok()?))
 }
 
 /// Reads the bag at `path`, calling `visit` for every message in file order.
@@ -73,12 +104,15 @@ fn records(
         let body = b
             .get(start..start + dlen)
             .ok_or_else(|| bad("truncated record (the bag ends inside it)"))?;
-        let h = fields(header).ok_or_else(|| bad("corrupt record header"))?;
-        let op = h.get(&b"op"[..]).and_then(|v| v.first().copied());
+        if !valid(header) {
+            return Err(bad("corrupt record header"));
+        }
+        let h = |name: &[u8]| get(header, name);
+        let op = h(b"op").and_then(|v| v.first().copied());
         match op {
             Some(0x05) => {
-                let method = h.get(&b"compression"[..]).copied().unwrap_or(b"none");
-                let size = u32_of(h.get(&b"size"[..])).unwrap_or(0) as usize;
+                let method = h(b"compression").unwrap_or(b"none");
+                let size = u32_of(h(b"size")).unwrap_or(0) as usize;
                 let plain: Vec<u8>;
                 let inner: &[u8] = match method {
                     b"none" => body,
@@ -108,10 +142,12 @@ fn records(
                 records(path, inner, 0, conns, visit, at)?;
             }
             Some(0x07) => {
-                let id = u32_of(h.get(&b"conn"[..])).ok_or_else(|| bad("connection without id"))?;
-                let topic = h.get(&b"topic"[..]).copied().unwrap_or_default();
-                let d = fields(body).ok_or_else(|| bad("corrupt connection record"))?;
-                let typ = d.get(&b"type"[..]).copied().unwrap_or_default();
+                let id = u32_of(h(b"conn")).ok_or_else(|| bad("connection without id"))?;
+                let topic = h(b"topic").unwrap_or_default();
+                if !valid(body) {
+                    return Err(bad("corrupt connection record"));
+                }
+                let typ = get(body, b"type").unwrap_or_default();
                 conns.entry(id).or_insert_with(|| Conn {
                     topic: String::from_utf8_lossy(topic).into_owned(),
                     typ: normalise_type(&String::from_utf8_lossy(typ)),
@@ -119,9 +155,8 @@ fn records(
                 });
             }
             Some(0x02) => {
-                let id = u32_of(h.get(&b"conn"[..])).ok_or_else(|| bad("message without conn"))?;
-                let time = h
-                    .get(&b"time"[..])
+                let id = u32_of(h(b"conn")).ok_or_else(|| bad("message without conn"))?;
+                let time = h(b"time")
                     .filter(|v| v.len() == 8)
                     .ok_or_else(|| bad("message without time"))?;
                 let sec = i64::from(u32::from_le_bytes(time[..4].try_into().expect("4 bytes")));
@@ -134,9 +169,8 @@ fn records(
                 visit(conn, sec * 1_000_000_000 + nsec, body)?;
             }
             Some(0x03) => {
-                let index = h
-                    .get(&b"index_pos"[..])
-                    .and_then(|v| Some(u64::from_le_bytes((*v).try_into().ok()?)))
+                let index = h(b"index_pos")
+                    .and_then(|v| Some(u64::from_le_bytes(v.try_into().ok()?)))
                     .unwrap_or(0);
                 if index as usize >= b.len() {
                     return Err(bad(&format!(
