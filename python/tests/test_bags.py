@@ -180,3 +180,17 @@ def test_other_types_through_rosbags(tmp_path):
     write_bag(path, "ros1", [("/q", "geometry_msgs/msg/Quaternion", msgs)])
     log = qio.read_rosbag(path, topic="/q")
     assert np.array_equal(log.t, t) and np.array_equal(log.q, q)
+
+
+def test_without_rosbags_the_error_names_the_extra(tmp_path, monkeypatch):
+    import sys
+
+    path = _typed_bag(tmp_path, "ros1", "geometry_msgs/msg/PoseStamped")
+    for name in [m for m in sys.modules if m == "rosbags" or m.startswith("rosbags.")]:
+        monkeypatch.setitem(sys.modules, name, None)
+    monkeypatch.setitem(sys.modules, "rosbags", None)
+    t, q, p = random_log(3, 1)
+    with pytest.raises(ImportError, match=r"quatkit\[ros\]"):
+        qio.write_rosbag(tmp_path / "x.bag", qio.Log(t=t, q=q, p=p))
+    assert not (tmp_path / "x.bag").exists()
+    assert len(qio.read_rosbag(path, topic="/data")) == N  # the decoded types need no rosbags

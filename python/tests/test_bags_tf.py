@@ -119,3 +119,18 @@ def test_tf_errors(tmp_path):
         qio.read_rosbag(path, tf="map")
     only_static = qio.read_rosbag(path, tf="base_link:camera")
     assert len(only_static) == 1
+
+
+def test_tf_through_the_cli(tmp_path, capsys):
+    from quatkit.cli import main
+
+    path, _, _ = _tf_bag(tmp_path, "mcap")
+    out = tmp_path / "cam.tum"
+    assert (
+        main(["convert", str(path), "--tf", "map:camera", "--to", "tum", "-o", str(out), "-q"]) == 0
+    )
+    back = qio.read(str(out), "tum")
+    want = qio.read_rosbag(path, tf="map:camera")
+    assert np.array_equal(back.t, want.t) and np.array_equal(back.q, want.q)
+    assert main(["info", str(path), "--tf", "odom:base_link"]) == 0
+    assert "/tf_static" in capsys.readouterr().out
