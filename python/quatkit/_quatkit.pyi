@@ -41,6 +41,8 @@ __all__ = [
     "get_min_parallel_rows",
     "get_num_threads",
     "inverse",
+    "io_bag_read",
+    "io_bag_topics",
     "io_chunks",
     "io_convert",
     "io_convert_arrays",
@@ -72,6 +74,7 @@ __all__ = [
     "quat_to_matrix",
     "quat_to_mrp",
     "quat_to_rotvec",
+    "repr_columns",
     "resample",
     "rotate",
     "rotate_by_one",
@@ -243,12 +246,13 @@ def io_convert_arrays(
     name: str,
     t: _I,
     q: _F,
-    reset: Optional[_I],
     frames: Optional[str],
     opts: _Opts,
+    p: Optional[_F] = None,
+    reset: Optional[_I] = None,
     progress: _Progress = None,
 ) -> Dict[str, int]:
-    """Converts an in-memory log (a ULog topic, for one)."""
+    """Converts an in-memory log (a ULog topic, a bag topic, a Parquet file)."""
 
 def io_info(
     path: str, fmt: str, opts: _Opts, gimbal_deg: float = 0.5, gap_ns: Optional[int] = None
@@ -278,6 +282,17 @@ def parse_time(text: str, unit: str) -> int:
 
 def format_time(ns: int, unit: str) -> str:
     """int64 nanoseconds -> the shortest exact decimal in ``unit``."""
+
+def repr_columns(s: str) -> List[str]:
+    """The column names of a representation string (checks the grammar)."""
+
+def io_bag_topics(path: str) -> List[Dict[str, Any]]:
+    """The topics of a bag: topic, type, count, first and last stamp (ns), decoded in Rust."""
+
+def io_bag_read(
+    path: str, topic: Optional[str] = None, tf: Optional[str] = None, stamp: str = "header"
+) -> Dict[str, Any]:
+    """One topic (or the ``PARENT:CHILD`` transform of /tf) as arrays, as ``io_chunks`` gives."""
 
 def parse_repr(s: str) -> Tuple[str, Optional[str], bool, bool]:
     """``(kind, order or Euler sequence, degrees, unwrap)`` of a representation string."""

@@ -210,9 +210,8 @@ def test_a_one_gigabyte_line_is_refused_in_bounded_memory(tmp_path):
     feeder.join()
     err, rss_kb = r.stderr.strip().rsplit("\n", 1)
     assert r.returncode == 2
-    assert (
-        err
-        == f"quatkit: {fifo}:1: the line is longer than 8388608 bytes (the block size): is this a text log?"
+    assert err == f"quatkit: {fifo}:1: the line is longer than 8388608 bytes (the block size): " + (
+        "is this a text log?"
     )
     assert int(rss_kb) < 200_000 and time.perf_counter() - t0 < 30
     assert not (tmp_path / "o.csv").exists()

@@ -9,7 +9,7 @@ use pyo3::types::PyDict;
 use quat_io::{Chunk, Error, Layout, LogWriter, Reader, Repr, Rot, TimeUnit};
 
 /// A chunk as a dict of numpy arrays, moved without copying.
-fn chunk_dict<'py>(py: Python<'py>, c: Chunk) -> PyResult<Bound<'py, PyDict>> {
+pub(super) fn chunk_dict<'py>(py: Python<'py>, c: Chunk) -> PyResult<Bound<'py, PyDict>> {
     let d = PyDict::new(py);
     let n = c.len();
     d.set_item("t", PyArray1::from_vec(py, c.t))?;
@@ -223,6 +223,12 @@ pub(super) fn format_time(ns: i64, unit: &str) -> PyResult<String> {
     let mut s = Vec::new();
     quat_io::time::write_ns(ns, u, &mut s);
     Ok(String::from_utf8_lossy(&s).into_owned())
+}
+
+/// The column names of a representation string (checks the grammar).
+#[pyfunction]
+pub(super) fn repr_columns(s: &str) -> PyResult<Vec<String>> {
+    Ok(Repr::parse(s).map_err(PyValueError::new_err)?.columns())
 }
 
 /// A representation string parsed by quat-io's grammar (the one owner, for the API and the CLI):

@@ -17,6 +17,7 @@ use quat_io::pipeline::{self, Summary};
 use quat_io::{Chunk, Error, Format, Reader};
 use std::sync::Mutex;
 
+mod bags;
 mod files;
 mod options;
 
@@ -127,7 +128,12 @@ fn io_convert<'py>(
 }
 
 /// An in-memory log (`t` int64 ns, `q` (n, 4) float64 w x y z, optional `reset`) as chunks.
-fn array_chunks(t: &[i64], q: &[[f64; 4]], reset: Option<&[i64]>) -> Vec<quat_io::Result<Chunk>> {
+fn array_chunks(
+    t: &[i64],
+    q: &[[f64; 4]],
+    p: Option<&[[f64; 3]]>,
+    reset: Option<&[i64]>,
+) -> Vec<quat_io::Result<Chunk>> {
     (0..t.len())
         .step_by(ARRAY_CHUNK)
         .map(|a| {
@@ -137,10 +143,26 @@ fn array_chunks(t: &[i64], q: &[[f64; 4]], reset: Option<&[i64]>) -> Vec<quat_io
                 q[a..b].to_vec(),
                 (a as u64 + 1..b as u64 + 1).collect(),
             );
+            c.p = p.map(|p| p[a..b].to_vec());
             c.reset = reset.map(|r| r[a..b].to_vec());
             Ok(c)
         })
         .collect()
+}
+
+/// Positions `(n, 3)`, when given.
+fn position_rows<'a>(
+    p: &'a Option<PyReadonlyArray2<'_, f64>>,
+    n: usize,
+) -> PyResult<Option<&'a [[f64; 3]]>> {
+    match p {
+        Some(p) if p.shape() == [n, 3] => Ok(Some(p.as_slice()?.as_chunks::<3>().0)),
+        Some(p) => Err(PyValueError::new_err(format!(
+            "p must have shape ({n}, 3), got {:?}",
+            p.shape()
+        ))),
+        None => Ok(None),
+    }
 }
 
 fn quat_rows<'a>(q: &'a PyReadonlyArray2<'_, f64>, n: usize) -> PyResult<&'a [[f64; 4]]> {
@@ -155,25 +177,28 @@ fn quat_rows<'a>(q: &'a PyReadonlyArray2<'_, f64>, n: usize) -> PyResult<&'a [[f
 }
 
 /// Converts an in-memory log named `name` (a ULog topic read by pyulog, for example) in frames
-/// `frames` (None: unnamed).
+/// `frames` (None: unnamed): `t` int64 ns, `q` (n, 4) w x y z, positions `p` (n, 3) and PX4
+/// reset counters when the log has them.
 #[pyfunction]
-#[pyo3(signature = (name, t, q, reset, frames, opts, progress=None))]
+#[pyo3(signature = (name, t, q, frames, opts, p=None, reset=None, progress=None))]
 #[allow(clippy::too_many_arguments)]
 fn io_convert_arrays<'py>(
     py: Python<'py>,
     name: &str,
     t: PyReadonlyArray1<'py, i64>,
     q: PyReadonlyArray2<'py, f64>,
-    reset: Option<PyReadonlyArray1<'py, i64>>,
     frames: Option<&str>,
     opts: &Bound<'py, PyDict>,
+    p: Option<PyReadonlyArray2<'py, f64>>,
+    reset: Option<PyReadonlyArray1<'py, i64>>,
     progress: Option<Py<PyAny>>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let o = convert_options(&Opts(opts), Format::Csv, frames)?;
     let t = t.as_slice()?;
     let q = quat_rows(&q, t.len())?;
+    let p = position_rows(&p, t.len())?;
     let reset = reset.as_ref().map(|r| r.as_slice()).transpose()?;
-    let chunks = array_chunks(t, q, reset);
+    let chunks = array_chunks(t, q, p, reset);
     let cb = Callback {
         f: progress.as_ref(),
         err: Mutex::new(None),
@@ -242,7 +267,7 @@ fn io_info_arrays<'py>(
     let q = quat_rows(&q, t.len())?;
     let reset = reset.as_ref().map(|r| r.as_slice()).transpose()?;
     let m = input_meaning(&Opts(opts), None)?;
-    let chunks = array_chunks(t, q, reset);
+    let chunks = array_chunks(t, q, None, reset);
     let r = py.detach(|| info::info(chunks, &m, gimbal_deg, gap_ns));
     info_dict(py, &r.map_err(py_err)?)
 }
@@ -262,5 +287,7 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(files::parse_time, m)?)?;
     m.add_function(wrap_pyfunction!(files::format_time, m)?)?;
     m.add_function(wrap_pyfunction!(files::parse_repr, m)?)?;
+    m.add_function(wrap_pyfunction!(files::repr_columns, m)?)?;
+    bags::register(m)?;
     Ok(())
 }
