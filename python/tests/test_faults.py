@@ -34,6 +34,23 @@ def one_line_error(r, *fragments):
         assert f in lines[0], r.stderr
 
 
+def feed_fifo(path, parts):
+    """A thread writing ``parts`` (bytes) into the FIFO ``path`` until the reader stops."""
+
+    def run():
+        try:
+            with open(path, "wb") as f:
+                for p in parts:
+                    f.write(p)
+                    f.flush()
+        except BrokenPipeError:  # the reader stopped
+            pass
+
+    t = threading.Thread(target=run)
+    t.start()
+    return t
+
+
 def write_tum(path, n):
     t = 1305031102_000_000_000 + np.arange(n, dtype=np.int64) * 1_000_000
     q = np.tile([0.8, 0.0, 0.0, 0.6], (n, 1))
@@ -129,20 +146,14 @@ def test_signal_mid_write_leaves_no_partial_output(tmp_path, sig, code, word):
     )
     stop = threading.Event()
 
-    def feed():  # an input still being written: a block every few milliseconds
-        try:
-            with open(fifo, "w") as f:
-                i = 0
-                while not stop.is_set():
-                    f.write(ROW.format(i % 1_000_000) * 20)
-                    f.flush()
-                    i += 1
-                    time.sleep(0.002)
-        except BrokenPipeError:  # the reader stopped
-            pass
+    def rows():  # an input still being written: a block every few milliseconds
+        i = 0
+        while not stop.is_set():
+            yield (ROW.format(i % 1_000_000) * 20).encode()
+            i += 1
+            time.sleep(0.002)
 
-    feeder = threading.Thread(target=feed)
-    feeder.start()
+    feeder = feed_fifo(fifo, rows())
     try:
         time.sleep(1.0)
         assert p.poll() is None, p.stderr.read()
@@ -179,17 +190,8 @@ def test_a_one_gigabyte_line_is_refused_in_bounded_memory(tmp_path):
     fifo = tmp_path / "huge.tum"
     os.mkfifo(fifo)
 
-    def feed():  # 1 GB of digits with no line end, streamed: nothing this big is ever on disk
-        try:
-            with open(fifo, "wb") as f:
-                chunk = b"9" * (1 << 20)
-                for _ in range(1024):
-                    f.write(chunk)
-        except BrokenPipeError:
-            pass
-
-    feeder = threading.Thread(target=feed)
-    feeder.start()
+    # 1 GB of digits with no line end, streamed: nothing this big is ever on disk
+    feeder = feed_fifo(fifo, (b"9" * (1 << 20) for _ in range(1024)))
     t0 = time.perf_counter()
     cmd = [
         sys.executable,

@@ -201,20 +201,7 @@ fn general(text: &[u8], unit: TimeUnit) -> Result<i64, TimeError> {
     for &c in all.skip(lead).take(sig) {
         d = d * 10 + u128::from(c - b'0');
     }
-    let v = d * 10u128.pow(scale as u32);
-    let limit = if neg {
-        i64::MIN.unsigned_abs() as u128
-    } else {
-        i64::MAX as u128
-    };
-    if v > limit {
-        return Err(TimeError::Overflow);
-    }
-    Ok(if neg {
-        (v as i128).wrapping_neg() as i64
-    } else {
-        v as i64
-    })
+    signed(d * 10u128.pow(scale as u32), neg)
 }
 
 /// An exponent's digits, saturated far beyond any representable time.

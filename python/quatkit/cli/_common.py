@@ -44,15 +44,8 @@ def src_format(args) -> str:
 
 def reader_kwargs(args) -> dict:
     """The reader options of the input arguments, as ``quatkit.io.read`` takes them."""
-    return dict(
-        times=args.times,
-        columns=args.columns,
-        time_unit=args.time_unit,
-        sep=args.sep,
-        on_error=args.on_error,
-        order=args.in_order,
-        block_bytes=args.block_bytes,
-    )
+    names = ("times", "columns", "time_unit", "sep", "on_error", "block_bytes")
+    return dict({k: getattr(args, k) for k in names}, order=args.in_order)
 
 
 def reader_opts(args) -> dict:

@@ -37,29 +37,35 @@ def _at_stamps(args, src: str):
     return read(args.at, fmt, **reader_kwargs(args)).t
 
 
+SAME_NAMES = (
+    "out_time_unit",
+    "out_convention",
+    "out_direction",
+    "frame_out",
+    "invalid",
+    "duplicates",
+    "unsorted",
+    "renormalize",
+    "resample",
+    "method",
+    "max_gap",
+    "gap_policy",
+)
+
+
 def _options(args, src: str, rep: str, times_out) -> dict:
     if args.unflip and args.canonical:
         raise CliError("--unflip and --canonical contradict each other: give one")
     o = dict(reader_opts(args), **meaning_opts(args))
+    # The options the pipeline takes under the names of their arguments.
+    o.update({k: getattr(args, k) for k in SAME_NAMES})
     o.update(
         to=args.dst,
         output=args.output,
         times_out=times_out,
         repr=rep,
-        out_time_unit=args.out_time_unit,
-        out_convention=args.out_convention,
-        out_direction=args.out_direction,
-        frame_out=args.frame_out,
-        invalid=args.invalid,
-        duplicates=args.duplicates,
-        unsorted=args.unsorted,
-        renormalize=args.renormalize,
         signs="unflip" if args.unflip else "canonical" if args.canonical else "keep",
-        resample=args.resample,
         at=_at_stamps(args, src),
-        method=args.method,
-        max_gap=args.max_gap,
-        gap_policy=args.gap_policy,
     )
     return o
 
