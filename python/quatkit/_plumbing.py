@@ -3,8 +3,9 @@ C-contiguity, ``out=`` and ``errors="raise"``.
 
 The single-rotation fast path: with ``out=None`` and ``errors="propagate"`` a function first
 offers its arguments to the compiled single-row function (``_quatkit.one_*``), which takes them
-only if they are one C-contiguous float64 rotation of the exact shape (one test, in the compiled
-core) and returns None otherwise; the general path then runs.
+only if they are one C-contiguous float64, or float32, rotation of the exact shape (all arguments
+of one dtype; one test, in the compiled core), returns a new array of that dtype, and returns None
+otherwise; the general path then runs.
 
 The compiled core checks the buffers it borrows again (dtype, contiguity, whole rows, overlap):
 that is its safety, not a second validation of the user's arguments, which happens here.

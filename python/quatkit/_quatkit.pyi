@@ -5,9 +5,10 @@ Every array argument must be a C-contiguous numpy array of one float dtype (floa
 ``(..., 3)``, matrices ``(..., 3, 3)``; ``out`` is written in place and must not overlap an input.
 Arguments come in one order: input arrays, output arrays, ``order``, then the other options. The
 GIL is released while the kernel runs; calls of ``get_min_parallel_rows()`` rows and more run on
-``get_num_threads()`` threads. The ``one_*`` functions take one float64 rotation and return a new
-array, or None when an argument is not one C-contiguous float64 rotation of exactly the shape
-(4,), (3,) or (3, 3) (the caller then takes the general path).
+``get_num_threads()`` threads. The ``one_*`` functions take one rotation (all arguments float64, or
+all float32) and return a new array of that dtype, or None when an argument is not one
+C-contiguous rotation of that dtype of exactly the shape (4,), (3,) or (3, 3) (the caller then
+takes the general path).
 """
 
 from typing import Any, Callable, Dict, Iterator, List, Literal, Optional, Tuple, Union
@@ -153,7 +154,9 @@ def matrix_to_quat(
     the others the nearest rotation (NaN for non-finite or det <= 0). Returns (invalid rows,
     first invalid row or -1)."""
 
-def one_from_matrix(m: _F, order: _Order, tol: float) -> Optional[_F]: ...
+def one_from_matrix(m: _F, order: _Order, tols: Tuple[float, float]) -> Optional[_F]:
+    """``tols``: the tolerance for a float64 matrix, then for a float32 one."""
+
 def matrix_validity(m: _F, tol: float) -> Tuple[int, int]:
     """(rows that are not rotations within ``tol``, the first of them or -1); nothing written."""
 
@@ -169,14 +172,15 @@ def slerp(a: _F, b: _F, t: Union[float, _F], out: _F, order: _Order) -> None:
 
 def one_slerp(a: _F, b: _F, t: float, order: _Order) -> Optional[_F]: ...
 def resample(
-    times: _I,
+    times: Union[_I, NDArray[np.float64]],
     q: _F,
-    new_times: _I,
+    new_times: Union[_I, NDArray[np.float64]],
     out: _F,
     order: _Order,
     method: Literal["slerp", "nlerp", "nearest"],
 ) -> int:
-    """Keyframe resampling (int64 times, sorted); returns the rows outside the key range (NaN)."""
+    """Keyframe resampling; times sorted, both int64 (exact) or both float64 (any unit, fractions
+    in float64). Returns the rows outside the key range (NaN)."""
 
 def unflip(q: _F, out: _F, order: _Order, state: _State = None) -> Tuple[int, _State]:
     """Sign continuity; ``state``: the last reference row (wxyz) or None. Returns (flips, state)."""

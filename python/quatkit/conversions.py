@@ -114,6 +114,7 @@ def _bad_mat_rows(m: np.ndarray) -> np.ndarray:
 
 #: Default tolerance of :func:`from_matrix` on ``|M^T M - I|_F`` per dtype.
 MATRIX_TOL = {np.dtype(np.float64): 1e-12, np.dtype(np.float32): 1e-5}
+_ONE_TOLS = (MATRIX_TOL[np.dtype(np.float64)], MATRIX_TOL[np.dtype(np.float32)])
 
 
 def as_matrix(
@@ -208,7 +209,7 @@ def from_matrix(
     ValueError: 1 invalid row(s) (not a rotation matrix within tol=1e-12: ...); first at the only...
     """
     if out is None and errors == "propagate" and not nearest and tol is None:
-        r = _rs.one_from_matrix(m, order, MATRIX_TOL[pl.F64])
+        r = _rs.one_from_matrix(m, order, _ONE_TOLS)
         if r is not None:
             return r
     strict = check_errors(errors)

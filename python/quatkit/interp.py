@@ -91,8 +91,9 @@ def slerp(
 _NS = np.dtype("int64")
 
 
-def _times_ns(times: ArrayLike, new_times: ArrayLike) -> Tuple[np.ndarray, np.ndarray]:
-    """Both time arrays as int64 nanoseconds (see :func:`resample`)."""
+def _times(times: ArrayLike, new_times: ArrayLike) -> Tuple[np.ndarray, np.ndarray]:
+    """Both time arrays in one kind: int64 nanoseconds (integers, datetime64, timedelta64: exact)
+    or float64 in the unit given (floats, or floats with integers); see :func:`resample`."""
     a, b = np.asarray(times), np.asarray(new_times)
     if a.ndim != 1 or b.ndim != 1:
         raise ValueError(f"`times` and `new_times` must be 1-D, got shapes {a.shape} and {b.shape}")
@@ -103,16 +104,12 @@ def _times_ns(times: ArrayLike, new_times: ArrayLike) -> Tuple[np.ndarray, np.nd
         ns = "M8[ns]" if a.dtype.kind == "M" else "m8[ns]"
         return pl.contiguous(a.astype(ns).view(_NS)), pl.contiguous(b.astype(ns).view(_NS))
     if kinds <= {"f", "i", "u"}:
-        a64, b64 = a.astype(np.float64), b.astype(np.float64)
-        if not (np.isfinite(a64).all() and np.isfinite(b64).all()):
-            raise ValueError("`times` and `new_times` must be finite")
-        t0 = a64[0] if a64.size else 0.0
         return (
-            np.rint((a64 - t0) * 1e9).astype(_NS),
-            np.rint((b64 - t0) * 1e9).astype(_NS),
+            pl.contiguous(a.astype(np.float64, copy=False)),
+            pl.contiguous(b.astype(np.float64, copy=False)),
         )
     raise TypeError(
-        "`times` and `new_times` must both be integers (nanoseconds), floats (seconds), "
+        "`times` and `new_times` must both be integers (nanoseconds), floats (any unit), "
         f"datetime64 or timedelta64; got {a.dtype} and {b.dtype}"
     )
 
@@ -134,9 +131,12 @@ def resample(
     ----------
     times : array_like, shape (N,)
         Key times, non-decreasing (a repeated time is a step: the later key is taken). Either
-        **integers, read as nanoseconds** (exact), or **floats, read as seconds** (converted to
-        integer nanoseconds relative to ``times[0]``, so 1 ns resolution), or ``datetime64`` /
-        ``timedelta64`` (any unit). ``new_times`` must be of the same kind.
+        **integers, read as nanoseconds** (exact), or ``datetime64`` / ``timedelta64`` (any unit,
+        exact), or **floats in any unit** (seconds, hours, microseconds: the fraction
+        ``(s - times[j]) / (times[j + 1] - times[j])`` is computed in float64, with no rounding to
+        a grid, so within about 1.5 ulp of the exact fraction of the given times, as in scipy's
+        ``Slerp``). ``new_times`` must be of the same kind (integers mixed with floats are read
+        as floats in the same unit).
     q : array_like, shape (N, 4)
         Key rotations in ``order``.
     new_times : array_like, shape (M,)
@@ -152,7 +152,7 @@ def resample(
     Raises
     ------
     ValueError
-        Unsorted ``times`` or ``new_times`` (the first offending index is named).
+        Unsorted, NaN or infinite ``times`` or ``new_times`` (the first offending index is named).
 
     Returns
     -------
@@ -172,7 +172,7 @@ def resample(
     a = pl.quat_input(q)
     if a.ndim != 2:
         raise ValueError(f"`q` must have shape (N, 4), got {a.shape}")
-    ts, ns = _times_ns(times, new_times)
+    ts, ns = _times(times, new_times)
     if ts.shape[0] != a.shape[0]:
         raise ValueError(f"`times` has {ts.shape[0]} elements but `q` has {a.shape[0]} rows")
     if strict:

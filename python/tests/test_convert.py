@@ -243,23 +243,51 @@ def test_resample_vs_scipy(order, dtype):
     new = np.sort(rng.uniform(times[0], times[-1], 5000))
     got = qk.resample(times, keys, new, order=order)
     assert got.shape == (5000, 4) and got.dtype == dtype
-    # Float seconds are read as whole nanoseconds from times[0]: against scipy on those times
-    # to rounding, and within the 1 ns quantisation of the raw float times.
+    # Float times are interpolated in float64: scipy's Slerp on the same times, to rounding.
+    want = from_xyzw(Slerp(times, rot(keys, order))(new).as_quat(), order)
+    assert rot_angle_err(got, want, order).max() < (1e-10 if dtype == np.float64 else 1e-5)
+    np.testing.assert_array_equal(qk.resample(times, keys, times, order=order), keys)  # at keys
+    # Integer nanoseconds and datetime64 are exact: scipy on the same nanoseconds.
     ns = np.rint((times - times[0]) * 1e9).astype(np.int64)
     nn = np.rint((new - times[0]) * 1e9).astype(np.int64)
-    want = from_xyzw(Slerp(ns / 1e9, rot(keys, order))(nn / 1e9).as_quat(), order)
-    assert rot_angle_err(got, want, order).max() < (1e-10 if dtype == np.float64 else 1e-5)
-    raw = from_xyzw(Slerp(times, rot(keys, order))(new).as_quat(), order)
-    assert rot_angle_err(got, raw, order).max() < 1e-5
-    np.testing.assert_array_equal(qk.resample(times, keys, times, order=order), keys)  # at keys
-    # Integer nanoseconds give the same fractions.
-    np.testing.assert_array_equal(qk.resample(ns, keys, nn, order=order), got)
-    # datetime64.
+    by_ns = qk.resample(ns, keys, nn, order=order)
+    want_ns = from_xyzw(Slerp(ns / 1e9, rot(keys, order))(nn / 1e9).as_quat(), order)
+    assert rot_angle_err(by_ns, want_ns, order).max() < (1e-10 if dtype == np.float64 else 1e-5)
     base = np.datetime64("2024-01-01T00:00:00", "ns")
-    np.testing.assert_array_equal(qk.resample(base + ns, keys, base + nn, order=order), got)
+    np.testing.assert_array_equal(qk.resample(base + ns, keys, base + nn, order=order), by_ns)
     for method in ("nlerp", "nearest"):
         r = qk.resample(times, keys, new, order=order, method=method)
         assert rot_angle_err(r, want, order).max() < 0.5 * np.pi
+
+
+@pytest.mark.parametrize(("span", "step"), [(2e-4, 1e-7), (5e4, 1e-3)], ids=["us", "hours"])
+def test_resample_float_times_keep_their_precision(span, step):
+    # Keys over 200 us with queries 0.1 us apart, and keys over 14 hours with queries 1 ms apart
+    # near the end, times in seconds: rounding them to 1 ns moves the rotations by 4e-3 rad (us)
+    # and 2e-11 rad (hours); in float64 they are scipy's to 1e-12 rad, in any unit.
+    rng = np.random.default_rng(31)
+    n = 200
+    times = span * np.cumsum(rng.uniform(0.5, 1.0, n)) / n
+    keys = random_quats(n, 32, "wxyz", np.float64)
+    keys[1:] = qk.multiply(keys[:-1], qk.from_rotvec(rng.normal(scale=0.5, size=(n - 1, 3))))
+    new = times[-2] + step * np.arange(1, 400) * ((times[-1] - times[-2]) / (400 * step))
+    new = np.concatenate([np.sort(rng.uniform(times[0], times[-1], 2000)), new])
+    new.sort()
+    got = qk.resample(times, keys, new)
+    want = from_xyzw(Slerp(times, rot(keys, "wxyz"))(new).as_quat(), "wxyz")
+    assert rot_angle_err(got, want, "wxyz").max() < 1e-12
+    # The same times in microseconds or hours: the same rotations to float64 rounding.
+    for scale in (1e6, 1 / 3600):
+        r = qk.resample(times * scale, keys, new * scale)
+        assert rot_angle_err(r, want, "wxyz").max() < 1e-12
+
+
+def test_resample_non_finite_times():
+    keys = qk.random(3, rng=5)
+    with pytest.raises(ValueError, match="`new_times` is not finite at element 1"):
+        qk.resample([0.0, 1.0, 2.0], keys, [0.5, np.nan])
+    with pytest.raises(ValueError, match="`times` is not finite at element 2"):
+        qk.resample([0.0, 1.0, np.inf], keys, [0.5])
 
 
 def test_resample_bad():
@@ -408,12 +436,12 @@ def test_convert_unknown(bad):
 
 
 # ---------------------------------------------------------------------------------------------
-# Single-rotation fast path: the same results as the general path.
+# Single-rotation fast path: the same results as the general path, float32 in float32 out.
 
 
-def test_fast_path_equals_batch(order):
-    q = random_quats(1, 26, order)[0]
-    v = np.array([0.3, -0.2, 0.1])
+def test_fast_path_equals_batch(order, dtype):
+    q = random_quats(1, 26, order, dtype)[0]
+    v = np.array([0.3, -0.2, 0.1], dtype)
     m = qk.as_matrix(q[None], order=order)[0]
     cases = [
         (qk.as_matrix(q, order=order), qk.as_matrix(q[None], order=order)[0]),
@@ -432,10 +460,19 @@ def test_fast_path_equals_batch(order):
         ),
     ]
     for fast, slow in cases:
-        assert fast.shape == slow.shape and fast.dtype == slow.dtype
+        assert fast.shape == slow.shape and fast.dtype == slow.dtype == dtype
         np.testing.assert_array_equal(fast, slow)
+    # The compiled single-row functions take these rows (none fell back to the general path).
+    rs = qk._quatkit
+    assert rs.one_slerp(q, q, 0.3, order).dtype == dtype
+    assert rs.one_from_matrix(m, order, (1e-12, 1e-5)).dtype == dtype
+    assert rs.one_rotate(q, v, order).dtype == dtype
+    # Mixed dtypes are not one call's dtype: the general path promotes to float64.
+    other = np.float32 if dtype == np.float64 else np.float64
+    assert rs.one_rotate(q, v.astype(other), order) is None
+    assert qk.rotate(q, v.astype(other), order=order).dtype == np.float64
     # Non-contiguous, read-only single rotations take the general path.
-    big = np.zeros(8)
+    big = np.zeros(8, dtype)
     big[::2] = q
     np.testing.assert_array_equal(qk.as_matrix(big[::2], order=order), cases[0][1])
     ro = q.copy()

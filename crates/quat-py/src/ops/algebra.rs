@@ -1,11 +1,11 @@
 //! Products and rotations of vectors: row by row, one quaternion against many rows, and one
-//! float64 pair.
+//! pair.
 
 use pyo3::prelude::*;
 use quat_core::batch::{self, Order};
 use quat_core::Quat;
 
-use super::{map, map2, row, single, One};
+use super::{map, map2, one_row, single, One};
 use crate::arrays::{dtype, one_row, read, Arr, Dtype, Float};
 use crate::conversion::OrderArg;
 
@@ -87,21 +87,19 @@ pub fn rotate_by_one(py: Python<'_>, q: &Arr, v: &Arr, out: &Arr, order: OrderAr
     }
 }
 
-/// [`compose`] of one float64 pair.
+/// [`compose`] of one float64 or float32 pair.
 #[pyfunction]
 pub fn one_multiply<'py>(py: Python<'py>, p: &Arr, q: &Arr, order: OrderArg) -> One<'py> {
     let o = order.0;
-    let (Some(p), Some(q)) = (row::<4>(p), row::<4>(q)) else {
-        return Ok(None);
-    };
-    single::<4>(py, &[4], |r| batch::compose(&[p], o, &[q], o, r, o))
+    one_row!((p: 4, q: 4), |T| single::<T, 4>(py, &[4], |r| {
+        batch::compose(&[p], o, &[q], o, r, o)
+    }))
 }
 
-/// [`rotate`] of one float64 quaternion and vector.
+/// [`rotate`] of one quaternion and vector, both float64 or both float32.
 #[pyfunction]
 pub fn one_rotate<'py>(py: Python<'py>, q: &Arr, v: &Arr, order: OrderArg) -> One<'py> {
-    let (Some(q), Some(v)) = (row::<4>(q), row::<3>(v)) else {
-        return Ok(None);
-    };
-    single::<3>(py, &[3], |r| batch::rotate(&[q], order.0, &[v], r))
+    one_row!((q: 4, v: 3), |T| single::<T, 3>(py, &[3], |r| {
+        batch::rotate(&[q], order.0, &[v], r)
+    }))
 }

@@ -3,9 +3,9 @@
 
 use pyo3::prelude::*;
 use quat_core::batch::{self, Order};
-use quat_core::EulerSeq;
+use quat_core::{EulerSeq, Real};
 
-use super::{map, map2, new_array, row, single, with_rows, One};
+use super::{map, map2, new_array, one_row, single, with_rows, One};
 use crate::arrays::{dtype, flat_mut, read, rows, rows_mut, write, Arr, Dtype, Float};
 use crate::conversion::{EulerSeqArg, MatrixMode, OrderArg};
 use crate::error::batch_err;
@@ -61,7 +61,7 @@ pub fn euler_to_quat(
     }
 }
 
-/// [`euler_to_quat`] of one float64 triple of angles.
+/// [`euler_to_quat`] of one float64 or float32 triple of angles.
 #[pyfunction]
 pub fn one_euler<'py>(
     py: Python<'py>,
@@ -69,13 +69,13 @@ pub fn one_euler<'py>(
     order: OrderArg,
     seq: EulerSeqArg,
 ) -> One<'py> {
-    let Some(a) = row::<3>(angles) else {
-        return Ok(None);
-    };
-    single::<4>(py, &[4], |r| batch::euler_to_quat(&[a], seq.0, r, order.0))
+    one_row!((angles: 3), |T| single::<T, 4>(py, &[4], |r| {
+        batch::euler_to_quat(&[angles], seq.0, r, order.0)
+    }))
 }
 
-/// [`quat_to_euler`] of one float64 quaternion: the angles and whether it is at gimbal lock.
+/// [`quat_to_euler`] of one float64 or float32 quaternion: the angles and whether it is at
+/// gimbal lock.
 #[pyfunction]
 pub fn one_as_euler<'py>(
     py: Python<'py>,
@@ -83,12 +83,12 @@ pub fn one_as_euler<'py>(
     order: OrderArg,
     seq: EulerSeqArg,
 ) -> PyResult<Option<(Arr<'py>, bool)>> {
-    let Some(q) = row::<4>(q) else {
-        return Ok(None);
-    };
-    let mut a = [[0.0; 3]];
-    let locked = batch::quat_to_euler(&[q], order.0, seq.0, &mut a, None).map_err(batch_err)?;
-    Ok(Some((new_array(py, a[0], &[3])?, locked > 0)))
+    one_row!((q: 4), |T| {
+        let mut a = [[T::ZERO; 3]];
+        batch::quat_to_euler(&[q], order.0, seq.0, &mut a, None)
+            .map_err(batch_err)
+            .and_then(|locked| Ok((new_array(py, a[0], &[3])?, locked > 0)))
+    })
 }
 
 /// What the matrix test found in one chunk of rows.
@@ -158,14 +158,22 @@ pub fn matrix_to_quat(
     }
 }
 
-/// [`matrix_to_quat`] `"checked"` of one float64 matrix.
+/// [`matrix_to_quat`] `"checked"` of one float64 or float32 matrix, within `tols.0` (float64)
+/// or `tols.1` (float32).
 #[pyfunction]
-pub fn one_from_matrix<'py>(py: Python<'py>, m: &Arr, order: OrderArg, tol: f64) -> One<'py> {
-    let Some(m) = row::<9>(m) else {
-        return Ok(None);
-    };
-    single::<4>(py, &[4], |r| {
-        batch::matrix_to_quat_checked(&[m], tol, r, order.0, &mut [false]).map(|_| ())
+pub fn one_from_matrix<'py>(
+    py: Python<'py>,
+    m: &Arr,
+    order: OrderArg,
+    tols: (f64, f32),
+) -> One<'py> {
+    let (t64, t32) = tols;
+    one_row!((m: 9), |T| {
+        let wide = std::mem::size_of::<T>() == 8;
+        let tol = T::from_f64(if wide { t64 } else { f64::from(t32) });
+        single::<T, 4>(py, &[4], |r| {
+            batch::matrix_to_quat_checked(&[m], tol, r, order.0, &mut [false]).map(|_| ())
+        })
     })
 }
 

@@ -1,9 +1,10 @@
-//! Pairwise interpolation: slerp with one fraction per row or one for all, and one float64 pair.
+//! Pairwise interpolation: slerp with one fraction per row or one for all, and one pair.
 
 use pyo3::prelude::*;
 use quat_core::batch::{self, Order};
+use quat_core::Real;
 
-use super::{map2, row, single, One};
+use super::{map2, one_row, single, One};
 use crate::arrays::{dtype, flat, read, rows, rows_mut, write, Arr, Dtype, Float};
 use crate::conversion::OrderArg;
 use crate::par;
@@ -48,14 +49,12 @@ pub fn slerp(
     }
 }
 
-/// [`slerp`] of one float64 pair at one fraction `t`.
+/// [`slerp`] of one float64 or float32 pair at one fraction `t` (rounded to the pair's dtype,
+/// as in [`slerp`]).
 #[pyfunction]
 pub fn one_slerp<'py>(py: Python<'py>, a: &Arr, b: &Arr, t: f64, order: OrderArg) -> One<'py> {
-    let (Some(p), Some(q)) = (row::<4>(a), row::<4>(b)) else {
-        return Ok(None);
-    };
     let o = order.0;
-    single::<4>(py, &[4], |r| {
-        batch::slerp_scalar_t(&[p], o, &[q], o, t, r, o)
-    })
+    one_row!((a: 4, b: 4), |T| single::<T, 4>(py, &[4], |r| {
+        batch::slerp_scalar_t(&[a], o, &[b], o, T::from_f64(t), r, o)
+    }))
 }

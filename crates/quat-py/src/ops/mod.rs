@@ -1,5 +1,5 @@
 //! The bindings, by topic, and the generic drivers they share: borrow the arrays as rows, run the
-//! kernel on [`par::run`], or, for one float64 row, run it on that row and return a new array.
+//! kernel on [`par::run`], or, for one float64 or float32 row, run it on that row and return a new array.
 //!
 //! Every binding takes its arrays first (inputs, then outputs), then `order`, then its other
 //! options; the options are parsed in the signature ([`crate::conversion`]).
@@ -59,22 +59,41 @@ pub fn map2<T: Float, const A: usize, const B: usize, const C: usize>(
 }
 
 /// The single-rotation test, the one for every fast path: the `N` values of `x` if it is one
-/// rotation, a C-contiguous float64 array of exactly the row shape of `N` (`(4,)`, `(3,)`,
-/// `(3, 3)`), else `None`: the single-row functions then return `None`, and Python takes the
-/// general path, which handles or reports everything else.
-pub fn row<const N: usize>(x: &Arr) -> Option<[f64; N]> {
-    let a = x.cast::<PyArrayDyn<f64>>().ok()?;
+/// rotation, a C-contiguous array of `T` of exactly the row shape of `N` (`(4,)`, `(3,)`,
+/// `(3, 3)`), else `None`. Called through [`one_row!`], which tries float64, then float32.
+pub fn row<T: Float, const N: usize>(x: &Arr) -> Option<[T; N]> {
+    let a = x.cast::<PyArrayDyn<T>>().ok()?;
     if a.shape() != row_shape(N) {
         return None;
     }
     let r = a.try_readonly().ok()?;
-    <[f64; N]>::try_from(r.as_slice().ok()?).ok()
+    <[T; N]>::try_from(r.as_slice().ok()?).ok()
 }
 
-/// A new float64 array of shape `shape` holding `v`.
-pub fn new_array<'py, const N: usize>(
+/// The body of every single-row function: `one_row!((x: A, y: B), |T| body)` evaluates `body`
+/// (a `PyResult`) with `T` = `f64` when every argument is one float64 rotation (see [`row`]),
+/// with `T` = `f32` when every one is a float32 rotation, each `x` rebound to its `[T; A]`, and
+/// gives `Ok(Some(result))`; else `Ok(None)`: Python then takes the general path, which handles or
+/// reports everything else (mixed dtypes included). float32 in, float32 out, as in a batch call.
+macro_rules! one_row {
+    (($($x:ident: $n:literal),+), |$t:ident| $body:expr) => {
+        if let ($(Some($x),)+) = ($($crate::ops::row::<f64, $n>($x),)+) {
+            type $t = f64;
+            $body.map(Some)
+        } else if let ($(Some($x),)+) = ($($crate::ops::row::<f32, $n>($x),)+) {
+            type $t = f32;
+            $body.map(Some)
+        } else {
+            Ok(None)
+        }
+    };
+}
+pub(crate) use one_row;
+
+/// A new array of shape `shape` holding `v`.
+pub fn new_array<'py, T: Float, const N: usize>(
     py: Python<'py>,
-    v: [f64; N],
+    v: [T; N],
     shape: &[usize],
 ) -> PyResult<Arr<'py>> {
     let a = PyArray1::from_slice(py, &v);
@@ -88,13 +107,13 @@ pub fn new_array<'py, const N: usize>(
 pub type One<'py> = PyResult<Option<Arr<'py>>>;
 
 /// A batch kernel run on one row (the GIL kept: the work is tens of nanoseconds), its result as
-/// a new float64 array of shape `shape`. The same kernel as the batch call, so the same bits.
-pub fn single<'py, const B: usize>(
+/// a new array of `T` of shape `shape`. The same kernel as the batch call, so the same bits.
+pub fn single<'py, T: Float, const B: usize>(
     py: Python<'py>,
     shape: &[usize],
-    kernel: impl FnOnce(&mut [[f64; B]]) -> Result<(), BatchError>,
-) -> One<'py> {
-    let mut r = [[0.0; B]];
+    kernel: impl FnOnce(&mut [[T; B]]) -> Result<(), BatchError>,
+) -> PyResult<Arr<'py>> {
+    let mut r = [[T::ZERO; B]];
     kernel(&mut r).map_err(batch_err)?;
-    new_array(py, r[0], shape).map(Some)
+    new_array(py, r[0], shape)
 }

@@ -1,12 +1,12 @@
 //! The table of the one-in/one-out kernels: each row declares the batch binding (`name(x, out,
 //! order)`) and, where Python has a single-rotation fast path, its single-row form
-//! (`one_name(x, order)`, one float64 row in, a new array out). Both run the same kernel
+//! (`one_name(x, order)`, one float64 or float32 row in, a new array of its dtype out). Both run the same kernel
 //! expression, so a single row has the bits of the batch call on that row.
 
 use pyo3::prelude::*;
 use quat_core::batch;
 
-use super::{map, row, single, One};
+use super::{map, one_row, single, One};
 use crate::arrays::{dtype, Arr, Dtype};
 use crate::conversion::OrderArg;
 
@@ -34,7 +34,7 @@ macro_rules! row_maps {
             }
         }
         $(
-            #[doc = concat!("[`", stringify!($name), "`] of one float64 rotation.")]
+            #[doc = concat!("[`", stringify!($name), "`] of one float64 or float32 rotation.")]
             #[pyfunction]
             pub fn $one<'py>(
                 py: Python<'py>,
@@ -42,11 +42,10 @@ macro_rules! row_maps {
                 order: OrderArg,
             ) -> One<'py> {
                 let $o = order.0;
-                let Some(x) = row::<$a>($x) else {
-                    return Ok(None);
-                };
-                let $i = &[x];
-                single::<$b>(py, &[$($dim),+], |$out| $call)
+                one_row!(($x: $a), |T| {
+                    let $i = &[$x];
+                    single::<T, $b>(py, &[$($dim),+], |$out| $call)
+                })
             }
         )?
     )*};

@@ -1,6 +1,7 @@
-//! Time series: keyframe resampling on int64 times and sign continuity. Each walks its whole
+//! Time series: keyframe resampling on int64 or float64 times and sign continuity. Each walks its whole
 //! series in order, so it runs on the calling thread ([`par::serial`]).
 
+use numpy::PyArrayDyn;
 use pyo3::prelude::*;
 use quat_core::batch::{self, Order, ResampleMethod, UnflipState};
 use quat_core::Quat;
@@ -18,6 +19,16 @@ fn resample_t<T: Float>(
     o: Order,
     m: ResampleMethod,
 ) -> PyResult<usize> {
+    if times.cast::<PyArrayDyn<f64>>().is_ok() {
+        let ta = read::<f64, 1>(times, "times")?;
+        let na = read::<f64, 1>(new_times, "new_times")?;
+        let (ts, ns) = (flat(&ta), flat(&na));
+        return with_rows::<T, 4, 4, _>((q, "q"), out, |q, out| {
+            par::serial(py, ns.len(), || {
+                batch::resample_f64_times(ts, q, o, ns, out, o, m)
+            })
+        });
+    }
     let ta = read::<i64, 1>(times, "times")?;
     let na = read::<i64, 1>(new_times, "new_times")?;
     let (ts, ns) = (flat(&ta), flat(&na));
@@ -26,7 +37,9 @@ fn resample_t<T: Float>(
     })
 }
 
-/// Keyframes `(times, q)` resampled at `new_times` (int64, sorted); returns the rows outside.
+/// Keyframes `(times, q)` resampled at `new_times`, both sorted and of one dtype: int64 (exact,
+/// [`batch::resample`]) or float64 in any unit ([`batch::resample_f64_times`]: the fractions in
+/// f64, NaN or infinite times a `ValueError`). Returns the rows outside.
 #[pyfunction]
 pub fn resample(
     py: Python<'_>,
