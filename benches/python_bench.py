@@ -1,4 +1,5 @@
-"""quatkit beside scipy.spatial.transform.Rotation and numpy-quaternion: ns per element at
+"""quatkit beside scipy.spatial.transform.Rotation, numpy-quaternion and quaternionic (numba):
+ns per element at
 N = 1, 1e3 and 1e6, float64 and float32, quatkit on 1 thread and on all threads; medians over
 repeats, all in one run. Writes benches/PYTHON_RESULTS.md.
 
@@ -12,9 +13,14 @@ Conventions of the measurement:
   (``from_quat``) when the quatkit call starts from a quaternion array, and without it where the
   row says "prebuilt" (as_euler, as_rotvec, Slerp evaluation: the stricter comparison).
 * numpy-quaternion (``import quaternion``) works on its own dtype; the zero-copy view
-  ``as_quat_array`` is made outside the timing.
-* float32: quatkit computes and returns float32; scipy and numpy-quaternion compute in float64
-  (their rows at float32 time them on the float32 input, conversion included).
+  ``as_quat_array`` is made outside the timing. quaternionic (``import quaternionic``, numba
+  kernels) works on its float64 ``quaternionic.array`` view, also made outside the timing, and
+  is timed after a warm-up call (its JIT compilation excluded).
+* float32: quatkit computes and returns float32; scipy computes in float64 (its rows at float32
+  time it on the float32 input, conversion included); numpy-quaternion and quaternionic get a
+  float64 copy made outside the timing.
+* The load average is read before and after the run and printed in the header: the machine may
+  be shared, and a load above the CPU count slows every column.
 * Below 65536 rows quatkit runs on the calling thread whatever the thread setting, so "all
   threads" is only measured at N = 1e6.
 """
@@ -39,6 +45,10 @@ try:
     import quaternion as npq
 except ImportError:  # pragma: no cover
     npq = None
+try:
+    import quaternionic as qn
+except ImportError:  # pragma: no cover
+    qn = None
 
 SIZES = (1, 1000, 1_000_000)
 
@@ -151,6 +161,31 @@ def cases(d, n, dt):
     return c
 
 
+def quaternionic_cases(d, n):
+    """{operation name: quaternionic fn} for the operations quaternionic has in the same
+    convention (its Euler angles are zyz only, so none), on float64 views made here."""
+    if qn is None:
+        return {}
+    f64 = lambda a: np.ascontiguousarray(a, dtype=np.float64)  # noqa: E731
+    qa, pa = qn.array(f64(d["q"])), qn.array(f64(d["p"]))
+    m, v = f64(d["m"]), f64(d["v"])
+    t = d["t"] if n == 1 else f64(d["t"])
+    c = {
+        "as_matrix": lambda: qa.to_rotation_matrix,
+        "from_matrix (validated)": lambda: qn.array.from_rotation_matrix(m, nonorthogonal=False),
+        "multiply": lambda: pa * qa,
+        "as_rotvec": lambda: qa.to_axis_angle,
+        "from_rotvec": lambda: qn.array.from_axis_angle(v),
+    }
+    if n > 1:
+        sa = qn.array(f64(d["series"]))
+        c["slerp (pairwise, per-row t)"] = lambda: qn.slerp(pa, qa, t)
+        c["unflip"] = lambda: qn.unflip_rotors(sa)
+    else:
+        c["slerp (one pair, scalar t)"] = lambda: qn.slerp(pa, qa, t)
+    return c
+
+
 def fmt(x):
     if x is None:
         return "–"
@@ -167,6 +202,7 @@ def main():
     ap.add_argument("--out", default=os.path.join(os.path.dirname(__file__), "PYTHON_RESULTS.md"))
     args = ap.parse_args()
     all_threads = qk._quatkit.default_num_threads()
+    load_before = os.getloadavg()
     res = {}  # (dtype, op) -> dict of columns
     notes = {}
     floor = {}
@@ -174,6 +210,7 @@ def main():
         dn = np.dtype(dt).name
         for n in SIZES:
             d = inputs(n, dt)
+            qnc = quaternionic_cases(d, n)
             for name, fq, fs, fn, note in cases(d, n, dt):
                 notes[name] = note
                 row = res.setdefault((dn, name), {})
@@ -187,6 +224,8 @@ def main():
                     row[(n, "scipy")] = scipy_med_time(fs, n, args.quick) / n * 1e9
                 if fn is not None:
                     row[(n, "npq")] = scipy_med_time(fn, n, args.quick) / n * 1e9
+                if name in qnc:
+                    row[(n, "qn")] = scipy_med_time(qnc[name], n, args.quick) / n * 1e9
                 print(f"{dn} N={n} {name}: " + ", ".join(
                     f"{k[1]} {fmt(v)}" for k, v in row.items() if k[0] == n), flush=True)
             if n == SIZES[-1]:
@@ -197,6 +236,7 @@ def main():
                 floor[dn] = tcopy
             del d
     qk.set_num_threads(0)
+    load_after = os.getloadavg()
 
     # ------------------------------------------------------------------------------------------
     lines = []
@@ -205,41 +245,53 @@ def main():
     w(f"- Date: {datetime.datetime.now().strftime('%Y-%m-%d %H:%M')}")
     w(f"- Machine: {cpu_name()}, {os.cpu_count()} logical CPUs, {platform.system()} {platform.release()}")
     w(f"- Python {platform.python_version()}, numpy {np.__version__}, scipy {scipy.__version__}, "
-      f"numpy-quaternion {getattr(npq, '__version__', 'absent')}, quatkit {qk.__version__} "
+      f"numpy-quaternion {getattr(npq, '__version__', 'absent')}, "
+      f"quaternionic {getattr(qn, '__version__', 'absent')}, quatkit {qk.__version__} "
       f"(kernels on `{qk._quatkit.simd_path()}`)")
     w(f"- Command: `python benches/python_bench.py{' --quick' if args.quick else ''}`")
+    cpus = os.cpu_count() or 1
+    busy = max(load_before[0], load_after[0]) > cpus
+    w(f"- Load average (1, 5, 15 min) before the run {', '.join(f'{x:.2f}' for x in load_before)}, "
+      f"after {', '.join(f'{x:.2f}' for x in load_after)}, on {cpus} logical CPUs"
+      + (": **the load was above the CPU count (other jobs on the machine), so every column is "
+         "slowed and noisier than on an idle machine; ratios from one run are fairer than the "
+         "absolute figures.**" if busy else "."))
     w("- **One run on a 2-vCPU VM: figures vary by 10-20 % between runs.** Medians over repeats "
       "(N = 1: 7 x 20000 calls; N = 1e3: 7 x 300; N = 1e6: 5 single calls for quatkit, 3 for "
       "scipy and numpy-quaternion).")
     w("")
     w("Figures: ns per element (N = 1: microseconds per call). `qk 1t` = quatkit on 1 thread, "
       f"`qk all` = on all {all_threads} threads (only at N = 1e6: smaller calls stay on one thread), "
-      "`npq` = numpy-quaternion. Outputs freshly allocated on each call unless the row says `out=`; "
-      "a fresh 72 MB output costs page faults (about 6.5 ns/elem here, research/python-anchors.md "
-      "6.1).\n")
+      "`npq` = numpy-quaternion, `qn` = quaternionic (numba). Outputs freshly allocated on each "
+      "call unless the row says `out=`; a fresh 72 MB output costs page faults (several ns/elem)."
+      "\n")
     for dn in ("float64", "float32"):
         w(f"## {dn}\n")
         if dn == "float32":
             w("quatkit computes in float32 (Euler -> quat and the mean in float64 internally); scipy "
-              "and numpy-quaternion convert to float64.\n")
-        w("| operation | N=1 qk (µs) | N=1 scipy (µs) | N=1e3 qk | N=1e3 scipy | N=1e3 npq | "
-          "N=1e6 qk 1t | N=1e6 qk all | N=1e6 scipy | N=1e6 npq | note |")
-        w("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|")
+              "converts to float64 inside its timing; numpy-quaternion and quaternionic are timed "
+              "on a float64 copy (so their float32 rows repeat their float64 work).\n")
+        w("| operation | N=1 qk (µs) | N=1 scipy (µs) | N=1 qn (µs) | N=1e3 qk | N=1e3 scipy | "
+          "N=1e3 npq | N=1e3 qn | N=1e6 qk 1t | N=1e6 qk all | N=1e6 scipy | N=1e6 npq | "
+          "N=1e6 qn | note |")
+        w("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|")
         names = [k[1] for k in res if k[0] == dn]
         for name in names:
             row = res[(dn, name)]
             us = lambda k: (row[k] / 1000 if k in row else None)  # noqa: E731
-            w(f"| {name} | {fmt(us((1, 'qk1')))} | {fmt(us((1, 'scipy')))} | "
+            w(f"| {name} | {fmt(us((1, 'qk1')))} | {fmt(us((1, 'scipy')))} | {fmt(us((1, 'qn')))} | "
               f"{fmt(row.get((1000, 'qk1')))} | {fmt(row.get((1000, 'scipy')))} | "
-              f"{fmt(row.get((1000, 'npq')))} | {fmt(row.get((1_000_000, 'qk1')))} | "
+              f"{fmt(row.get((1000, 'npq')))} | {fmt(row.get((1000, 'qn')))} | "
+              f"{fmt(row.get((1_000_000, 'qk1')))} | "
               f"{fmt(row.get((1_000_000, 'qkall')))} | {fmt(row.get((1_000_000, 'scipy')))} | "
-              f"{fmt(row.get((1_000_000, 'npq')))} | {notes.get(name, '')} |")
+              f"{fmt(row.get((1_000_000, 'npq')))} | {fmt(row.get((1_000_000, 'qn')))} | "
+              f"{notes.get(name, '')} |")
         w("")
         w(f"numpy copy floor, {dn}: `np.copyto` of an (N, 3, 3) array at N = 1e6: "
           f"{fmt(floor[dn])} ns/elem.\n")
 
     # ------------------------------------------------------------------------------------------
-    w("## Targets (issue 4): float64, one thread, N = 1e6, ratios from this run\n")
+    w("## Targets: float64, one thread, N = 1e6, ratios from this run\n")
     r64 = {k[1]: v for k, v in res.items() if k[0] == "float64"}
     big = 1_000_000
 
@@ -254,12 +306,15 @@ def main():
         ("from_euler >= 30x scipy", "from_euler ZYX", 30),
         ("from_matrix (validated) >= 15x scipy", "from_matrix (validated)", 15),
         ("multiply >= 30x scipy", "multiply", 30),
-        ("as_euler >= 4x scipy (prebuilt Rotation)", "as_euler ZYX", 4),
+        ("as_euler >= 8x scipy (prebuilt Rotation)", "as_euler ZYX", 8),
         ("resample >= 25x scipy Slerp (evaluation only, prebuilt)", "resample (N keys, N times)", 25),
         ("resample >= 25x scipy Slerp (build + evaluation)", "resample vs Slerp build+eval", 25),
     ]:
         x = ratio(name)
         w(f"| {label} | {fmt(x)}x | {'met' if x is not None and x >= need else 'NOT met'} |")
+    x = ratio("slerp (pairwise, per-row t)", "qn")
+    w(f"| pairwise slerp >= 10x quaternionic.slerp | {fmt(x)}x | "
+      f"{'met' if x is not None and x >= 10 else 'NOT met'} |")
     # as_matrix vs the copy of the same bytes: it reads 32 B and writes 72 B per element; the
     # np.copyto of (N, 3, 3) moves 72 + 72 B, so the floor for 104 B is scaled by 104/144.
     cp = floor["float64"]
@@ -269,22 +324,23 @@ def main():
         w(f"| {label} within 1.5x of a numpy copy of the same bytes | {fmt(t)} ns vs copy "
           f"{fmt(same_bytes)} ns (104 B read+written; np.copyto (N,3,3) {fmt(cp)} ns for 144 B): "
           f"{fmt(t / same_bytes)}x | {'met' if t <= 1.5 * same_bytes else 'NOT met'} |")
-    ones = [(name, row[(1, 'qk1')]) for (dn, name), row in res.items()
-            if dn == "float64" and (1, "qk1") in row and "out=" not in name]
-    fast = [o for o in ones if not o[0].startswith("slerp")]
-    worst = max(fast, key=lambda x: x[1])
-    w(f"| a single-rotation call < 1 µs (the {len(fast)} fast-path conversions and products) | "
-      f"slowest {worst[0]} {worst[1] / 1000:.2f} µs, fastest {min(o[1] for o in fast) / 1000:.2f} µs"
-      f" | {'met' if worst[1] < 1000 else 'NOT met'} |")
-    for name, t in ones:
-        if name.startswith("slerp"):
-            w(f"| a single-rotation call < 1 µs: {name} (no fast path) | {t / 1000:.2f} µs | "
-              f"{'met' if t < 1000 else 'NOT met'} |")
+    for dn in ("float64", "float32"):
+        ones = [(name, row[(1, "qk1")]) for (d, name), row in res.items()
+                if d == dn and (1, "qk1") in row and "out=" not in name]
+        fast = [o for o in ones if not o[0].startswith("slerp")]
+        worst = max(fast, key=lambda x: x[1])
+        w(f"| {dn} single-rotation call < 1 µs (the {len(fast)} conversions and products) | "
+          f"slowest {worst[0]} {worst[1] / 1000:.2f} µs, fastest "
+          f"{min(o[1] for o in fast) / 1000:.2f} µs | {'met' if worst[1] < 1000 else 'NOT met'} |")
+        for name, t in ones:
+            if name.startswith("slerp"):
+                met = "met" if t < 1000 else "NOT met"
+                w(f"| {dn} {name} < 1 µs | {t / 1000:.2f} µs | {met} |")
     w("")
-    w("Single calls: a float64 C-contiguous ndarray of one rotation (shape (4,), (3,) or (3, 3)) "
-      "goes straight to a compiled function (no broadcasting or dtype work, the GIL kept); a list, "
-      "a float32 or a strided input takes the general path (a few µs). Slerp and axis-angle have "
-      "no fast path.")
+    w("Single calls: a C-contiguous float64 or float32 ndarray of one rotation (shape (4,), (3,) "
+      "or (3, 3)), every argument of one dtype, goes straight to a compiled function (no broadcasting "
+      "or dtype work, the GIL kept) and returns its dtype; a list, mixed dtypes or a strided input "
+      "takes the general path (a few µs). Axis-angle has no fast path.")
     text = "\n".join(lines) + "\n"
     with open(args.out, "w") as f:
         f.write(text)
