@@ -38,10 +38,12 @@ Choices worth knowing (each function's docstring has the details):
   ``det > 0``): rotations convert exactly; others get the nearest rotation, as scipy's
   orthogonalisation does (NaN for reflections, singular or non-finite matrices), or a
   ``ValueError`` with ``errors="raise"``.
-* :func:`resample` times are int64 nanoseconds, float seconds (read to the nanosecond) or
-  datetime64/timedelta64; unsorted times are a ``ValueError``; queries outside the keys give NaN.
-* A single float64 rotation (a C-contiguous ndarray of shape (4,), (3,) or (3, 3)) takes a fast
-  path of well under a microsecond per call for the conversions, ``multiply`` and ``rotate``.
+* :func:`resample` times are int64 nanoseconds or datetime64/timedelta64 (exact), or floats in any
+  unit (interpolated in float64); unsorted or non-finite times are a ``ValueError``; queries
+  outside the keys give NaN.
+* A single float64 or float32 rotation (a C-contiguous ndarray of shape (4,), (3,) or (3, 3)) takes
+  a fast path of well under a microsecond per call for the conversions, ``multiply``, ``rotate``
+  and ``slerp``; the result has its dtype.
 
 Large arrays (65536 rows and more) run on all cores, with the GIL released; see
 :func:`set_num_threads` and the ``QUATKIT_NUM_THREADS`` environment variable.

@@ -1,5 +1,6 @@
 //! The bindings, by topic, and the generic drivers they share: borrow the arrays as rows, run the
-//! kernel on [`par::run`], or, for one float64 or float32 row, run it on that row and return a new array.
+//! kernel on [`par::run`], or, for one float64 or float32 row, run it on that row and return a new
+//! array of its dtype.
 //!
 //! Every binding takes its arrays first (inputs, then outputs), then `order`, then its other
 //! options; the options are parsed in the signature ([`crate::conversion`]).

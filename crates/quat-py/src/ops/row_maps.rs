@@ -1,7 +1,7 @@
 //! The table of the one-in/one-out kernels: each row declares the batch binding (`name(x, out,
 //! order)`) and, where Python has a single-rotation fast path, its single-row form
-//! (`one_name(x, order)`, one float64 or float32 row in, a new array of its dtype out). Both run the same kernel
-//! expression, so a single row has the bits of the batch call on that row.
+//! (`one_name(x, order)`, one float64 or float32 row in, a new array of its dtype out). Both run
+//! the same kernel expression, so a single row has the bits of the batch call on that row.
 
 use pyo3::prelude::*;
 use quat_core::batch;
