@@ -32,6 +32,7 @@
 //! assert!((v[1] - 1.0).abs() < 1e-15);
 //! ```
 #![cfg_attr(not(feature = "std"), no_std)]
+#![cfg_attr(docsrs, feature(doc_cfg))]
 #![deny(missing_docs)]
 // Unsafe code is allowed in two places only: the bytemuck `Pod` impls (`interop::bytemuck`) and
 // the calls into the kernels compiled for the detected instruction set (`batch::dispatch`).

@@ -4,9 +4,11 @@
 #![allow(dead_code)]
 
 pub mod hmat;
+// quat-testkit's source, through a link, so that the published crate's tests build (Cargo.toml).
+mod testkit;
 
 use quat_core::{Quat, Real};
-pub use quat_testkit::*;
+pub use testkit::*;
 
 /// Machine epsilon of `T` as `f64`.
 pub fn eps<T: Real>() -> f64 {

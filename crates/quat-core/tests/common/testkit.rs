@@ -1,0 +1,1 @@
+../../../quat-testkit/src/lib.rs
