@@ -18,7 +18,7 @@ ROW = re.compile(r"ACCURACY\t([^\t]+)\t([^\t]+)\t(f32|f64)\t(\d+)\t([0-9.]+)\t([
 
 NOTES = [
     "",
-    "## Where a bound differs from DESIGN.md section 3",
+    "## Where a bound differs from the 2 eps contract",
     "",
     "- slerp, f64, theta in [3, pi]: 2.36 eps measured against the 2 eps contract (the test asserts",
     "  2.5). The rounded inputs' unequal norms bias the weights by about 1 eps; correcting them with",

@@ -310,7 +310,7 @@ def main():
                     w(f"| {ty} | {b} | " + " | ".join(fmt_err(*cell[i]) if i in cell else "n/a" for i in imps) + " |")
             w("")
 
-    w("## Targets (DESIGN.md section 4, issue 3)")
+    w("## Targets")
     w("")
     w("| target | figure | met |")
     w("|---|---|---|")
@@ -351,7 +351,7 @@ def main():
                 continue
             w(f"| {op} {ty}, N = 1e6: <= {lim} ns per output element | {fmt_ns(ours)} ns (N = 4096: {fmt_ns(get(op, ty, 4096, 'ours'))}) | {yes(ours <= lim)} |")
     w("")
-    w("DESIGN.md states the ns targets for float64 at N = 1e6; f32 rows are shown beside them.")
+    w("The ns targets are for float64 at N = 1e6; f32 rows are shown beside them.")
     w("")
     for line in MISSES:
         w(line)
