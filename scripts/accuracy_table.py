@@ -18,7 +18,7 @@ ROW = re.compile(r"ACCURACY\t([^\t]+)\t([^\t]+)\t(f32|f64)\t(\d+)\t([0-9.]+)\t([
 
 NOTES = [
     "",
-    "## Where a bound differs from DESIGN.md section 3",
+    "## Where a bound differs from the 2 eps contract",
     "",
     "- slerp, f64, theta in [3, pi]: the bound is 2.5 eps, not 2 (2.36 measured). Why it must be",
     "  higher: near theta = pi the two weights `sin((1 - t) alpha) / sin(alpha)` and",

@@ -1,0 +1,1 @@
+../../../../quat-testkit/src/cases.rs
