@@ -73,6 +73,34 @@ def peak_rss_mb(argv):
     return resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024, dt
 
 
+def reader_section():
+    """The reader alone, from the last `cargo bench -p quat-io --bench reader` (criterion medians),
+    when it has been run."""
+    import json
+
+    root = os.path.join(HERE, "..", "target", "criterion", "read_tum")
+    names = ["quat_io_1_threads", "quat_io_2_threads", "csv_crate_str_parse"]
+    rates = {}
+    for n in names:
+        try:
+            with open(os.path.join(root, n, "new", "estimates.json")) as f:
+                ns = json.load(f)["median"]["point_estimate"]
+            with open(os.path.join(root, n, "new", "benchmark.json")) as f:
+                size = json.load(f)["throughput"]["Bytes"]
+        except (OSError, KeyError, ValueError):
+            return []
+        rates[n] = size / ns * 1e3  # MB/s
+    one, two, base = (rates[n] for n in names)
+    return [
+        "The TUM reader alone (`cargo bench -p quat-io --bench reader`, criterion medians, file in "
+        "the page cache): "
+        f"{one:.0f} MB/s on 1 thread (target 300 MB/s per core), {two:.0f} MB/s on 2 threads "
+        f"({two / one:.2f}x; target 1.7x); the `csv` crate with `str::parse` on the same file: "
+        f"{base:.0f} MB/s.",
+        "",
+    ]
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--rows", type=int, default=1_000_000)
@@ -219,6 +247,13 @@ def main():
             f"peak RSS {rss:.0f} MB (target < 150 MB).",
             "",
         ]
+    lines += reader_section()
+    lines += [
+        "Bags (1e6 PoseStamped messages -> TUM, beside evo): `benches/BAG_RESULTS.md`. "
+        "Pathological inputs (a 1 GB line, 1e8 columns, 1e9 rows): "
+        "`benches/PATHOLOGICAL_RESULTS.md`.",
+        "",
+    ]
     out = os.path.join(HERE, "CLI_RESULTS.md")
     with open(out, "w") as f:
         f.write("\n".join(lines))

@@ -64,6 +64,10 @@ fn u32_of(v: Option<&[u8]>) -> Option<u32> {
     Some(u32::from_le_bytes(v?.try_into().ok()?))
 }
 
+/// The most a chunk's claimed size reserves ahead of decompression: a corrupt header claiming
+/// gigabytes costs nothing until the data are really there.
+const MAX_RESERVE: usize = 64 << 20;
+
 /// Reads the bag at `path`, calling `visit` for every message in file order.
 pub fn scan(path: &str, visit: &mut Visit) -> Result<()> {
     let data = std::fs::read(path).map_err(|e| Error::io(path, e))?;
@@ -117,7 +121,7 @@ fn records(
                 let inner: &[u8] = match method {
                     b"none" => body,
                     b"bz2" => {
-                        let mut v = Vec::with_capacity(size);
+                        let mut v = Vec::with_capacity(size.min(MAX_RESERVE));
                         bzip2::read::BzDecoder::new(body)
                             .read_to_end(&mut v)
                             .map_err(|e| bad(&format!("corrupt bz2 chunk ({e})")))?;
@@ -125,7 +129,7 @@ fn records(
                         &plain
                     }
                     b"lz4" => {
-                        let mut v = Vec::with_capacity(size);
+                        let mut v = Vec::with_capacity(size.min(MAX_RESERVE));
                         lz4_flex::frame::FrameDecoder::new(body)
                             .read_to_end(&mut v)
                             .map_err(|e| bad(&format!("corrupt lz4 chunk ({e})")))?;
