@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 
 from ..io.formats import FORMATS, TIME_DIGITS
+from .fleet import add_arguments as add_fleet_arguments
 
 CONVENTIONS = ("hamilton", "jpl")
 DIRECTIONS = ("body->world", "world->body")
@@ -61,8 +62,11 @@ examples:
 """
 
 
-def _add_input(p, with_times=True):
-    p.add_argument("input", metavar="IN", help="input log")
+def _add_input(p, with_times=True, many=False):
+    if many:
+        p.add_argument("input", metavar="IN", nargs="+", help="input logs, globs or folders")
+    else:
+        p.add_argument("input", metavar="IN", help="input log")
     p.add_argument(
         "--from",
         dest="src",
@@ -127,7 +131,7 @@ def build_parser() -> argparse.ArgumentParser:
         epilog=EPILOG_CONVERT,
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
-    _add_input(c)
+    _add_input(c, many=True)
     c.add_argument("-o", "--output", help="output file (default: stdout); written atomically")
     c.add_argument(
         "--to",
@@ -213,6 +217,7 @@ def build_parser() -> argparse.ArgumentParser:
         help="queries inside a gap: no rows (split, default) or NaN rows",
     )
     c.add_argument("--quiet", "-q", action="store_true", help="no defaults/summary on stderr")
+    add_fleet_arguments(c)
 
     i = sub.add_parser(
         "info",

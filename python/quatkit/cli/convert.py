@@ -9,6 +9,8 @@ from .. import _quatkit as _rs
 from .._names import parse_representation
 from ..io.formats import FORMAT_DEFAULTS, read, read_ulog
 from ._common import CliError, Progress, meaning_opts, note, reader_kwargs, reader_opts, src_format
+from .fleet import is_fleet
+from .fleet import run as run_fleet
 
 
 def _repr(args, dst: str) -> str:
@@ -96,7 +98,18 @@ def _summary(args, s: dict, rep: str) -> str:
     return "quatkit: " + ", ".join(parts)
 
 
+def convert_file(args, src: str, frame_in, opts: dict, progress=None) -> dict:
+    """One file through the Rust pipeline (a ULog topic read by pyulog first): the counts."""
+    if src == "ulog":
+        t, q, reset = read_ulog(args.input, args.topic, args.instance)
+        return _rs.io_convert_arrays(args.input, t, q, reset, frame_in, opts, progress)
+    return _rs.io_convert(args.input, src, opts, progress)
+
+
 def convert(args) -> int:
+    if is_fleet(args):
+        return run_fleet(args)
+    args.input = args.input[0]
     src = src_format(args)
     dst = args.dst
     rep = _repr(args, dst)
@@ -123,11 +136,7 @@ def convert(args) -> int:
     opts = _options(args, src, rep, times_out)
     progress = Progress(not args.quiet and args.output not in (None, "-"))
     try:
-        if src == "ulog":
-            t, q, reset = read_ulog(args.input, args.topic, args.instance)
-            s = _rs.io_convert_arrays(args.input, t, q, reset, frame_in, opts, progress)
-        else:
-            s = _rs.io_convert(args.input, src, opts, progress)
+        s = convert_file(args, src, frame_in, opts, progress)
     finally:
         progress.done()
     if s["read"] == 0:

@@ -1,0 +1,364 @@
+"""``quatkit convert IN... --out-dir DIR``: many logs, one single-file conversion each.
+
+The plan (inputs -> outputs) is made up front, so that name clashes and bad patterns are errors
+before anything is written. Each file goes through :func:`quatkit.cli.convert.convert_file`, the
+call the single-file command makes, so an output is byte-identical to converting that file alone.
+Files run in local worker processes (``--jobs``) or as tasks on a Dask cluster (``--scheduler``,
+:mod:`quatkit.cli.fleet_dask`). The main process alone appends to the run manifest, one JSON line
+per finished file, so a file is recorded once however often a lost worker made Dask retry it.
+"""
+
+from __future__ import annotations
+
+import argparse
+import concurrent.futures as cf
+import copy
+import glob
+import hashlib
+import json
+import multiprocessing
+import os
+import sys
+import time
+from dataclasses import dataclass
+from typing import Dict, Iterable, List, Optional
+
+from ._common import CliError, err, guess_format, note
+
+MANIFEST = "quatkit-manifest.jsonl"
+# The file name extension of each output format.
+EXTENSIONS = {"tum": "tum", "euroc": "csv", "kitti": "txt", "px4": "csv", "csv": "csv"}
+# The options that do not change an output's bytes, left out of the run's fingerprint.
+_NOT_CONVERSION = {
+    "input",
+    "output",
+    "out_dir",
+    "recursive",
+    "jobs",
+    "scheduler",
+    "resume",
+    "quiet",
+    "cmd",
+    "block_bytes",
+}
+
+
+def add_arguments(c: argparse.ArgumentParser) -> None:
+    """The options of the many-file mode, on the ``convert`` parser."""
+    g = c.add_argument_group("many files (the mode of several IN or of --out-dir)")
+    g.add_argument("--out-dir", metavar="DIR", help="write one output per input into DIR")
+    g.add_argument(
+        "--recursive", "-r", action="store_true", help="take the logs under folders given as IN"
+    )
+    g.add_argument(
+        "--name-pattern",
+        default="{stem}.{ext}",
+        metavar="PATTERN",
+        help="output name in DIR from {stem} {name} {ext} {parent} {rel} (the folder under the "
+        "IN folder); default {stem}.{ext}",
+    )
+    g.add_argument(
+        "--jobs", "-j", type=int, metavar="N", help="local worker processes (default: the cores)"
+    )
+    g.add_argument(
+        "--scheduler",
+        metavar="ADDRESS",
+        help="run the files on this Dask cluster (needs quatkit[dask])",
+    )
+    g.add_argument(
+        "--resume",
+        action="store_true",
+        help="skip the inputs whose outputs DIR's manifest records as complete",
+    )
+
+
+def is_fleet(args) -> bool:
+    return len(args.input) > 1 or args.out_dir is not None
+
+
+@dataclass
+class Job:
+    """One file of the run: everything a worker needs, picklable."""
+
+    input: str
+    output: str
+    args: argparse.Namespace
+
+
+def _log_files(folder: str, recursive: bool) -> Iterable[str]:
+    if recursive:
+        for root, dirs, files in os.walk(folder):
+            dirs[:] = sorted(d for d in dirs if not d.startswith("."))
+            for f in sorted(files):
+                if not f.startswith("."):
+                    yield os.path.join(root, f)
+    else:
+        for f in sorted(os.listdir(folder)):
+            p = os.path.join(folder, f)
+            if not f.startswith(".") and os.path.isfile(p):
+                yield p
+
+
+def expand_inputs(patterns: List[str], recursive: bool) -> List[tuple]:
+    """(path, folder it was found under or None), files in the given order, folders sorted."""
+    found = []
+    for pat in patterns:
+        if os.path.isdir(pat):
+            found += [(p, pat) for p in _log_files(pat, recursive)]
+        elif os.path.exists(pat):
+            found.append((pat, None))
+        elif glob.has_magic(pat):
+            hits = sorted(glob.glob(pat, recursive=recursive))
+            if not hits:
+                raise CliError(f"{pat}: no file matches")
+            found += [(p, None) for p in hits if os.path.isfile(p)]
+        else:
+            raise CliError(f"{pat}: no such file or folder")
+    seen, out = set(), []
+    for p, base in found:
+        key = os.path.realpath(p)
+        if key not in seen:
+            seen.add(key)
+            out.append((p, base))
+    if not out:
+        raise CliError("no input files")
+    return out
+
+
+def output_name(pattern: str, path: str, base: Optional[str], dst: str) -> str:
+    name = os.path.basename(path)
+    rel = os.path.relpath(os.path.dirname(path), base) if base else "."
+    try:
+        out = pattern.format(
+            stem=os.path.splitext(name)[0],
+            name=name,
+            ext=EXTENSIONS[dst],
+            parent=os.path.basename(os.path.dirname(os.path.abspath(path))),
+            rel=rel,
+        )
+    except (KeyError, IndexError, ValueError) as e:
+        raise CliError(
+            f"--name-pattern {pattern!r}: {e}; fields {{stem}} {{name}} {{ext}} {{parent}} {{rel}}"
+        ) from None
+    out = os.path.normpath(out)
+    if os.path.isabs(out) or out.split(os.sep)[0] == "..":
+        raise CliError(f"--name-pattern {pattern!r} gives {out!r}, outside --out-dir")
+    return out
+
+
+def plan(args) -> List[Job]:
+    """The jobs of the run, checked: one output per input, no two the same, none an input."""
+    if args.output not in (None,):
+        raise CliError("-o/--output is for one file: give --out-dir DIR for several")
+    if args.out_dir is None:
+        raise CliError("several inputs: give --out-dir DIR")
+    if args.times is not None:
+        raise CliError("--times names the stamps of one KITTI file: convert those one by one")
+    if args.times_out is not None:
+        raise CliError("--times-out is for one file; each KITTI output gets OUT_times.txt")
+    inputs = expand_inputs(args.input, args.recursive)
+    jobs, by_output = [], {}
+    real_inputs = {os.path.realpath(p) for p, _ in inputs}
+    for path, base in inputs:
+        if args.src is None and guess_format(path) is None:
+            raise CliError(f"the format of {path} is ambiguous: give --from")
+        out = os.path.join(args.out_dir, output_name(args.name_pattern, path, base, args.dst))
+        if out in by_output:
+            raise CliError(
+                f"{path} and {by_output[out]} would both be written to {out}: "
+                "give a --name-pattern with {rel} or {parent}"
+            )
+        if os.path.realpath(out) in real_inputs:
+            raise CliError(f"{out} is an input: choose another --out-dir or --name-pattern")
+        by_output[out] = path
+        a = copy.copy(args)
+        a.input, a.output, a.quiet = path, out, True
+        jobs.append(Job(path, out, a))
+    return jobs
+
+
+def fingerprint(args) -> str:
+    """A digest of the options that decide an output's bytes (a resumed run must match it)."""
+    opts = {k: v for k, v in sorted(vars(args).items()) if k not in _NOT_CONVERSION}
+    return hashlib.sha256(json.dumps(opts, sort_keys=True, default=str).encode()).hexdigest()[:16]
+
+
+def sha256_file(path: str) -> str:
+    h = hashlib.sha256()
+    with open(path, "rb") as f:
+        for block in iter(lambda: f.read(1 << 20), b""):
+            h.update(block)
+    return h.hexdigest()
+
+
+def run_job(job: Job) -> Dict:
+    """Converts one file (in a worker); the manifest record. Errors are recorded, not raised."""
+    from ..io.formats import FORMAT_DEFAULTS
+    from .convert import _options, _repr, convert_file
+
+    a = job.args
+    t0 = time.perf_counter()
+    rec = dict(input=job.input, output=job.output, read=0, written=0, skipped=0)
+    try:
+        src = a.src or guess_format(a.input)
+        rep = _repr(a, a.dst)
+        frame_in = a.frame_in or FORMAT_DEFAULTS[src].get("frame")
+        times_out = os.path.splitext(a.output)[0] + "_times.txt" if a.dst == "kitti" else None
+        os.makedirs(os.path.dirname(a.output) or ".", exist_ok=True)
+        s = convert_file(a, src, frame_in, _options(a, src, rep, times_out))
+        rec.update(read=s["read"], written=s["written"], skipped=s["skipped"])
+        rec.update(status="ok", error=None, checksum=sha256_file(a.output))
+    except Exception as e:  # one failing file must not stop the run: it is recorded instead
+        rec.update(status="error", error=f"{type(e).__name__}: {e}", checksum=None)
+    rec["seconds"] = round(time.perf_counter() - t0, 6)
+    return rec
+
+
+class Manifest:
+    """DIR's run manifest: JSON lines, appended and flushed one finished file at a time."""
+
+    def __init__(self, out_dir: str, resume: bool, config: str):
+        self.path = os.path.join(out_dir, MANIFEST)
+        self.config = config
+        self.done = self._complete() if resume else {}
+        self.f = open(self.path, "a" if resume else "w", encoding="utf-8")
+
+    def _complete(self) -> Dict[str, Dict]:
+        """input -> its last record, for the records of complete outputs (still as written)."""
+        last: Dict[str, Dict] = {}
+        if os.path.exists(self.path):
+            with open(self.path, encoding="utf-8") as f:
+                for line in f:
+                    try:
+                        r = json.loads(line)
+                    except ValueError:
+                        continue  # a line cut short by a killed run
+                    last[os.path.abspath(r["input"])] = r
+        return {
+            k: r
+            for k, r in last.items()
+            if r.get("status") == "ok"
+            and r.get("config") == self.config
+            and os.path.isfile(r["output"])
+            and sha256_file(r["output"]) == r["checksum"]
+        }
+
+    def is_done(self, job: Job) -> bool:
+        r = self.done.get(os.path.abspath(job.input))
+        return r is not None and os.path.abspath(r["output"]) == os.path.abspath(job.output)
+
+    def record(self, rec: Dict) -> None:
+        self.f.write(json.dumps(dict(rec, config=self.config)) + "\n")
+        self.f.flush()
+
+    def close(self) -> None:
+        self.f.close()
+
+
+class FleetProgress:
+    """Files done of all, rows and failures, on one line of a terminal (nothing when piped)."""
+
+    def __init__(self, total: int, enabled: bool):
+        self.total, self.files, self.rows, self.failed = total, 0, 0, 0
+        self.on = enabled and sys.stderr.isatty()
+        self.t0 = time.time()
+
+    def __call__(self, rec: Dict) -> None:
+        self.files += 1
+        self.rows += rec["read"]
+        self.failed += rec["status"] != "ok"
+        if self.on:
+            print(
+                f"\r  {self.files}/{self.total} files  {self.rows:,} rows  "
+                f"{self.failed} failed  {time.time() - self.t0:.1f} s",
+                end="",
+                file=sys.stderr,
+                flush=True,
+            )
+
+    def done(self) -> None:
+        if self.on:
+            print("\r" + " " * 70 + "\r", end="", file=sys.stderr, flush=True)
+
+
+def _worker_init(threads: int) -> None:
+    from ..threads import set_num_threads
+
+    set_num_threads(threads)
+
+
+def run_local(jobs: List[Job], n: int, on_done) -> None:
+    """The jobs on ``n`` processes (in this one when ``n`` is 1), each on its share of the cores."""
+    if n == 1:
+        for j in jobs:
+            on_done(run_job(j))
+        return
+    threads = max(1, (os.cpu_count() or 1) // n)
+    ctx = multiprocessing.get_context("spawn")  # no fork of a process that may hold Rust threads
+    pool = cf.ProcessPoolExecutor(n, mp_context=ctx, initializer=_worker_init, initargs=(threads,))
+    try:
+        for fut in cf.as_completed([pool.submit(run_job, j) for j in jobs]):
+            on_done(fut.result())
+    finally:
+        pool.shutdown(wait=True, cancel_futures=True)
+
+
+def _remove_stale_temps(jobs: List[Job]) -> None:
+    """The temporary files of workers killed mid-file (their outputs were never renamed)."""
+    for j in jobs:
+        d, name = os.path.split(j.output)
+        for t in glob.glob(os.path.join(glob.escape(d or "."), f".{glob.escape(name)}.*.tmp")):
+            try:
+                os.remove(t)
+            except OSError:
+                pass
+
+
+def run(args) -> int:
+    """The many-file conversion: plan, run, manifest, summary; 1 if any file failed."""
+    if args.jobs is not None and args.jobs < 1:
+        raise CliError(f"--jobs must be >= 1, not {args.jobs}")
+    if args.scheduler and args.jobs is not None:
+        raise CliError("--jobs is for local workers; a --scheduler cluster has its own")
+    from .convert import _repr
+
+    _repr(args, args.dst)  # a bad --repr is an error before any worker starts
+    jobs = plan(args)
+    os.makedirs(args.out_dir, exist_ok=True)
+    manifest = Manifest(args.out_dir, args.resume, fingerprint(args))
+    todo = [j for j in jobs if not manifest.is_done(j)]
+    if len(todo) < len(jobs):
+        note(args, f"quatkit: resuming: {len(jobs) - len(todo)} of {len(jobs)} files already done")
+    progress = FleetProgress(len(todo), not args.quiet)
+    failures = []
+
+    def on_done(rec):
+        manifest.record(rec)
+        progress(rec)
+        if rec["status"] != "ok":
+            failures.append(rec)
+
+    t0 = time.perf_counter()
+    try:
+        if args.scheduler:
+            from .fleet_dask import run_dask
+
+            run_dask(todo, args.scheduler, on_done)
+        else:
+            run_local(todo, args.jobs or os.cpu_count() or 1, on_done)
+    finally:
+        progress.done()
+        manifest.close()
+        _remove_stale_temps(todo)
+    secs = time.perf_counter() - t0
+    note(
+        args,
+        f"quatkit: {len(todo) - len(failures)} of {len(todo)} files converted "
+        f"({progress.rows:,} rows) in {secs:.2f} s; manifest {manifest.path}",
+    )
+    for r in failures:
+        err(f"failed: {r['input']}: {r['error']}")
+    if failures:
+        err(f"{len(failures)} of {len(todo)} files failed")
+        return 1
+    return 0
