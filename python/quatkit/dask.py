@@ -5,8 +5,9 @@ Needs the optional ``quatkit[dask]`` (dask[array,dataframe]).
 Every function here is the quatkit function of the same name, applied block by block through
 :func:`dask.array.apply_gufunc`: the rotation's axes (the trailing 4 of a quaternion, 3 of a
 vector, 3 x 3 of a matrix) are core dimensions, rechunked into one chunk when they are split, and
-the leading axes keep their chunks and broadcast as in numpy. Each block's result is exactly the
-numpy function's on that block, so the dask result equals the numpy result on the whole array.
+the leading axes broadcast as in numpy. Each block's result is the numpy function's on that block,
+within that function's stated error bound of the whole-array result (a row can take the SIMD or
+the scalar kernel depending on where a block ends, which may change its last bit).
 Keyword arguments (``order``, ``degrees``, ``errors``, ...) pass through; ``out=`` does not apply.
 Functions along a time axis (``mean``, ``slerp`` over a series, ``resample``, ``unflip``) are not
 block-wise and are not here: compute them per log.
@@ -14,7 +15,7 @@ block-wise and are not here: compute them per log.
 >>> import dask.array as da, numpy as np, quatkit.dask as qd
 >>> q = da.from_array(np.tile([1.0, 0.0, 0.0, 0.0], (10, 1)), chunks=(4, 2))  # split (..., 4)
 >>> qd.as_matrix(q).chunks
-((4, 4, 2), (3,), (3,))
+((2, 2, 2, 2, 2), (3,), (3,))
 """
 
 from __future__ import annotations
@@ -48,8 +49,6 @@ def _blockwise(name: str, ins: str, outs: str) -> Callable:
     and results those of ``outs`` (q quaternion, v 3-vector, m 3x3 matrix, s scalar)."""
     f = getattr(qk, name)
     signature = ",".join(_SHAPES[c] for c in ins) + "->" + ",".join(_SHAPES[c] for c in outs)
-    if len(outs) > 1:
-        signature = signature.replace("->", "->(") + ")"
 
     @functools.wraps(f)
     def wrapper(*arrays, **kwargs):

@@ -343,7 +343,7 @@ def run(args) -> int:
         if args.scheduler:
             from .fleet_dask import run_dask
 
-            run_dask(todo, args.scheduler, on_done)
+            run_dask(todo, args.scheduler, args.out_dir, on_done)
         else:
             run_local(todo, args.jobs or os.cpu_count() or 1, on_done)
     finally:
