@@ -14,11 +14,11 @@ from quatkit.cli import main
 from quatkit.cli.fleet import Job
 from quatkit.cli.fleet_dask import _key
 
-distributed = pytest.importorskip("distributed")
-
 
 @pytest.fixture(scope="module")
 def cluster():
+    # distributed imported here, not at collection (see test_quatkit_dask.py)
+    distributed = pytest.importorskip("distributed")
     with distributed.LocalCluster(
         n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None
     ) as c:
@@ -118,7 +118,9 @@ def test_worker_killed_mid_file(cluster, logs, tmp_path):
     cli = subprocess.Popen(
         [sys.executable, "-m", "quatkit", "convert", *map(str, argv)], stderr=log
     )
-    client = distributed.Client(cluster.scheduler_address)
+    from distributed import Client
+
+    client = Client(cluster.scheduler_address)
     try:
         data = src.read_bytes()
         with _open_pipe(slow) as f:  # a worker has opened the pipe

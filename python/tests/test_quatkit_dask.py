@@ -7,8 +7,14 @@ from fleet_logs import make_logs
 import quatkit as qk
 import quatkit.io as qio
 
-da = pytest.importorskip("dask.array")
-qd = pytest.importorskip("quatkit.dask")
+
+@pytest.fixture(autouse=True)
+def _dask():
+    # Imported by the tests, not at collection: dask and pandas would swell every process the
+    # suite starts (a child's peak memory counts its parent's at the fork).
+    global da, qd
+    da = pytest.importorskip("dask.array")
+    qd = pytest.importorskip("quatkit.dask")
 
 
 def _quats(shape, seed=0):
