@@ -10,6 +10,8 @@ from .._names import parse_representation
 from ..io.formats import FORMAT_DEFAULTS, read, read_ulog
 from . import _bags
 from ._common import CliError, Progress, meaning_opts, note, reader_kwargs, reader_opts, src_format
+from .fleet import is_fleet
+from .fleet import run as run_fleet
 
 
 def _repr(args, dst: str) -> str:
@@ -105,7 +107,29 @@ def _summary(args, s: dict, rep: str) -> str:
     return "quatkit: " + ", ".join(parts)
 
 
+def convert_file(args, src: str, frame_in, rep: str, opts: dict, progress=None) -> dict:
+    """One file through the Rust pipeline (a ULog topic read by pyulog, a bag or Parquet file
+    loaded first; a bag or Parquet output written from the pipeline's): the counts."""
+
+    def run(opts):
+        if src == "ulog":
+            t, q, reset = read_ulog(args.input, args.topic, args.instance)
+            return _rs.io_convert_arrays(
+                args.input, t, q, frame_in, opts, reset=reset, progress=progress
+            )
+        if src in _bags.LOADED:
+            return _bags.convert_loaded(args, src, opts, progress)
+        return _rs.io_convert(args.input, src, opts, progress)
+
+    if args.dst in _bags.LOADED:
+        return _bags.write_output(args, opts, rep, run)
+    return run(opts)
+
+
 def convert(args) -> int:
+    if is_fleet(args):
+        return run_fleet(args)
+    args.input = args.input[0]
     src = src_format(args)
     dst = args.dst
     rep = _repr(args, dst)
@@ -131,22 +155,8 @@ def convert(args) -> int:
         times_out = os.path.splitext(args.output)[0] + "_times.txt"
     opts = _options(args, src, rep, times_out)
     progress = Progress(not args.quiet and args.output not in (None, "-"))
-
-    def run(opts):
-        if src == "ulog":
-            t, q, reset = read_ulog(args.input, args.topic, args.instance)
-            return _rs.io_convert_arrays(
-                args.input, t, q, frame_in, opts, reset=reset, progress=progress
-            )
-        if src in _bags.LOADED:
-            return _bags.convert_loaded(args, src, opts, progress)
-        return _rs.io_convert(args.input, src, opts, progress)
-
     try:
-        if dst in _bags.LOADED:
-            s = _bags.write_output(args, opts, rep, run)
-        else:
-            s = run(opts)
+        s = convert_file(args, src, frame_in, rep, opts, progress)
     finally:
         progress.done()
     if s["read"] == 0:
