@@ -700,7 +700,7 @@ def test_plot(tmp_path):
     assert out.stat().st_mode & 0o777 == 0o644  # the usual permissions, not mkstemp's 0600
 
 
-@pytest.mark.skipif(not ULOGS, reason="../shared/data/ulog is absent (PX4 sample logs)")
+@pytest.mark.skipif(not ULOGS, reason="the PX4 sample ULog files are not on this machine")
 @pytest.mark.parametrize("path", ULOGS, ids=os.path.basename)
 def test_ulog_to_euler_against_scipy(path, tmp_path):
     pyulog = pytest.importorskip("pyulog")

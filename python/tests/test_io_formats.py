@@ -216,7 +216,7 @@ def test_px4_csv(tmp_path):
     np.testing.assert_array_equal(back.q, log.q)
 
 
-@pytest.mark.skipif(not ULOGS, reason="../shared/data/ulog is absent (PX4 sample logs)")
+@pytest.mark.skipif(not ULOGS, reason="the PX4 sample ULog files are not on this machine")
 @pytest.mark.parametrize("path", ULOGS, ids=os.path.basename)
 def test_ulog_matches_pyulog(path, tmp_path):
     pyulog = pytest.importorskip("pyulog")
@@ -240,7 +240,7 @@ def test_ulog_matches_pyulog(path, tmp_path):
 
 def test_ulog_bad_topic():
     if not ULOGS:
-        pytest.skip("../shared/data/ulog is absent")
+        pytest.skip("the PX4 sample ULog files are not on this machine")
     pytest.importorskip("pyulog")
     with pytest.raises(qio.LogFormatError, match="no topic"):
         qio.read(ULOGS[0], "ulog", topic="no_such_topic")

@@ -1,4 +1,4 @@
-//! The accuracy contract of DESIGN.md section 3, enforced per operation and band in f32 and f64.
+//! The accuracy contract (ACCURACY.md), enforced per operation and band in f32 and f64.
 //! `cargo test -p quat-core --test accuracy -- --nocapture --test-threads 1` prints one row per
 //! operation, band and type; `python3 scripts/accuracy_table.py` runs it and writes ACCURACY.md.
 

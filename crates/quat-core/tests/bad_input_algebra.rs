@@ -2,7 +2,7 @@
 //! src/convert/rotvec.rs, in f32 and f64: NaN, infinities, signed zeros, zero quaternions and
 //! axes, huge (1e200 / 1e30), tiny (1e-200 / 1e-30), subnormal and near-MAX components.
 //!
-//! The rules (lib.rs, DESIGN.md section 5): never a panic; NaN or infinity in gives NaN out for
+//! The rules (lib.rs, "Bad input"): never a panic; NaN or infinity in gives NaN out for
 //! the rotation functions; a zero quaternion or axis gives NaN, or `None` from the `try_*` forms;
 //! any finite non-zero input whose result is representable gives a correct finite result, however
 //! small or large its components. The algebraic functions (`norm`, `exp`, `ln`, products) follow

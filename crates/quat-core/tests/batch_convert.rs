@@ -1,7 +1,7 @@
 //! The batch conversion kernels (matrix, rotation vector, axis-angle, MRP) against the scalar API
 //! and the high-precision reference, in f32 and f64, on every SIMD path this CPU supports.
 //!
-//! - Accuracy: per band (DESIGN.md section 3: uniform, near identity, near pi, exactly pi,
+//! - Accuracy: per band (the accuracy contract, ACCURACY.md: uniform, near identity, near pi, exactly pi,
 //!   axis-aligned pi, norms off by 1e-7..1e-3; noisy and scaled matrices for the nearest rotation),
 //!   the batch output against an Hp reference with the scalar twin's bound.
 //! - Agreement: lengths 0, 1, 7, 8, 9, 1000 (lane remainders), rows that take the scalar fallback

@@ -1,4 +1,4 @@
-//! The chordal L2 mean (Markley et al. 2007). Contract (DESIGN.md section 3): the f32 mean is
+//! The chordal L2 mean (Markley et al. 2007). Contract (ACCURACY.md): the f32 mean is
 //! within 1e-6 rad of the f64 mean of the same inputs, whatever their signs. Also measured against
 //! the Hp eigenvector of the Hp sum of the exact rounded inputs.
 
@@ -115,7 +115,7 @@ fn mean_f32_vs_f64_and_hp() {
         }
         check_band("mean f32 vs f64 (1e-6 rad)", band, "f32", vs64, F32_BOUND);
         check_band("mean vs Hp (1e-6 rad)", band, "f32", hp32, F32_BOUND);
-        // Not a DESIGN.md bound: our own guard. The eigenvector moves by about eps / (l1 - l2), so
+        // Not a contract bound: our own guard. The eigenvector moves by about eps / (l1 - l2), so
         // a tight cluster (gap near 1) stays within a few eps while 100 uniform rotations (gap of
         // a few percent) reach tens of eps.
         let bound = if sigma.is_finite() { 10.0 } else { 100.0 };

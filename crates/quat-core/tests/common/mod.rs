@@ -59,7 +59,7 @@ pub fn quat_t<T: Real>(q: [f64; 4]) -> Quat<T> {
     )
 }
 
-/// The named angle bands of DESIGN.md section 3: (name, angles). Near identity: 0 and log-uniform
+/// The named angle bands of the accuracy contract (ACCURACY.md): (name, angles). Near identity: 0 and log-uniform
 /// 1e-10..1e-1; near pi: pi - (1e-9..1e-1), and exactly pi; plus uniform angles.
 pub fn angle_bands(rng: &mut Rng, n: usize) -> Vec<(&'static str, Vec<f64>)> {
     let pi = std::f64::consts::PI;
@@ -164,7 +164,7 @@ pub fn hslerp(a: &HQ, b: &HQ, t: f64) -> HQ {
     hadd(&hscale(&a, &wa), &hscale(&b, &wb))
 }
 
-/// The rotation bands of DESIGN.md section 3 as f64 quaternions: uniform, near identity, near pi,
+/// The rotation bands of the accuracy contract (ACCURACY.md) as f64 quaternions: uniform, near identity, near pi,
 /// exactly pi (random axes), axis-aligned and diagonal pi (with `w = 0` exactly and `w =
 /// cos(pi/2)` rounded).
 pub fn rotation_bands(rng: &mut Rng, n: usize) -> Vec<(&'static str, Vec<[f64; 4]>)> {
