@@ -251,7 +251,8 @@ def main():
     lines += [
         "Bags (1e6 PoseStamped messages -> TUM, beside evo): `benches/BAG_RESULTS.md`. "
         "Pathological inputs (a 1 GB line, 1e8 columns, 1e9 rows): "
-        "`benches/PATHOLOGICAL_RESULTS.md`.",
+        "`benches/PATHOLOGICAL_RESULTS.md`. Fleets (200 logs on 1 and 2 local workers and a Dask "
+        "LocalCluster): `benches/FLEET_RESULTS.md`.",
         "",
     ]
     out = os.path.join(HERE, "CLI_RESULTS.md")
