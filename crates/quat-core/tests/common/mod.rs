@@ -4,7 +4,9 @@
 #![allow(dead_code)]
 
 pub mod hmat;
-// quat-testkit's source, through a link, so that the published crate's tests build (Cargo.toml).
+// quat-testkit's source, through a link, so that the published crate's tests build (Cargo.toml);
+// a test that uses none of its case grid leaves that re-export unused.
+#[allow(unused_imports)]
 mod testkit;
 
 use quat_core::{Quat, Real};
