@@ -79,7 +79,16 @@ from .representations import convert
 from .stats import angle_between, mean
 from .threads import get_num_threads, set_num_threads
 
-__version__ = "0.1.0"
+
+def __getattr__(name: str):
+    # The one source of the version is the Cargo workspace (maturin writes it into the package
+    # metadata); read on first use, since importlib.metadata costs about 45 ms of start-up.
+    if name == "__version__":
+        from importlib import metadata
+
+        return metadata.version("quatkit")
+    raise AttributeError(f"module 'quatkit' has no attribute {name!r}")
+
 
 __all__ = [
     "GimbalLockWarning",

@@ -66,6 +66,7 @@ __all__ = [
     "one_multiply",
     "one_rotate",
     "one_slerp",
+    "parse_columns",
     "parse_euler_seq",
     "parse_order",
     "parse_repr",
@@ -286,6 +287,9 @@ def parse_time(text: str, unit: str) -> int:
 
 def format_time(ns: int, unit: str) -> str:
     """int64 nanoseconds -> the shortest exact decimal in ``unit``."""
+
+def parse_columns(spec: str) -> List[Tuple[str, str]]:
+    """The csv column map ``t=COL,w=COL,...`` as (key, column) pairs."""
 
 def repr_columns(s: str) -> List[str]:
     """The column names of a representation string (checks the grammar)."""

@@ -32,7 +32,7 @@ except ImportError:  # pragma: no cover - the message is the point
 
 import quatkit as qk
 
-from .io.formats import FORMATS, iter_chunks
+from .io.formats import FORMATS, read
 
 _SHAPES = {"q": "(q4)", "v": "(v3)", "m": "(m3,m3b)", "s": "()"}
 _SIZES = {"q4": 4, "v3": 3, "m3": 3, "m3b": 3}
@@ -100,20 +100,17 @@ slerp = _blockwise("slerp", "qqs", "q")  # slerp(p, q, t): row-wise, t broadcast
 def _frame(path: str, fmt: str, opts: dict):
     import pandas as pd
 
-    cols = {}
-    chunks = list(iter_chunks(path, fmt, **opts))
-    t = np.concatenate([c.t for c in chunks]) if chunks else np.empty(0, np.int64)
-    cols["t"] = t.astype(np.int64, copy=False)
-    for attr, names in (
-        ("q", ["qw", "qx", "qy", "qz"]),
-        ("R", [f"r{i}{j}" for i in (1, 2, 3) for j in (1, 2, 3)]),
-        ("p", ["px", "py", "pz"]),
+    log = read(path, fmt, **opts)
+    cols = {"t": log.t}
+    for a, names in (
+        (log.q, ["qw", "qx", "qy", "qz"]),
+        (log.R, [f"r{i}{j}" for i in (1, 2, 3) for j in (1, 2, 3)]),
+        (log.p, ["px", "py", "pz"]),
     ):
-        if chunks and getattr(chunks[0], attr) is not None:
-            a = np.concatenate([getattr(c, attr) for c in chunks])
+        if a is not None:
             cols.update({n: a[:, k] for k, n in enumerate(names)})
-    if chunks and chunks[0].reset is not None:
-        cols["reset"] = np.concatenate([c.reset for c in chunks]).astype(np.int64, copy=False)
+    if log.reset is not None:
+        cols["reset"] = log.reset
     return pd.DataFrame(cols)
 
 

@@ -128,6 +128,16 @@ def _add_input(p, with_times=True, many=False):
     p.add_argument("--frame-in", help="input frames WORLD/BODY (px4/ulog default NED/FRD)")
 
 
+class _Version(argparse.Action):
+    """``--version``, with the version read only when asked (reading it costs start-up time)."""
+
+    def __call__(self, parser, namespace, values, option_string=None):
+        from .. import __version__
+
+        print(f"quatkit {__version__}")
+        parser.exit()
+
+
 def build_parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(
         prog="quatkit",
@@ -136,9 +146,7 @@ def build_parser() -> argparse.ArgumentParser:
         epilog=EPILOG_MAIN,
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
-    from .. import __version__
-
-    ap.add_argument("--version", action="version", version=f"quatkit {__version__}")
+    ap.add_argument("--version", action=_Version, nargs=0, help="show the version and exit")
     sub = ap.add_subparsers(dest="cmd", metavar="COMMAND")
 
     c = sub.add_parser(

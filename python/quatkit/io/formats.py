@@ -145,18 +145,9 @@ def collect(chunks) -> Log:
 
 
 def parse_columns(spec: Optional[str]) -> Dict[str, str]:
-    """``"t=time,w=qw,x=qx,y=qy,z=qz"`` -> {"t": "time", ...} (checked as the readers do)."""
-    if not spec:
-        return {}
-    out = {}
-    for item in spec.split(","):
-        if not item.strip():
-            continue
-        if "=" not in item:
-            raise ValueError(f"--columns: {item!r} is not KEY=COLUMN")
-        k, v = item.split("=", 1)
-        out[k.strip()] = v.strip()
-    return out
+    """``"t=time,w=qw,x=qx,y=qy,z=qz"`` -> {"t": "time", ...}: the readers' own grammar (keys
+    t, w, x, y, z, px, py, pz, reset; a ValueError for anything else)."""
+    return dict(_rs.parse_columns(spec)) if spec else {}
 
 
 def read_options(

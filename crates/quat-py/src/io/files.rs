@@ -225,6 +225,12 @@ pub(super) fn format_time(ns: i64, unit: &str) -> PyResult<String> {
     Ok(String::from_utf8_lossy(&s).into_owned())
 }
 
+/// The csv column map `t=COL,w=COL,...` as `(key, column)` pairs, by quat-io's grammar.
+#[pyfunction]
+pub(super) fn parse_columns(spec: &str) -> PyResult<Vec<(&'static str, String)>> {
+    quat_io::parse_columns(spec).map_err(py_err)
+}
+
 /// The column names of a representation string (checks the grammar).
 #[pyfunction]
 pub(super) fn repr_columns(s: &str) -> PyResult<Vec<String>> {

@@ -288,6 +288,7 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(files::format_time, m)?)?;
     m.add_function(wrap_pyfunction!(files::parse_repr, m)?)?;
     m.add_function(wrap_pyfunction!(files::repr_columns, m)?)?;
+    m.add_function(wrap_pyfunction!(files::parse_columns, m)?)?;
     bags::register(m)?;
     Ok(())
 }
