@@ -61,3 +61,10 @@ def order(request):
 @pytest.fixture(params=DTYPES, ids=["f64", "f32"])
 def dtype(request):
     return np.dtype(request.param)
+
+
+@pytest.fixture
+def xp():
+    """The array namespace of scipy's array-API tests (scipy_suite.py): numpy, the one
+    quatkit takes."""
+    return np

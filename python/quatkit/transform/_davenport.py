@@ -1,0 +1,127 @@
+"""Davenport angles: rotations about three arbitrary axes ``n1, n2, n3`` with ``n1 . n2 = 0`` and
+``n2 . n3 = 0`` (Euler angles are the case of basis axes).
+
+To read the angles of ``R = R_n3(c) R_n2(b) R_n1(a)`` (extrinsic), the problem is moved into the
+frame ``M = [n1, n2, n1 x n2]``, where ``n1`` is ``x``, ``n2`` is ``y`` and ``n3 = R_y(lam) x``
+with ``lam = atan2(-n3 . (n1 x n2), n3 . n1)``. There ``M^T R M = R_y(lam) R_x(c) R_y(b - lam)
+R_x(a)``, so ``R_y(-lam) M^T R M`` is the extrinsic ``"xyx"`` Euler rotation of ``(a, b - lam,
+c)``: quat-core's Euler kernel (the half-angle method of Bernardes and Viollet, 2022) reads it,
+with its accuracy and its gimbal-lock rule (third angle 0). Intrinsic angles are the extrinsic
+ones of the reversed axes, reversed. Angles are wrapped to ``[-pi, pi)``, as scipy does.
+"""
+
+from __future__ import annotations
+
+from typing import Any, Tuple
+
+import numpy as np
+
+from .. import _quatkit as _rs
+from . import _quat as qu
+
+
+def _extrinsic(order: Any) -> bool:
+    if order in ("e", "extrinsic"):
+        return True
+    if order in ("i", "intrinsic"):
+        return False
+    raise ValueError(
+        "order should be 'e'/'extrinsic' for extrinsic sequences or 'i'/'intrinsic' for "
+        f"intrinsic sequences, got {order}"
+    )
+
+
+def _unit_axes(axes: np.ndarray, strict: bool) -> np.ndarray:
+    axes = axes / np.linalg.norm(axes, axis=-1, keepdims=True)
+    dots = np.einsum("...i,...i->...", axes[..., :-1, :], axes[..., 1:, :])
+    if np.any((np.abs(dots) if strict else dots) > 1e-7):
+        raise ValueError("Consecutive axes must be orthogonal.")
+    return axes
+
+
+def from_davenport(axes: Any, order: Any, angles: Any, degrees: bool) -> np.ndarray:
+    extrinsic = _extrinsic(order)
+    ax = qu.floats(axes)
+    if ax.ndim == 0 or ax.shape[-1] != 3:
+        raise ValueError("Axes must be vectors of length 3.")
+    ax = np.atleast_2d(ax)
+    n = ax.shape[-2]
+    if n < 1 or n > 3:
+        raise ValueError(f"Expected up to 3 axes, got {n}")
+    ax = _unit_axes(ax, strict=True)
+    ang = np.atleast_1d(qu.floats(angles))
+    if degrees:
+        ang = np.deg2rad(ang)
+    try:
+        np.broadcast_shapes(ax.shape[:-1], ang.shape)
+        ok = ang.shape[-1] == n
+    except ValueError:
+        ok = False
+    if not ok:
+        raise ValueError(
+            f"Expected `angles` to match number of axes, got {ang.shape} angles and "
+            f"{ax.shape} axes."
+        )
+    dt = qu.common(ax, ang)
+    q = qu.identity(ang.shape[:-1], dt)
+    for i in range(n):
+        qi = qu.from_rotvec(qu.c_of(ang[..., i, None] * ax[..., i, :], dt))
+        q = qu.compose(qi, q) if extrinsic else qu.compose(q, qi)
+    return q
+
+
+def as_davenport(
+    quat: np.ndarray, axes: Any, order: Any, degrees: bool
+) -> Tuple[np.ndarray, int]:
+    """(angles of shape (..., 3), the number of rows at gimbal lock)."""
+    extrinsic = _extrinsic(order)
+    ax = qu.floats(axes)
+    if ax.ndim < 2 or ax.shape[-2] != 3:
+        raise ValueError(f"Expected 3 axes, got {ax.shape}.")
+    if ax.shape[-1] != 3:
+        raise ValueError("Axes must be vectors of length 3.")
+    try:
+        lead = np.broadcast_shapes(ax.shape[:-2], quat.shape[:-1])
+    except ValueError:
+        raise ValueError(
+            f"Expected `axes` to match number of rotations, got {ax.shape} axes and "
+            f"{quat.shape} rotations."
+        ) from None
+    ax = _unit_axes(ax.astype(qu.F64), strict=False)
+    if not extrinsic:
+        ax = ax[..., ::-1, :]
+    n1, n2, n3 = ax[..., 0, :], ax[..., 1, :], ax[..., 2, :]
+    n12 = np.cross(n1, n2)
+    lam = np.arctan2(-np.einsum("...i,...i->...", n3, n12), np.einsum("...i,...i->...", n3, n1))
+    frame = qu.c_of(np.stack([n1, n2, n12], axis=-1), qu.F64)
+    m = np.empty(frame.shape[:-2] + (4,))
+    _rs.matrix_to_quat(frame, m, qu.ORDER, "checked", np.inf)
+    tilt = np.zeros(lam.shape + (4,))
+    tilt[..., 1], tilt[..., 3] = np.sin(-lam / 2.0), np.cos(-lam / 2.0)
+    q = qu.compose(tilt, qu.compose(qu.inverse(m), qu.compose(quat.astype(qu.F64), m)))
+    q = qu.c_of(np.broadcast_to(q, lead + (4,)), qu.F64)
+    angles = np.empty(lead + (3,))
+    gimbal = np.empty(lead, dtype=bool)
+    locked = _rs.quat_to_euler(q, angles, qu.ORDER, "xyx", gimbal)
+    angles[..., 1] += lam
+    if not extrinsic:
+        angles = angles[..., ::-1].copy()
+        if locked:
+            _first_carries(angles, gimbal, np.broadcast_to(ax, lead + (3, 3)))
+    angles = (angles + np.pi) % (2.0 * np.pi) - np.pi
+    if degrees:
+        angles = np.rad2deg(angles)
+    return angles.astype(quat.dtype, copy=False), locked
+
+
+def _first_carries(angles: np.ndarray, gimbal: np.ndarray, rev_axes: np.ndarray) -> None:
+    """At gimbal lock the intrinsic angles ``(0, b, t)`` become ``(s t, b, 0)`` (scipy's rule:
+    the first angle carries the rotation), where ``s = n1 . R_n2(b) n3`` is +1 or -1: the first
+    and the turned third axis coincide or oppose. ``rev_axes`` are the reversed axes."""
+    n3, n2, n1 = rev_axes[gimbal, 0], rev_axes[gimbal, 1], rev_axes[gimbal, 2]
+    b = angles[gimbal, 1]
+    turned = qu.rotate(qu.from_rotvec(b[:, None] * n2), n3, b.shape)
+    s = np.sign(np.einsum("ij,ij->i", n1, turned))
+    t = angles[gimbal, 2]
+    angles[gimbal, 0] = s * t
+    angles[gimbal, 2] = 0.0
