@@ -12,5 +12,6 @@ gimbal lock) and raise the same exceptions with the same messages. Differences:
 
 from ._rotation import Rotation
 from ._slerp import Slerp
+from ._spline import RotationSpline
 
-__all__ = ["Rotation", "Slerp"]
+__all__ = ["Rotation", "RotationSpline", "Slerp"]

@@ -6,8 +6,10 @@ frame ``M = [n1, n2, n1 x n2]``, where ``n1`` is ``x``, ``n2`` is ``y`` and ``n3
 with ``lam = atan2(-n3 . (n1 x n2), n3 . n1)``. There ``M^T R M = R_y(lam) R_x(c) R_y(b - lam)
 R_x(a)``, so ``R_y(-lam) M^T R M`` is the extrinsic ``"xyx"`` Euler rotation of ``(a, b - lam,
 c)``: quat-core's Euler kernel (the half-angle method of Bernardes and Viollet, 2022) reads it,
-with its accuracy and its gimbal-lock rule (third angle 0). Intrinsic angles are the extrinsic
-ones of the reversed axes, reversed. Angles are wrapped to ``[-pi, pi)``, as scipy does.
+with its accuracy and its gimbal-lock rule (third angle 0). Of the two solutions the one with
+``b`` in ``[-|lam|, pi - |lam|]`` is returned (``[-pi/2, pi/2]`` for Tait-Bryan axes, ``[0, pi]``
+when ``n3 = n1``). Intrinsic angles are the extrinsic ones of the reversed axes, reversed.
+Angles are wrapped to ``[-pi, pi)``, as scipy does.
 """
 
 from __future__ import annotations
@@ -103,6 +105,11 @@ def as_davenport(
     angles = np.empty(lead + (3,))
     gimbal = np.empty(lead, dtype=bool)
     locked = _rs.quat_to_euler(q, angles, qu.ORDER, "xyx", gimbal)
+    # The kernel's middle angle is in [0, pi], so b in [lam, lam + pi]; scipy's range is
+    # [-|lam|, pi - |lam|]: for lam > 0 take the other solution (a + pi, -beta, c + pi). At
+    # gimbal lock (beta 0 or pi) both are one rotation with the same wrapped angles.
+    other = (np.broadcast_to(lam, lead) > 0) & ~gimbal
+    angles[other] = angles[other] * [1.0, -1.0, 1.0] + [np.pi, 0.0, np.pi]
     angles[..., 1] += lam
     if not extrinsic:
         angles = angles[..., ::-1].copy()

@@ -67,8 +67,11 @@ def _closure(name: str) -> np.ndarray:
 
 
 def _key(q: np.ndarray) -> tuple:
-    """The same key for ``q`` and ``-q`` (rounded: the products carry rounding errors)."""
-    return tuple(np.round(qu.canonical(q), 9) + 0.0)
+    """The same key for ``q`` and ``-q``: rounded (the products carry rounding errors), with
+    the sign that makes the first clearly non-zero component (in ``w, x, y, z``) positive."""
+    r = np.round(q, 9) + 0.0
+    first = next(c for c in r[[3, 0, 1, 2]] if abs(c) > 1e-6)
+    return tuple(r if first > 0 else -r + 0.0)
 
 
 def create_group(group: Any, axis: Any) -> np.ndarray:

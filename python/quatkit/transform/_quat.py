@@ -56,9 +56,10 @@ def compose(p: np.ndarray, q: np.ndarray) -> np.ndarray:
     if out.size == 0:
         return out
     if p.ndim == 1 or q.ndim == 1:
-        one, many, p_first = (p, q, True) if p.ndim == 1 else (q, p, False)
+        # compose_one's flag says the one quaternion is the right factor (applied first).
+        one, many, one_first = (p, q, False) if p.ndim == 1 else (q, p, True)
         many = c_of(np.broadcast_to(many, lead + (4,)), dt)
-        _rs.compose_one(c_of(one, dt), many, out, ORDER, p_first)
+        _rs.compose_one(c_of(one, dt), many, out, ORDER, one_first)
         return out
     pb = c_of(np.broadcast_to(p, lead + (4,)), dt)
     qb = c_of(np.broadcast_to(q, lead + (4,)), dt)

@@ -94,13 +94,16 @@ class Rotation:
         # Rotations within the tolerance convert exactly, the others through the nearest one;
         # a non-finite matrix or det <= 0 gives a NaN row, which scipy reports as an error.
         tol = np.inf if assume_valid else (1e-12 if m.dtype == qu.F64 else 1e-5)
-        bad, first = _rs.matrix_to_quat(m, out, qu.ORDER, "checked", tol)
+        bad, _ = _rs.matrix_to_quat(m, out, qu.ORDER, "checked", tol)
         if bad:
-            mat = m.reshape(-1, 3, 3)[first]
-            raise ValueError(
-                "Non-positive determinant (left-handed or null coordinate frame) in rotation "
-                f"matrix {first}: {mat}."
-            )
+            flat_m = m.reshape(-1, 3, 3)
+            refused = np.isnan(out.reshape(-1, 4)[:, 3]) & np.isfinite(flat_m).all(axis=(1, 2))
+            if refused.any():
+                first = int(np.argmax(refused))
+                raise ValueError(
+                    "Non-positive determinant (left-handed or null coordinate frame) in "
+                    f"rotation matrix {first}: {flat_m[first]}."
+                )
         return Rotation._raw(out)
 
     @staticmethod
@@ -130,15 +133,13 @@ class Rotation:
         intrinsic; ``angles`` of shape (..., len(seq)) (or a scalar for one axis)."""
         seq = _euler_seq(seq, max_len=3)
         n = len(seq)
-        a = qu.floats(angles)
+        a = np.atleast_1d(qu.floats(angles))
         if degrees:
             a = np.deg2rad(a)
-        if n == 1 and (a.ndim == 0 or a.shape[-1] != 1):
-            a = a[..., None]
-        if a.ndim == 0 or a.shape[-1] != n:
+        if a.shape[-1] != n:
             raise ValueError(
-                f"Expected last dimension of `angles` to match number of sequence axes "
-                f"specified, got {a.shape[-1] if a.ndim else 0} and {n}"
+                "Expected last dimension of `angles` to match number of sequence axes "
+                f"specified, got {a.shape[-1]}."
             )
         if n < 3:
             # A shorter sequence is a 3-axis one with zero angles on the added axes.

@@ -61,6 +61,11 @@ class Slerp:
                 f"Interpolation times must be within the range [{self.times[0]}, "
                 f"{self.times[-1]}], both inclusive."
             )
+        # The kernel walks sorted query times; others are sorted and the result put back.
+        order = None if np.all(flat[1:] >= flat[:-1]) else np.argsort(flat, kind="stable")
+        sorted_t = flat if order is None else np.ascontiguousarray(flat[order])
         out = np.empty(flat.shape + (4,), self._keys.dtype)
-        _rs.resample(self.times, self._keys, flat, out, qu.ORDER, "slerp")
+        _rs.resample(self.times, self._keys, sorted_t, out, qu.ORDER, "slerp")
+        if order is not None:
+            out[order] = out.copy()
         return Rotation._raw(out[0] if t.ndim == 0 else out)
