@@ -14,6 +14,7 @@ from .. import _quatkit as _rs
 ORDER = "xyzw"
 F32 = np.dtype(np.float32)
 F64 = np.dtype(np.float64)
+_CONJ = {F64: np.array([-1.0, -1.0, -1.0, 1.0]), F32: np.array([-1.0, -1.0, -1.0, 1.0], F32)}
 
 
 def floats(x: Any) -> np.ndarray:
@@ -41,15 +42,44 @@ def identity(lead: tuple, dtype: np.dtype = F64) -> np.ndarray:
 
 
 def normalized(q: np.ndarray) -> np.ndarray:
-    """Unit quaternions; a zero row is scipy's ``ValueError``."""
-    norm = np.sqrt(np.einsum("...i,...i->...", q, q))
-    if np.any(norm == 0):
+    """Unit quaternions (a new array; quat-core's normalise, correctly rounded to 1 ulp); a zero
+    row is scipy's ``ValueError``. Non-finite rows become NaN, as in scipy."""
+    q = c_of(q, q.dtype)
+    out = np.empty(q.shape, q.dtype)
+    _rs.normalize(q, out, ORDER)
+    if out.ndim == 1:
+        if out[3] != out[3] and not q.any():
+            raise ValueError("Found zero norm quaternions in `quat`.")
+    elif out.size and np.isnan(out[..., 3]).any() and not np.all(q.any(axis=-1)):
         raise ValueError("Found zero norm quaternions in `quat`.")
-    return q / norm[..., None]
+    return out
+
+
+def unit(q: np.ndarray) -> np.ndarray:
+    """``q`` normalised, for products of unit quaternions (no zero rows possible)."""
+    out = np.empty(q.shape, q.dtype)
+    _rs.normalize(q, out, ORDER)
+    return out
+
+
+def row_map(x: np.ndarray, one, many, n_in: int, tail: tuple) -> np.ndarray:
+    """A compiled row kernel over ``x`` (trailing ``n_in`` axes per row): the single-row function
+    ``one`` when ``x`` is one C-contiguous row (it returns None otherwise), else ``many`` into a
+    new array of shape ``lead + tail``."""
+    r = one(x, ORDER)
+    if r is not None:
+        return r
+    x = c_of(x, x.dtype)
+    out = np.empty(x.shape[: x.ndim - n_in] + tail, x.dtype)
+    many(x, out, ORDER)
+    return out
 
 
 def compose(p: np.ndarray, q: np.ndarray) -> np.ndarray:
     """The Hamilton products ``p q`` of broadcast rows (``q`` first, then ``p``)."""
+    one = _rs.one_multiply(p, q, ORDER)
+    if one is not None:
+        return one
     dt = common(p, q)
     lead = np.broadcast_shapes(p.shape[:-1], q.shape[:-1])
     out = np.empty(lead + (4,), dt)
@@ -68,10 +98,8 @@ def compose(p: np.ndarray, q: np.ndarray) -> np.ndarray:
 
 
 def inverse(q: np.ndarray) -> np.ndarray:
-    """Conjugates (the inverse of unit quaternions), keeping ``w``'s sign."""
-    r = q.copy()
-    r[..., :3] *= -1.0
-    return r
+    """Conjugates (the inverse of unit quaternions), exact, keeping ``w``'s sign."""
+    return q * _CONJ[q.dtype]
 
 
 def canonical(q: np.ndarray) -> np.ndarray:
@@ -90,29 +118,43 @@ def magnitude(q: np.ndarray) -> np.ndarray:
     return out[()]
 
 
+def angle_between(p: np.ndarray, q: np.ndarray) -> np.ndarray:
+    """The angles of the relative rotations ``p^-1 q`` of broadcast rows (quat-core's
+    ``2 atan2(|p ^ q|, |p . q|)``: a few eps relative at every angle, no normalising)."""
+    dt = common(p, q)
+    lead = np.broadcast_shapes(p.shape[:-1], q.shape[:-1])
+    pb = c_of(np.broadcast_to(p, lead + (4,)), dt)
+    qb = c_of(np.broadcast_to(q, lead + (4,)), dt)
+    out = np.empty(lead, dt)
+    _rs.angle_between(pb, qb, out, ORDER)
+    return out[()]
+
+
 def to_matrix(q: np.ndarray) -> np.ndarray:
-    q = c_of(q, q.dtype)
-    out = np.empty(q.shape[:-1] + (3, 3), q.dtype)
-    _rs.quat_to_matrix(q, out, ORDER)
-    return out
+    return row_map(q, _rs.one_as_matrix, _rs.quat_to_matrix, 1, (3, 3))
 
 
 def to_rotvec(q: np.ndarray) -> np.ndarray:
-    q = c_of(q, q.dtype)
-    out = np.empty(q.shape[:-1] + (3,), q.dtype)
-    _rs.quat_to_rotvec(q, out, ORDER)
-    return out
+    return row_map(q, _rs.one_as_rotvec, _rs.quat_to_rotvec, 1, (3,))
 
 
 def from_rotvec(v: np.ndarray) -> np.ndarray:
-    v = c_of(v, v.dtype)
-    out = np.empty(v.shape[:-1] + (4,), v.dtype)
-    _rs.rotvec_to_quat(v, out, ORDER)
-    return out
+    return row_map(v, _rs.one_from_rotvec, _rs.rotvec_to_quat, 1, (4,))
+
+
+def to_mrp(q: np.ndarray) -> np.ndarray:
+    return row_map(q, _rs.one_as_mrp, _rs.quat_to_mrp, 1, (3,))
+
+
+def from_mrp(p: np.ndarray) -> np.ndarray:
+    return row_map(p, _rs.one_from_mrp, _rs.mrp_to_quat, 1, (4,))
 
 
 def rotate(q: np.ndarray, v: np.ndarray, lead: tuple) -> np.ndarray:
     """``q v q*`` with the leading shapes of ``q`` and ``v`` broadcast to ``lead``."""
+    one = _rs.one_rotate(q, v, ORDER)
+    if one is not None:
+        return one
     dt = common(q, v)
     out = np.empty(lead + (3,), dt)
     if out.size == 0:

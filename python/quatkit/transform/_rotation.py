@@ -21,6 +21,10 @@ from ._davenport import as_davenport, from_davenport
 from ._groups import create_group
 from ._reduce import mean_quat, reduce_quat
 
+# The orthogonality tolerances (float64, float32) below which a matrix converts exactly.
+_TOLS = (1e-12, 1e-5)
+_NO_TOLS = (np.inf, np.inf)
+
 _GIMBAL = (
     "Gimbal lock detected. Setting third angle to zero since it is not possible to uniquely "
     "determine all angles."
@@ -89,12 +93,19 @@ class Rotation:
         m = qu.floats(matrix)
         if m.ndim < 2 or m.shape[-2:] != (3, 3):
             raise ValueError(f"Expected `matrix` to have shape (..., 3, 3), got {m.shape}")
-        m = qu.c_of(m, m.dtype)
-        out = np.empty(m.shape[:-2] + (4,), m.dtype)
         # Rotations within the tolerance convert exactly, the others through the nearest one;
         # a non-finite matrix or det <= 0 gives a NaN row, which scipy reports as an error.
-        tol = np.inf if assume_valid else (1e-12 if m.dtype == qu.F64 else 1e-5)
-        bad, _ = _rs.matrix_to_quat(m, out, qu.ORDER, "checked", tol)
+        tols = _NO_TOLS if assume_valid else _TOLS
+        out = _rs.one_from_matrix(m, qu.ORDER, tols)
+        if out is not None:
+            if out[3] == out[3]:
+                return Rotation._raw(out)
+            bad = 1
+        else:
+            m = qu.c_of(m, m.dtype)
+            out = np.empty(m.shape[:-2] + (4,), m.dtype)
+            tol = tols[0] if m.dtype == qu.F64 else tols[1]
+            bad, _ = _rs.matrix_to_quat(m, out, qu.ORDER, "checked", tol)
         if bad:
             flat_m = m.reshape(-1, 3, 3)
             refused = np.isnan(out.reshape(-1, 4)[:, 3]) & np.isfinite(flat_m).all(axis=(1, 2))
@@ -122,15 +133,16 @@ class Rotation:
         p = qu.floats(mrp)
         if p.ndim == 0 or p.shape[-1] != 3:
             raise ValueError(f"Expected `mrp` to have shape (..., 3), got {p.shape}")
-        p = qu.c_of(p, p.dtype)
-        out = np.empty(p.shape[:-1] + (4,), p.dtype)
-        _rs.mrp_to_quat(p, out, qu.ORDER)
-        return Rotation._raw(out)
+        return Rotation._raw(qu.from_mrp(p))
 
     @staticmethod
     def from_euler(seq: str, angles: Any, degrees: bool = False) -> "Rotation":
         """From Euler angles: ``seq`` of 1 to 3 axes, lowercase extrinsic, uppercase
         intrinsic; ``angles`` of shape (..., len(seq)) (or a scalar for one axis)."""
+        if seq in _SEQ3 and not degrees:
+            one = _rs.one_euler(angles, qu.ORDER, seq)
+            if one is not None:
+                return Rotation._raw(one)
         seq = _euler_seq(seq, max_len=3)
         n = len(seq)
         a = np.atleast_1d(qu.floats(angles))
@@ -151,9 +163,7 @@ class Rotation:
         return Rotation._raw(out)
 
     @staticmethod
-    def from_davenport(
-        axes: Any, order: str, angles: Any, degrees: bool = False
-    ) -> "Rotation":
+    def from_davenport(axes: Any, order: str, angles: Any, degrees: bool = False) -> "Rotation":
         """From Davenport angles about up to three axes, each orthogonal to the next."""
         return Rotation._raw(from_davenport(axes, order, angles, degrees))
 
@@ -220,18 +230,21 @@ class Rotation:
 
     def as_mrp(self) -> np.ndarray:
         """Modified Rodrigues parameters of the shorter rotation (norm at most 1)."""
-        q = qu.c_of(self._quat, self._quat.dtype)
-        out = np.empty(q.shape[:-1] + (3,), q.dtype)
-        _rs.quat_to_mrp(q, out, qu.ORDER)
-        return out
+        return qu.to_mrp(self._quat)
 
     def as_euler(self, seq: str, degrees: bool = False, *, suppress_warnings: bool = False):
         """Euler angles for a 3-axis ``seq``; at gimbal lock the third angle is 0 (a
         ``UserWarning`` unless ``suppress_warnings``). Middle angle within 2 eps."""
-        seq = _euler_seq(seq, max_len=3, exact=True)
-        q = qu.c_of(self._quat, self._quat.dtype)
-        out = np.empty(q.shape[:-1] + (3,), q.dtype)
-        locked = _rs.quat_to_euler(q, out, qu.ORDER, seq, None)
+        if seq not in _SEQ3:
+            seq = _euler_seq(seq, max_len=3, exact=True)
+        q = self._quat
+        one = _rs.one_as_euler(q, qu.ORDER, seq)
+        if one is not None:
+            out, locked = one
+        else:
+            q = qu.c_of(q, q.dtype)
+            out = np.empty(q.shape[:-1] + (3,), q.dtype)
+            locked = _rs.quat_to_euler(q, out, qu.ORDER, seq, None)
         if locked and not suppress_warnings:
             warnings.warn(_GIMBAL, UserWarning, stacklevel=2)
         return np.rad2deg(out) if degrees else out
@@ -251,14 +264,16 @@ class Rotation:
         if not isinstance(other, Rotation):
             return NotImplemented
         p, q = self._quat, other._quat
-        try:
-            np.broadcast_shapes(p.shape, q.shape)
-        except ValueError:
-            raise ValueError(
-                f"Cannot broadcast {p.shape[:-1]} rotations in first to {q.shape[:-1]} "
-                "rotations in second object."
-            ) from None
-        return Rotation._raw(qu.normalized(qu.compose(p, q)))
+        if p.ndim > 1 and q.ndim > 1:
+            try:
+                np.broadcast_shapes(p.shape, q.shape)
+            except ValueError:
+                raise ValueError(
+                    f"Cannot broadcast {p.shape[:-1]} rotations in first to {q.shape[:-1]} "
+                    "rotations in second object."
+                ) from None
+        # Renormalised, as scipy does, so that long chains of products do not drift.
+        return Rotation._raw(qu.unit(qu.compose(p, q)))
 
     def __pow__(self, n: Any, modulus: Any = None) -> "Rotation":
         if modulus is not None:
@@ -287,9 +302,8 @@ class Rotation:
     def apply(self, vectors: Any, inverse: bool = False) -> np.ndarray:
         """Rotate vectors, shape (..., 3), broadcast against the rotations' shape."""
         v = qu.floats(vectors)
-        if v.ndim == 0 or v.shape[-1] != 3 or v.ndim > 1 + max(self._quat.ndim - 1, 1):
-            if v.ndim == 0 or v.shape[-1] != 3:
-                raise ValueError(f"Expected input of shape (..., 3), got {v.shape}.")
+        if v.ndim == 0 or v.shape[-1] != 3:
+            raise ValueError(f"Expected input of shape (..., 3), got {v.shape}.")
         q = qu.inverse(self._quat) if inverse else self._quat
         try:
             lead = np.broadcast_shapes(q.shape[:-1], v.shape[:-1])
@@ -320,15 +334,19 @@ class Rotation:
                 f"Expected broadcastable shapes in both rotations, got {p.shape[:-1]} "
                 f"rotations in first and {q.shape[:-1]} rotations in second object."
             ) from None
-        return qu.magnitude(qu.compose(q, qu.inverse(p))) < atol
+        return qu.angle_between(p, q) < atol
 
     def mean(self, weights: Any = None, axis: Any = None) -> "Rotation":
         """The chordal L2 mean (Markley's: the principal eigenvector of ``sum w q q^T``),
         over ``axis`` (all axes by default)."""
         return Rotation._raw(mean_quat(self._quat, weights, axis))
 
-    def reduce(self, left: Optional["Rotation"] = None, right: Optional["Rotation"] = None,
-               return_indices: bool = False) -> Any:
+    def reduce(
+        self,
+        left: Optional["Rotation"] = None,
+        right: Optional["Rotation"] = None,
+        return_indices: bool = False,
+    ) -> Any:
         """The smallest rotations ``l * self * r`` over the elements of two groups."""
         q, li, ri = reduce_quat(
             self._quat,
@@ -397,6 +415,11 @@ class Rotation:
         return "Rotation.from_matrix(" + "\n".join(lines) + ")"
 
 
+_SEQ3 = frozenset(
+    a + b + c for a in "xyz" for b in "xyz" for c in "xyz" if a != b != c
+) | frozenset(a + b + c for a in "XYZ" for b in "XYZ" for c in "XYZ" if a != b != c)
+
+
 def _padded(seq: str) -> str:
     """``seq`` (one or two axes) extended to three, each axis differing from the one before."""
     letters = "xyz" if seq.islower() else "XYZ"
@@ -412,17 +435,16 @@ def _euler_seq(seq: Any, max_len: int, exact: bool = False) -> str:
     num_axes = len(seq)
     if num_axes < 1 or num_axes > max_len or (exact and num_axes != max_len):
         raise ValueError(
-            "Expected axis specification to be a non-empty string of upto 3 characters, got "
-            f"{seq}" if not exact else f"Expected 3 axes, got {seq}."
+            f"Expected axis specification to be a non-empty string of upto 3 characters, got {seq}"
+            if not exact
+            else f"Expected 3 axes, got {seq}."
         )
     intrinsic = seq.isupper() and set(seq) <= set("XYZ")
     extrinsic = seq.islower() and set(seq) <= set("xyz")
     if not (intrinsic or extrinsic):
         raise ValueError(
-            "Expected axes from `seq` to be from ['x', 'y', 'z'] or ['X', 'Y', 'Z'], got "
-            f"{seq}"
+            f"Expected axes from `seq` to be from ['x', 'y', 'z'] or ['X', 'Y', 'Z'], got {seq}"
         )
     if any(a == b for a, b in zip(seq, seq[1:])):
         raise ValueError(f"Expected consecutive axes to be different, got {seq}")
     return seq
-
