@@ -10,8 +10,9 @@ gimbal lock) and raise the same exceptions with the same messages. Differences:
 * Only numpy arrays: no other array-API namespaces (torch, jax, cupy).
 """
 
+from ._rigid import RigidTransform
 from ._rotation import Rotation
 from ._slerp import Slerp
 from ._spline import RotationSpline
 
-__all__ = ["Rotation", "RotationSpline", "Slerp"]
+__all__ = ["RigidTransform", "Rotation", "RotationSpline", "Slerp"]

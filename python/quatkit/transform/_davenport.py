@@ -72,9 +72,7 @@ def from_davenport(axes: Any, order: Any, angles: Any, degrees: bool) -> np.ndar
     return q
 
 
-def as_davenport(
-    quat: np.ndarray, axes: Any, order: Any, degrees: bool
-) -> Tuple[np.ndarray, int]:
+def as_davenport(quat: np.ndarray, axes: Any, order: Any, degrees: bool) -> Tuple[np.ndarray, int]:
     """(angles of shape (..., 3), the number of rows at gimbal lock)."""
     extrinsic = _extrinsic(order)
     ax = qu.floats(axes)

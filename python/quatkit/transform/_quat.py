@@ -122,9 +122,12 @@ def angle_between(p: np.ndarray, q: np.ndarray) -> np.ndarray:
     """The angles of the relative rotations ``p^-1 q`` of broadcast rows (quat-core's
     ``2 atan2(|p ^ q|, |p . q|)``: a few eps relative at every angle, no normalising)."""
     dt = common(p, q)
-    lead = np.broadcast_shapes(p.shape[:-1], q.shape[:-1])
-    pb = c_of(np.broadcast_to(p, lead + (4,)), dt)
-    qb = c_of(np.broadcast_to(q, lead + (4,)), dt)
+    if p.shape == q.shape and p.dtype == q.dtype:
+        pb, qb, lead = p, q, p.shape[:-1]
+    else:
+        lead = np.broadcast_shapes(p.shape[:-1], q.shape[:-1])
+        pb = c_of(np.broadcast_to(p, lead + (4,)), dt)
+        qb = c_of(np.broadcast_to(q, lead + (4,)), dt)
     out = np.empty(lead, dt)
     _rs.angle_between(pb, qb, out, ORDER)
     return out[()]

@@ -18,7 +18,8 @@ from .. import _quatkit as _rs
 from . import _quat as qu
 
 
-def _axes(axis: Any, lead: tuple) -> tuple:
+def axes_of(axis: Any, lead: tuple, what: str = "rotation") -> tuple:
+    """``axis`` of a mean over ``lead`` as sorted non-negative axes (None: all of them)."""
     ndim = len(lead)
     if axis is None:
         return tuple(range(ndim))
@@ -27,7 +28,7 @@ def _axes(axis: Any, lead: tuple) -> tuple:
     if not isinstance(axis, tuple):
         raise ValueError("`axis` must be None, int, or tuple of ints.")
     if axis and (min(axis) < -ndim or max(axis) >= ndim):
-        raise ValueError(f"axis {axis} is out of bounds for rotation with shape {lead}.")
+        raise ValueError(f"axis {axis} is out of bounds for {what} with shape {lead}.")
     return tuple(sorted({a % ndim for a in axis}))
 
 
@@ -36,7 +37,7 @@ def mean_quat(quat: np.ndarray, weights: Any, axis: Any) -> np.ndarray:
     lead = q.shape[:-1]
     if lead[0] == 0:
         raise ValueError("Mean of an empty rotation set is undefined.")
-    axes = _axes(axis, lead)
+    axes = axes_of(axis, lead)
     w = None
     if weights is not None:
         w = np.asarray(weights, dtype=qu.F64)

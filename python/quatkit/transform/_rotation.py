@@ -139,13 +139,14 @@ class Rotation:
     def from_euler(seq: str, angles: Any, degrees: bool = False) -> "Rotation":
         """From Euler angles: ``seq`` of 1 to 3 axes, lowercase extrinsic, uppercase
         intrinsic; ``angles`` of shape (..., len(seq)) (or a scalar for one axis)."""
+        a = qu.floats(angles)
         if seq in _SEQ3 and not degrees:
-            one = _rs.one_euler(angles, qu.ORDER, seq)
+            one = _rs.one_euler(a, qu.ORDER, seq)
             if one is not None:
                 return Rotation._raw(one)
         seq = _euler_seq(seq, max_len=3)
         n = len(seq)
-        a = np.atleast_1d(qu.floats(angles))
+        a = np.atleast_1d(a)
         if degrees:
             a = np.deg2rad(a)
         if a.shape[-1] != n:
@@ -278,10 +279,11 @@ class Rotation:
     def __pow__(self, n: Any, modulus: Any = None) -> "Rotation":
         if modulus is not None:
             raise NotImplementedError("modulus not supported")
-        arr = np.asarray(n)
-        if arr.ndim > 1 or (arr.ndim == 1 and arr.shape != (1,)):
-            raise ValueError("Array exponent must be a scalar")
-        n = float(arr.reshape(()))
+        if not isinstance(n, (int, float)):
+            arr = np.asarray(n)
+            if arr.ndim > 1 or (arr.ndim == 1 and arr.shape != (1,)):
+                raise ValueError("Array exponent must be a scalar")
+            n = float(arr.reshape(()))
         q = self._quat
         if n == 0:
             return Rotation._raw(qu.identity(q.shape[:-1], q.dtype))
@@ -302,6 +304,10 @@ class Rotation:
     def apply(self, vectors: Any, inverse: bool = False) -> np.ndarray:
         """Rotate vectors, shape (..., 3), broadcast against the rotations' shape."""
         v = qu.floats(vectors)
+        if not inverse:
+            one = _rs.one_rotate(self._quat, v, qu.ORDER)
+            if one is not None:
+                return one
         if v.ndim == 0 or v.shape[-1] != 3:
             raise ValueError(f"Expected input of shape (..., 3), got {v.shape}.")
         q = qu.inverse(self._quat) if inverse else self._quat
@@ -328,7 +334,8 @@ class Rotation:
             atol = np.deg2rad(atol)
         p, q = self._quat, other._quat
         try:
-            np.broadcast_shapes(p.shape[:-1], q.shape[:-1])
+            if p.shape != q.shape:
+                np.broadcast_shapes(p.shape[:-1], q.shape[:-1])
         except ValueError:
             raise ValueError(
                 f"Expected broadcastable shapes in both rotations, got {p.shape[:-1]} "

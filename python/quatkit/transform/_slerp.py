@@ -36,8 +36,7 @@ class Slerp:
         t = np.asarray(times, dtype=qu.F64)
         if t.ndim != 1:
             raise ValueError(
-                "Expected times to be specified in a 1 dimensional array, got "
-                f"{t.ndim} dimensions."
+                f"Expected times to be specified in a 1 dimensional array, got {t.ndim} dimensions."
             )
         if t.shape[0] != len(rotations):
             raise ValueError(

@@ -80,8 +80,10 @@ def _nonlinear(r: np.ndarray, rd: np.ndarray) -> np.ndarray:
     )
     d = np.einsum("...i,...i->...", r, rd)[..., None]
     c = np.cross(r, rd)
-    return -k3[..., None] * d * c + k4[..., None] * d * np.cross(r, c) + k2[..., None] * np.cross(
-        rd, c
+    return (
+        -k3[..., None] * d * c
+        + k4[..., None] * d * np.cross(r, c)
+        + k2[..., None] * np.cross(rd, c)
     )
 
 
