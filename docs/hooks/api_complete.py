@@ -1,5 +1,6 @@
-"""mkdocs hook: fails the build when a public name of `quatkit` or `quatkit.io` (its `__all__`) is
-missing from the Python API page, whichever module defines it (re-exported names count).
+"""mkdocs hook: fails the build when a public name of `quatkit`, `quatkit.io` or
+`quatkit.transform` (its `__all__`) is missing from the Python API page, whichever module defines
+it (re-exported names count).
 
 `__all__` is read from the installed package, the one whose `--help` the CLI page shows.
 """
@@ -10,7 +11,7 @@ import re
 from mkdocs.exceptions import PluginError
 
 PAGE = "python.md"
-MODULES = ["quatkit", "quatkit.io"]
+MODULES = ["quatkit", "quatkit.io", "quatkit.transform"]
 
 
 def on_post_page(output, page, config):

@@ -4,11 +4,14 @@ import doctest
 import sys
 
 import quatkit as qk
+import quatkit.transform as qkt
+
+PUBLIC = [(qk, name) for name in qk.__all__] + [(qkt, name) for name in qkt.__all__]
 
 
 def test_docstring_examples():
     # The package docstring and every module that defines a public name.
-    names = {getattr(getattr(qk, name), "__module__", "") for name in qk.__all__}
+    names = {getattr(getattr(m, name), "__module__", "") for m, name in PUBLIC}
     modules = {qk} | {sys.modules[n] for n in names if n.startswith("quatkit.")}
     assert len(modules) > 5
     attempted = 0
@@ -20,6 +23,6 @@ def test_docstring_examples():
 
 
 def test_public_names_documented():
-    for name in qk.__all__:
-        obj = getattr(qk, name)
+    for m, name in PUBLIC:
+        obj = getattr(m, name)
         assert obj.__doc__ and len(obj.__doc__) > 20, name
