@@ -155,7 +155,7 @@ class RotationSpline:
 
     >>> import numpy as np
     >>> from quatkit.transform import Rotation as R, RotationSpline
-    >>> s = RotationSpline([0.0, 1.0], R.from_euler("z", [0, 90], degrees=True))
+    >>> s = RotationSpline([0.0, 1.0], R.from_euler("z", [[0], [90]], degrees=True))
     >>> np.round(s(0.5).as_euler("zyx", degrees=True), 9) + 0.0
     array([45.,  0.,  0.])
     """
