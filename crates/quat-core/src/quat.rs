@@ -356,8 +356,10 @@ impl<T: Real> Quat<T> {
     }
 
     /// The rotation angle, in `[0, pi]`: `2 atan2(|v|, |w|)`. Relative error within 2 eps for every
-    /// angle (no `acos`). The input need not be unit length; a zero or non-finite quaternion gives
-    /// NaN.
+    /// angle (no `acos`). The ratio does not depend on the norm, so nothing is normalised (a
+    /// quaternion far from unit size is scaled by a power of two, exactly), and the `atan2` is the
+    /// batch kernels' branch-free polynomial, so that `batch::angle` gives these bits. A zero or
+    /// non-finite quaternion gives NaN.
     ///
     /// ```
     /// use quat_core::Quat;
@@ -367,10 +369,17 @@ impl<T: Real> Quat<T> {
     /// ```
     #[inline]
     pub fn angle(self) -> T {
-        match self.direction() {
-            Some(q) => T::TWO * vec3::norm(q.vector()).atan2(q.w.abs()),
-            None => T::NAN,
-        }
+        let Some([w, x, y, z]) = self.exact_scale() else {
+            return T::NAN;
+        };
+        let s = x * x + y * y + z * z;
+        // Below this some squares underflow (a vector part under ~1e-150 in f64).
+        let n = if s >= T::MIN_POSITIVE / T::EPSILON || s == T::ZERO {
+            s.sqrt()
+        } else {
+            vec3::scaled_norm(&[x, y, z])
+        };
+        wedge_angle(n, w)
     }
 
     /// The angle of the rotation that takes `self` to `other`, in `[0, pi]`, treating `q` and `-q`

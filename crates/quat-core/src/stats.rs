@@ -79,14 +79,20 @@ impl Markley {
         if !(w >= 0.0 && w.is_finite()) {
             return false;
         }
-        let u = match Quat::new(q.w.to_f64(), q.x.to_f64(), q.y.to_f64(), q.z.to_f64())
-            .try_normalize()
-        {
-            Some(u) => u.to_wxyz(),
-            None => return false,
+        let q = Quat::new(q.w.to_f64(), q.x.to_f64(), q.y.to_f64(), q.z.to_f64());
+        // u u^T = q q^T / |q|^2: one division instead of a normalisation, unless |q|^2 over- or
+        // underflows.
+        let s = q.norm_squared();
+        let (u, wu_scale) = if (f64::MIN_POSITIVE..=f64::MAX).contains(&s) {
+            (q.to_wxyz(), w / s)
+        } else {
+            match q.try_normalize() {
+                Some(u) => (u.to_wxyz(), w),
+                None => return false,
+            }
         };
         for (r, &ur) in u.iter().enumerate() {
-            let wu = w * ur;
+            let wu = wu_scale * ur;
             for (mc, &uc) in self.m[r].iter_mut().zip(&u).skip(r) {
                 *mc += wu * uc;
             }

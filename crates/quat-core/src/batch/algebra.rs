@@ -37,6 +37,30 @@ impl<T: Real> RowKernel<T> for AngleBetween {
     }
 }
 
+/// `Quat::angle` per row, `2 atan2(|v|, |w|)` with the shared polynomial `atan2`: branch-free
+/// while `|q|^2` needs no scaling and `|v|^2` is zero or does not underflow; a group with another
+/// row is redone by the scalar function (the same bits either way).
+struct Angle(Order);
+
+impl<T: Real> RowKernel<T> for Angle {
+    type In = [T; 4];
+    type Out = T;
+    #[inline(always)]
+    fn fast(&self, r: [T; 4]) -> (T, bool) {
+        let [w, x, y, z] = self.0.row_to_wxyz(&r);
+        let v = x * x + y * y + z * z;
+        let s = w * w + v;
+        let ok = (s >= T::EPSILON)
+            & (s <= T::ONE / T::EPSILON)
+            & ((v >= T::MIN_POSITIVE / T::EPSILON) | (v == T::ZERO));
+        (wedge_angle(v.sqrt(), w), ok)
+    }
+    #[inline(always)]
+    fn exact(&self, r: [T; 4]) -> T {
+        self.0.load(&r).angle()
+    }
+}
+
 /// `Quat::normalize` per row: the scalar formula `q / sqrt(|q|^2)`, branch-free while `|q|^2` is
 /// a normal float; a group with another row (zero, tiny, huge, non-finite) is redone by the
 /// scalar function.
@@ -186,9 +210,7 @@ kernel! {
     /// `out[i]` = the rotation angle of `q[i]` in `[0, pi]` ([`Quat::angle`]; relative 2 eps).
     pub fn angle<T: Real>(q: &[[T; 4]], order: Order, out: &mut [T]) -> Result<(), BatchError> {
         same_len("out", q.len(), out.len())?;
-        for (o, q) in out.iter_mut().zip(q) {
-            *o = order.load(q).angle();
-        }
+        by_lane_groups::<T, _, _, _>(&Angle(order), q, out);
         Ok(())
     }
 }
