@@ -36,6 +36,7 @@ __all__ = [
     "canonical",
     "compose",
     "compose_one",
+    "conjugate",
     "default_num_threads",
     "euler_to_quat",
     "format_time",
@@ -108,6 +109,9 @@ def one_multiply(p: _F, q: _F, order: _Order) -> Optional[_F]: ...
 def one_rotate(q: _F, v: _F, order: _Order) -> Optional[_F]: ...
 
 # the one-in/one-out table
+def conjugate(q: _F, out: _F, order: _Order) -> None:
+    """``out = q*`` row by row (exact)."""
+
 def inverse(q: _F, out: _F, order: _Order) -> None:
     """``out = q* / |q|^2`` row by row."""
 

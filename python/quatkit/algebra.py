@@ -10,7 +10,6 @@ from numpy.typing import ArrayLike, NDArray
 
 from . import _plumbing as pl
 from . import _quatkit as _rs
-from ._names import check_order
 from ._plumbing import Floats, Out
 
 
@@ -81,13 +80,7 @@ def conjugate(q: ArrayLike, *, order: str = "wxyz", out: Out = None) -> Floats:
     >>> qk.conjugate([1.0, 2.0, 3.0, 4.0])
     array([ 1., -2., -3., -4.])
     """
-    order = check_order(order)
-    a = pl.quat_input(q)
-    work, target = pl.output(out, a.shape, a.dtype, (a,))
-    work[...] = a
-    vec = work[..., 1:] if order == "wxyz" else work[..., :3]
-    np.negative(vec, out=vec)
-    return pl.finish(work, target, out)
+    return pl.map_rows(_rs.conjugate, q, "q", 4, (4,), order, out, "propagate")
 
 
 def inverse(

@@ -1,4 +1,4 @@
-//! Batch algebra (compose, rotate, inverse, normalize, canonical, angle) and batch Euler rows
+//! Batch algebra (compose, rotate, conjugate, inverse, normalize, canonical, angle) and batch Euler rows
 //! against the scalar API on every SIMD path, both orders, f32 and f64, with lane remainders, NaN
 //! rows inside a lane group and length errors. (The Euler accuracy bands of the batch kernels are
 //! in tests/accuracy/euler.rs.)
@@ -89,6 +89,13 @@ fn algebra_matches_scalar<T: Real>() {
                         (x.is_nan() && y.is_nan()) || (*x - *y).abs() <= T::EPSILON * T::TWO
                     });
                     assert!(ok, "inverse [{path}] row {i}");
+                }
+                batch::conjugate(&ra, o, &mut out).unwrap();
+                for i in 0..n {
+                    assert!(
+                        same(&out[i], &o.store(a[i].conjugate())),
+                        "conjugate [{path}]"
+                    );
                 }
                 batch::normalize(&ra, o, &mut out).unwrap();
                 for i in 0..n {

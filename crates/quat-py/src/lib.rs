@@ -32,7 +32,7 @@ mod _quatkit {
     use crate::ops::interp::{one_slerp, slerp};
     #[pymodule_export]
     use crate::ops::row_maps::{
-        angle, canonical, inverse, mrp_to_quat, normalize, one_as_matrix, one_as_mrp,
+        angle, canonical, conjugate, inverse, mrp_to_quat, normalize, one_as_matrix, one_as_mrp,
         one_as_rotvec, one_from_mrp, one_from_rotvec, quat_to_matrix, quat_to_mrp, quat_to_rotvec,
         rotvec_to_quat,
     };

@@ -41,6 +41,35 @@ def _unit_axes(axes: np.ndarray, strict: bool) -> np.ndarray:
     return axes
 
 
+def _frame(ax: np.ndarray) -> Tuple[np.ndarray, np.ndarray]:
+    """For unit axes ``(..., 3, 3)``: the quaternion of ``M = [n1, n2, n1 x n2]`` and ``lam``."""
+    n1, n2, n3 = ax[..., 0, :], ax[..., 1, :], ax[..., 2, :]
+    n12 = np.cross(n1, n2)
+    lam = np.arctan2(-np.einsum("...i,...i->...", n3, n12), np.einsum("...i,...i->...", n3, n1))
+    frame = qu.c_of(np.stack([n1, n2, n12], axis=-1), qu.F64)
+    m = np.empty(frame.shape[:-2] + (4,))
+    _rs.matrix_to_quat(frame, m, qu.ORDER, "checked", np.inf)
+    return m, lam
+
+
+def _about_y(angle: np.ndarray) -> np.ndarray:
+    q = np.zeros(np.shape(angle) + (4,))
+    q[..., 1], q[..., 3] = np.sin(angle / 2.0), np.cos(angle / 2.0)
+    return q
+
+
+def _compose_three(ax: np.ndarray, ang: np.ndarray, extrinsic: bool) -> np.ndarray:
+    """Three axes of one set: ``R = M R_y(lam) E_xyx(a, b - lam, c) M^T`` (the frame identity
+    of the module text, inverted), one Euler kernel call and two products per row."""
+    if not extrinsic:
+        ax, ang = ax[::-1], ang[..., ::-1]
+    m, lam = _frame(ax)
+    e = qu.c_of(ang - [0.0, float(lam), 0.0], qu.F64)
+    q = np.empty(e.shape[:-1] + (4,))
+    _rs.euler_to_quat(e, q, qu.ORDER, "xyx")
+    return qu.compose(qu.compose(m, _about_y(lam)), qu.compose(q, qu.inverse(m)))
+
+
 def from_davenport(axes: Any, order: Any, angles: Any, degrees: bool) -> np.ndarray:
     extrinsic = _extrinsic(order)
     ax = qu.floats(axes)
@@ -65,6 +94,8 @@ def from_davenport(axes: Any, order: Any, angles: Any, degrees: bool) -> np.ndar
             f"{ax.shape} axes."
         )
     dt = qu.common(ax, ang)
+    if n == 3 and ax.ndim == 2:
+        return _compose_three(ax.astype(qu.F64), ang, extrinsic).astype(dt, copy=False)
     q = qu.identity(ang.shape[:-1], dt)
     for i in range(n):
         qi = qu.from_rotvec(qu.c_of(ang[..., i, None] * ax[..., i, :], dt))
@@ -90,14 +121,8 @@ def as_davenport(quat: np.ndarray, axes: Any, order: Any, degrees: bool) -> Tupl
     ax = _unit_axes(ax.astype(qu.F64), strict=False)
     if not extrinsic:
         ax = ax[..., ::-1, :]
-    n1, n2, n3 = ax[..., 0, :], ax[..., 1, :], ax[..., 2, :]
-    n12 = np.cross(n1, n2)
-    lam = np.arctan2(-np.einsum("...i,...i->...", n3, n12), np.einsum("...i,...i->...", n3, n1))
-    frame = qu.c_of(np.stack([n1, n2, n12], axis=-1), qu.F64)
-    m = np.empty(frame.shape[:-2] + (4,))
-    _rs.matrix_to_quat(frame, m, qu.ORDER, "checked", np.inf)
-    tilt = np.zeros(lam.shape + (4,))
-    tilt[..., 1], tilt[..., 3] = np.sin(-lam / 2.0), np.cos(-lam / 2.0)
+    m, lam = _frame(ax)
+    tilt = _about_y(-lam)
     q = qu.compose(tilt, qu.compose(qu.inverse(m), qu.compose(quat.astype(qu.F64), m)))
     q = qu.c_of(np.broadcast_to(q, lead + (4,)), qu.F64)
     angles = np.empty(lead + (3,))

@@ -99,7 +99,12 @@ def compose(p: np.ndarray, q: np.ndarray) -> np.ndarray:
 
 def inverse(q: np.ndarray) -> np.ndarray:
     """Conjugates (the inverse of unit quaternions), exact, keeping ``w``'s sign."""
-    return q * _CONJ[q.dtype]
+    if q.ndim == 1:
+        return q * _CONJ[q.dtype]
+    q = c_of(q, q.dtype)
+    out = np.empty(q.shape, q.dtype)
+    _rs.conjugate(q, out, ORDER)
+    return out
 
 
 def canonical(q: np.ndarray) -> np.ndarray:

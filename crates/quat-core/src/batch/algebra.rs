@@ -178,6 +178,22 @@ kernel! {
 }
 
 kernel! {
+    /// `out[i]` = the conjugate of `q[i]`, `(w, -x, -y, -z)`: the inverse rotation of a unit
+    /// quaternion. Exact.
+    pub fn conjugate<T: Real>(
+        q: &[[T; 4]],
+        order: Order,
+        out: &mut [[T; 4]],
+    ) -> Result<(), BatchError> {
+        same_len("out", q.len(), out.len())?;
+        for (o, r) in out.iter_mut().zip(q) {
+            *o = order.store(order.load(r).conjugate());
+        }
+        Ok(())
+    }
+}
+
+kernel! {
     /// `out[i] = q[i] / |q[i]|` (NaN rows for zero or non-finite quaternions).
     pub fn normalize<T: Real>(
         q: &[[T; 4]],

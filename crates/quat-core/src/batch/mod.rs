@@ -28,7 +28,7 @@ mod valid;
 pub(crate) mod vmath;
 
 pub use algebra::{
-    angle, angle_between, canonical, compose, compose_one, inverse, normalize, rotate,
+    angle, angle_between, canonical, compose, compose_one, conjugate, inverse, normalize, rotate,
     rotate_by_one,
 };
 #[cfg(feature = "std")]

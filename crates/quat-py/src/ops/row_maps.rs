@@ -52,6 +52,8 @@ macro_rules! row_maps {
 }
 
 row_maps! {
+    /// `out[i] = q[i]*`, exact.
+    fn conjugate(q: 4 -> 4) = |q, o, out| batch::conjugate(q, o, out);
     /// `out[i] = q[i]^-1 = q[i]* / |q[i]|^2`.
     fn inverse(q: 4 -> 4) = |q, o, out| batch::inverse(q, o, out);
     /// `out[i] = q[i] / |q[i]|`.
