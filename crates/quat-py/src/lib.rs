@@ -33,8 +33,8 @@ mod _quatkit {
     #[pymodule_export]
     use crate::ops::row_maps::{
         angle, canonical, conjugate, inverse, mrp_to_quat, normalize, one_as_matrix, one_as_mrp,
-        one_as_rotvec, one_from_mrp, one_from_rotvec, quat_to_matrix, quat_to_mrp, quat_to_rotvec,
-        rotvec_to_quat,
+        one_as_rotvec, one_from_mrp, one_from_rotvec, one_normalize, quat_to_matrix, quat_to_mrp,
+        quat_to_rotvec, rotvec_to_quat,
     };
     #[pymodule_export]
     use crate::ops::series::{resample, unflip};

@@ -44,19 +44,24 @@ def identity(lead: tuple, dtype: np.dtype = F64) -> np.ndarray:
 def normalized(q: np.ndarray) -> np.ndarray:
     """Unit quaternions (a new array; quat-core's normalise, correctly rounded to 1 ulp); a zero
     row is scipy's ``ValueError``. Non-finite rows become NaN, as in scipy."""
+    out = _rs.one_normalize(q, ORDER)
+    if out is not None:
+        if out[3] != out[3] and not q.any():
+            raise ValueError("Found zero norm quaternions in `quat`.")
+        return out
     q = c_of(q, q.dtype)
     out = np.empty(q.shape, q.dtype)
     _rs.normalize(q, out, ORDER)
-    if out.ndim == 1:
-        if out[3] != out[3] and not q.any():
-            raise ValueError("Found zero norm quaternions in `quat`.")
-    elif out.size and np.isnan(out[..., 3]).any() and not np.all(q.any(axis=-1)):
+    if out.size and np.isnan(out[..., 3]).any() and not np.all(q.any(axis=-1)):
         raise ValueError("Found zero norm quaternions in `quat`.")
     return out
 
 
 def unit(q: np.ndarray) -> np.ndarray:
     """``q`` normalised, for products of unit quaternions (no zero rows possible)."""
+    one = _rs.one_normalize(q, ORDER)
+    if one is not None:
+        return one
     out = np.empty(q.shape, q.dtype)
     _rs.normalize(q, out, ORDER)
     return out

@@ -67,7 +67,7 @@ class Rotation:
             q = np.roll(q, -1, axis=-1)
         if normalize:
             q = qu.normalized(q)
-        elif copy or q is quat:
+        elif copy and q is quat:
             q = q.copy()
         self._quat = q
 
@@ -304,13 +304,12 @@ class Rotation:
     def apply(self, vectors: Any, inverse: bool = False) -> np.ndarray:
         """Rotate vectors, shape (..., 3), broadcast against the rotations' shape."""
         v = qu.floats(vectors)
-        if not inverse:
-            one = _rs.one_rotate(self._quat, v, qu.ORDER)
-            if one is not None:
-                return one
+        q = qu.inverse(self._quat) if inverse else self._quat
+        one = _rs.one_rotate(q, v, qu.ORDER)
+        if one is not None:
+            return one
         if v.ndim == 0 or v.shape[-1] != 3:
             raise ValueError(f"Expected input of shape (..., 3), got {v.shape}.")
-        q = qu.inverse(self._quat) if inverse else self._quat
         try:
             lead = np.broadcast_shapes(q.shape[:-1], v.shape[:-1])
         except ValueError:

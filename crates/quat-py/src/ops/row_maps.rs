@@ -57,7 +57,7 @@ row_maps! {
     /// `out[i] = q[i]^-1 = q[i]* / |q[i]|^2`.
     fn inverse(q: 4 -> 4) = |q, o, out| batch::inverse(q, o, out);
     /// `out[i] = q[i] / |q[i]|`.
-    fn normalize(q: 4 -> 4) = |q, o, out| batch::normalize(q, o, out);
+    fn normalize(q: 4 -> 4), one_normalize [4] = |q, o, out| batch::normalize(q, o, out);
     /// `out[i]` = the canonical sign of `q[i]` (`w > 0`, or the first non-zero of `x, y, z`).
     fn canonical(q: 4 -> 4) = |q, o, out| batch::canonical(q, o, out);
     /// `out[i]` = the rotation angle of `q[i]` in `[0, pi]`, one value per row.
