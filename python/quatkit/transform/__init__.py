@@ -6,8 +6,25 @@ the same arguments, give the same results (within a few ulps, more accurate at t
 gimbal lock) and raise the same exceptions with the same messages. Differences:
 
 * float32 input stays float32 (scipy converts every numpy input to float64); mixing float32 with
-  float64 gives float64.
+  float64 gives float64. A float32 ``Rotation`` computes in float32 with the kernels' float32
+  bounds (a few float32 eps), except the mean, align_vectors and Davenport angles, which work in
+  float64 and round the result.
 * Only numpy arrays: no other array-API namespaces (torch, jax, cupy).
+
+Calls on one rotation take the compiled single-row path of each kernel (about a microsecond);
+arrays go through the batch kernels (SIMD, all cores from 65536 rows). More accurate than scipy
+where scipy loses digits: Euler angles within 1e-7 rad of gimbal lock (scipy's threshold zeroes
+the third angle there; quat-core's is a few eps, so round trips stay within a few eps), and
+``approx_equal`` of rotations a tiny angle apart (an exact relative angle, not the angle of a
+rounded product).
+
+scipy's own test files for these classes (``test_rotation.py``, ``test_rotation_groups.py``,
+``test_rotation_spline.py``, ``test_rigid_transform.py`` of the installed scipy 1.17) run
+against this module in quatkit's test suite with only their import changed. Excluded are the five
+tests of scipy's private code: ``test_cython_backend_selection`` (which of scipy's two internal
+backends an object uses), ``test_normalize_dual_quaternion`` (a private helper of scipy's rigid
+transforms) and ``test_angular_rate_to_rotvec_conversions``, ``test_angular_rate_nonlinear_term``
+and ``test_create_block_3_diagonal_matrix`` (private helpers of scipy's spline).
 """
 
 from ._rigid import RigidTransform
