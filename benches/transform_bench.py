@@ -31,24 +31,13 @@ from scipy.spatial.transform import Rotation as SR
 from scipy.spatial.transform import Slerp as SSlerp
 
 import quatkit as qk
+from python_bench import med_time as med
 from quatkit.transform import Rotation as QR
 from quatkit.transform import Slerp as QSlerp
 
 BEGIN = "<!-- quatkit.transform: begin (written by benches/transform_bench.py) -->"
 END = "<!-- quatkit.transform: end -->"
 SIZES = (1, 1000, 1_000_000)
-
-
-def med(f, n: int, quick: bool) -> float:
-    """Median seconds per call."""
-    f()
-    if n == 1:
-        number, repeat = (2000, 5) if quick else (20000, 7)
-    elif n <= 1000:
-        number, repeat = (100, 5) if quick else (500, 7)
-    else:
-        number, repeat = 1, (3 if quick else 5)
-    return statistics.median(timeit.repeat(f, number=number, repeat=repeat)) / number
 
 
 def data(n: int) -> dict:
@@ -112,7 +101,12 @@ def run(quick: bool) -> list:
         d = data(n)
         objs = {}
         for name, R, S in (("qk", QR, QSlerp), ("scipy", SR, SSlerp)):
-            objs[name] = (R, R.from_quat(d["q"]), R.from_quat(d["p"]), S(d["times"], R.from_quat(d["keys"])))
+            objs[name] = (
+                R,
+                R.from_quat(d["q"]),
+                R.from_quat(d["p"]),
+                S(d["times"], R.from_quat(d["keys"])),
+            )
         for name, nbytes, f, note in cases(d):
             if n == 1 and name in ("mean", "Slerp call"):
                 continue
@@ -130,8 +124,12 @@ def run(quick: bool) -> list:
             dst = np.empty_like(src)
             floor = med(lambda: np.copyto(dst, src), n, quick)
             rows.append((name, n, t["qk"], t1, t["scipy"], floor, note))
-            print(name, n, *(fmt(x * (1e6 if n == 1 else 1e9 / n)) for x in (t["qk"], t["scipy"])),
-                  file=sys.stderr)
+            print(
+                name,
+                n,
+                *(fmt(x * (1e6 if n == 1 else 1e9 / n)) for x in (t["qk"], t["scipy"])),
+                file=sys.stderr,
+            )
     return rows
 
 
@@ -146,8 +144,11 @@ def table(rows: list, load: tuple) -> str:
         "`qk` on all threads (from 65536 rows), `qk 1t` on one; `floor`: a copy of the bytes the "
         "method reads and writes."
     )
-    out += ["", "| method | N | qk | qk 1t | scipy | scipy / qk | floor | qk / floor | note |",
-            "|---|---|---|---|---|---|---|---|---|"]
+    out += [
+        "",
+        "| method | N | qk | qk 1t | scipy | scipy / qk | floor | qk / floor | note |",
+        "|---|---|---|---|---|---|---|---|---|",
+    ]
     for name, n, tq, t1, ts, fl, note in rows:
         scale = 1e6 if n == 1 else 1e9 / n
         out.append(
@@ -165,11 +166,15 @@ def table(rows: list, load: tuple) -> str:
             goal, ok = "10x scipy", ts / tq >= 10
         else:
             goal, ok = "1.5x floor", tq / fl <= 1.5
-        out.append(f"- {name} at 1e6: {goal}: {'met' if ok else 'NOT met'} "
-                   f"({ts / tq:.1f}x scipy, {tq / fl:.2f}x floor)")
+        out.append(
+            f"- {name} at 1e6: {goal}: {'met' if ok else 'NOT met'} "
+            f"({ts / tq:.1f}x scipy, {tq / fl:.2f}x floor)"
+        )
     single = [r for r in rows if r[1] == 1]
     slow = [f"{r[0]} {r[2] * 1e6:.2f} us" for r in single if r[2] * 1e6 > 2.0]
-    out.append("- single rotation 2 us or less: " + ("met" if not slow else "NOT met: " + ", ".join(slow)))
+    out.append(
+        "- single rotation 2 us or less: " + ("met" if not slow else "NOT met: " + ", ".join(slow))
+    )
     out += ["", END]
     return "\n".join(out) + "\n"
 

@@ -155,9 +155,10 @@ class RotationSpline:
 
     >>> import numpy as np
     >>> from quatkit.transform import Rotation as R, RotationSpline
-    >>> s = RotationSpline([0.0, 1.0], R.from_euler("z", [[0], [90]], degrees=True))
-    >>> np.round(s(0.5).as_euler("zyx", degrees=True), 9) + 0.0
-    array([45.,  0.,  0.])
+    >>> keys = R.from_rotvec([[0.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, 0.0, 2.0]])
+    >>> spline = RotationSpline([0.0, 1.0, 2.0], keys)
+    >>> np.round(spline([0.5, 1.5]).as_rotvec()[:, 2], 12), np.round(spline(1.0, 1), 12) + 0.0
+    (array([0.5, 1.5]), array([0., 0., 1.]))
     """
 
     def __init__(self, times: Any, rotations: Rotation):
