@@ -21,17 +21,15 @@ from __future__ import annotations
 import argparse
 import os
 import platform
-import statistics
 import sys
-import timeit
 
 import numpy as np
 import scipy
+from python_bench import med_time as med
 from scipy.spatial.transform import Rotation as SR
 from scipy.spatial.transform import Slerp as SSlerp
 
 import quatkit as qk
-from python_bench import med_time as med
 from quatkit.transform import Rotation as QR
 from quatkit.transform import Slerp as QSlerp
 
@@ -63,7 +61,7 @@ def data(n: int) -> dict:
 
 def cases(d: dict):
     """(name, bytes moved per rotation, f(R, r, p, slerp), note)."""
-    q, p, m, e, v, mrp, vec = d["q"], d["p"], d["m"], d["e"], d["v"], d["mrp"], d["vec"]
+    q, m, e, v, mrp, vec = d["q"], d["m"], d["e"], d["v"], d["mrp"], d["vec"]
     axes = np.eye(3)[[2, 1, 0]]
     return [
         ("from_quat", 64, lambda R, r, o, s: R.from_quat(q), ""),
@@ -111,18 +109,17 @@ def run(quick: bool) -> list:
             if n == 1 and name in ("mean", "Slerp call"):
                 continue
             t = {}
-            for lib, (R, r, o, s) in objs.items():
-                t[lib] = med(lambda: f(R, r, o, s), n, quick)
+            for lib, args in objs.items():
+                t[lib] = med(lambda f=f, args=args: f(*args), n, quick)
             t1 = None
             if n >= 65536:
                 threads = qk.get_num_threads()
                 qk.set_num_threads(1)
-                R, r, o, s = objs["qk"]
-                t1 = med(lambda: f(R, r, o, s), n, quick)
+                t1 = med(lambda f=f, args=objs["qk"]: f(*args), n, quick)
                 qk.set_num_threads(threads)
             src = np.ones(n * nbytes // 8)
             dst = np.empty_like(src)
-            floor = med(lambda: np.copyto(dst, src), n, quick)
+            floor = med(lambda dst=dst, src=src: np.copyto(dst, src), n, quick)
             rows.append((name, n, t["qk"], t1, t["scipy"], floor, note))
             print(
                 name,
