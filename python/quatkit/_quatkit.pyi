@@ -196,7 +196,8 @@ def unflip(q: _F, out: _F, order: _Order, state: _State = None) -> Tuple[int, _S
     """Sign continuity; ``state``: the last reference row (wxyz) or None. Returns (flips, state)."""
 
 def mean(q: _F, out: _F, order: _Order, weights: Optional[_F] = None) -> bool:
-    """Weighted Markley mean of all rows into ``out`` (4,); False (NaN ``out``) when undefined."""
+    """Weighted Markley means of the rows of ``q`` in groups, one per row of ``out`` (..., 4)
+    (all rows for ``out`` of shape (4,)); False (NaN rows) when one is undefined."""
 
 def angle_between(p: _F, q: _F, out: _F, order: _Order) -> None: ...
 

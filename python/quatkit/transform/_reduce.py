@@ -1,9 +1,8 @@
 """Reductions of rotation arrays: the mean over axes and the reduction by symmetry groups.
 
 * Mean: Markley's chordal L2 mean (Markley, Cheng, Crassidis and Oshman, 2007), the principal
-  eigenvector of ``K = sum w q q^T``, independent of the rows' signs. Over all rows it is
-  quat-core's mean (sums in float64, a symmetric 4x4 eigen solve); over some axes, the ``K`` of
-  each kept index is built with numpy and solved by ``numpy.linalg.eigh``.
+  eigenvector of ``K = sum w q q^T``, independent of the rows' signs: quat-core's mean (sums in
+  float64, a symmetric 4x4 eigen solve), over all rows or, for some axes, one per kept index.
 * Reduce: ``l * p * r`` over all ``l`` of the left and ``r`` of the right group, keeping the one
   of largest ``|w|`` (the smallest rotation angle).
 """
@@ -50,24 +49,22 @@ def mean_quat(quat: np.ndarray, weights: Any, axis: Any) -> np.ndarray:
                 "Expected `weights` to be broadcastable to rotation shape, got shape "
                 f"{np.shape(weights)} for {lead} rotations."
             ) from None
-    if axes == tuple(range(len(lead))):
-        out = np.empty(4, quat.dtype)
-        flat_w = None if w is None else np.ascontiguousarray(w.reshape(-1))
-        _rs.mean(qu.c_of(q.reshape(-1, 4), quat.dtype), out, qu.ORDER, flat_w)
-        return out
     if not axes:
         return q.copy()
     keep = tuple(i for i in range(len(lead)) if i not in axes)
-    qq = np.moveaxis(q, keep + axes, tuple(range(len(lead))))
-    qq = qq.reshape(qq.shape[: len(keep)] + (-1, 4)).astype(qu.F64)
-    if w is None:
-        k = np.einsum("...ni,...nj->...ij", qq, qq)
-    else:
-        ww = np.moveaxis(w, keep + axes, tuple(range(len(lead))))
-        ww = ww.reshape(ww.shape[: len(keep)] + (-1,))
-        k = np.einsum("...n,...ni,...nj->...ij", ww, qq, qq)
-    _, v = np.linalg.eigh(k)
-    return np.ascontiguousarray(v[..., -1]).astype(quat.dtype)
+    # The reduced axes last and flattened: each kept index is one group of contiguous rows (all
+    # rows one group when every axis is reduced).
+    order = keep + axes
+    qq = np.moveaxis(q, order, tuple(range(len(lead))))
+    kept = qq.shape[: len(keep)]
+    qq = qu.c_of(qq.reshape(kept + (-1, 4)), quat.dtype)
+    ww = None
+    if w is not None:
+        ww = np.moveaxis(w, order, tuple(range(len(lead))))
+        ww = qu.c_of(ww.reshape(kept + (-1,)), quat.dtype)
+    out = np.empty(kept + (4,), quat.dtype)
+    _rs.mean(qq, out, qu.ORDER, ww)
+    return out
 
 
 def reduce_quat(

@@ -18,15 +18,29 @@ fn mean_t<T: Float>(
     let wa = weights.map(|w| read::<T, 1>(w, "weights")).transpose()?;
     let ws = wa.as_ref().map(|w| flat(w));
     let mut oa = write::<T, 4>(out, "out")?;
-    let [oo] = rows_mut::<T, 4>(&mut oa) else {
-        return Err(PyValueError::new_err("`out` must have shape (4,)"));
-    };
+    let outs = rows_mut::<T, 4>(&mut oa);
     let qi = rows(&qa);
-    par::serial(py, qi.len(), || batch::mean(qi, o, ws, oo, o))
+    let groups = outs.len();
+    if groups == 0 || qi.len() % groups != 0 {
+        return Err(PyValueError::new_err(
+            "the rows of `q` must split into as many equal groups as `out` has rows",
+        ));
+    }
+    let n = qi.len() / groups;
+    par::serial(py, qi.len(), || {
+        let mut all = true;
+        for (k, oo) in outs.iter_mut().enumerate() {
+            let wk = ws.map(|w| &w[k * n..(k + 1) * n]);
+            all &= batch::mean(&qi[k * n..(k + 1) * n], o, wk, oo, o)?;
+        }
+        Ok(all)
+    })
 }
 
-/// The weighted mean of all rows of `q` into `out` (shape (4,)); `weights` one per row or None.
-/// Returns whether a mean is defined (else `out` is NaN).
+/// The weighted mean of the rows of `q`, in groups: `out` (shape (..., 4)) has one row per
+/// group, and group `k` is rows `k n .. (k + 1) n` of `q`, `n` = rows / groups (all rows for an
+/// `out` of shape (4,)); `weights` one per row or None. Returns whether every mean is defined
+/// (an undefined one is a NaN row).
 #[pyfunction]
 #[pyo3(signature = (q, out, order, weights=None))]
 pub fn mean(
