@@ -87,25 +87,59 @@ def _nonlinear(r: np.ndarray, rd: np.ndarray) -> np.ndarray:
     )
 
 
-def _solve_block_tridiagonal(low: np.ndarray, diag: np.ndarray, up: np.ndarray, rhs: np.ndarray):
-    """Block Thomas algorithm: ``low[i] x[i-1] + diag[i] x[i] + up[i] x[i+1] = rhs[i]`` (3x3
-    blocks; ``low[0]`` and ``up[-1]`` unused). The system is block diagonally dominant."""
-    n = len(diag)
-    c = np.empty_like(up)
-    d = np.empty_like(rhs)
-    m = diag[0]
-    c[0] = np.linalg.solve(m, up[0])
-    d[0] = np.linalg.solve(m, rhs[0])
-    for i in range(1, n):
-        m = diag[i] - low[i] @ c[i - 1]
-        if i < n - 1:
-            c[i] = np.linalg.solve(m, up[i])
-        d[i] = np.linalg.solve(m, rhs[i] - low[i] @ d[i - 1])
-    x = np.empty_like(rhs)
-    x[-1] = d[-1]
-    for i in range(n - 2, -1, -1):
-        x[i] = d[i] - c[i] @ x[i + 1]
-    return x
+def _shifted(a: np.ndarray) -> np.ndarray:
+    """``a`` moved one place on, a zero block first: row ``k`` is ``a[k - 1]``."""
+    return np.concatenate([np.zeros_like(a[:1]), a[:-1]])
+
+
+def _mv(m: np.ndarray, v: np.ndarray) -> np.ndarray:
+    return np.einsum("nij,nj->ni", m, v)
+
+
+class _BlockTridiagonal:
+    """``low[i] x[i-1] + diag[i] x[i] + up[i] x[i+1] = rhs[i]`` (3x3 blocks; ``low[0]`` and
+    ``up[-1]`` ignored), factorised once by block cyclic reduction and solved for any number of
+    right-hand sides. Each level eliminates the odd unknowns through their neighbours'
+    equations, which leaves a system of half the size in the even ones; the odd ones follow from
+    them. log2(n) levels of batched 3x3 products; stable for this block diagonally dominant
+    system."""
+
+    def __init__(self, low: np.ndarray, diag: np.ndarray, up: np.ndarray):
+        self.n = n = len(diag)
+        if n == 1:
+            self.inv0 = np.linalg.inv(diag[0])
+            return
+        low, up = low.copy(), up.copy()
+        low[0] = 0.0
+        up[-1] = 0.0
+        if n % 2:
+            # An uncoupled extra unknown makes every even unknown have an odd one after it.
+            pad = np.zeros((1, 3, 3))
+            low, up = np.concatenate([low, pad]), np.concatenate([up, pad])
+            diag = np.concatenate([diag, np.eye(3)[None]])
+        self.low_od, self.up_od = low[1::2], up[1::2]
+        self.inv = np.linalg.inv(diag[1::2])
+        # Even row k meets odd row k - 1 (through a) and odd row k (through c).
+        self.a = low[0::2] @ _shifted(self.inv)
+        self.c = up[0::2] @ self.inv
+        self.child = _BlockTridiagonal(
+            -self.a @ _shifted(self.low_od),
+            diag[0::2] - self.a @ _shifted(self.up_od) - self.c @ self.low_od,
+            -self.c @ self.up_od,
+        )
+
+    def solve(self, rhs: np.ndarray) -> np.ndarray:
+        if self.n == 1:
+            return (self.inv0 @ rhs[0])[None]
+        if self.n % 2:
+            rhs = np.concatenate([rhs, np.zeros((1, 3))])
+        r_ev, r_od = rhs[0::2], rhs[1::2]
+        x_ev = self.child.solve(r_ev - _mv(self.a, _shifted(r_od)) - _mv(self.c, r_od))
+        after = np.concatenate([x_ev[1:], np.zeros((1, 3))])
+        x_od = _mv(self.inv, r_od - _mv(self.low_od, x_ev) - _mv(self.up_od, after))
+        x = np.empty((len(rhs), 3))
+        x[0::2], x[1::2] = x_ev, x_od
+        return x[: self.n]
 
 
 def _knot_rates(dt: np.ndarray, theta: np.ndarray) -> np.ndarray:
@@ -113,7 +147,7 @@ def _knot_rates(dt: np.ndarray, theta: np.ndarray) -> np.ndarray:
     n = len(dt) + 1
     a_inv = _jacobian_inv(theta)
     jac = _jacobian(theta)
-    rate = np.concatenate([theta / dt[:, None], theta[-1:] / dt[-1]])
+    rate = np.concatenate([theta[:1] / dt[0], theta / dt[:, None]])
     eye = np.eye(3)
     low, diag, up = np.zeros((n, 3, 3)), np.zeros((n, 3, 3)), np.zeros((n, 3, 3))
     # The end rates are clamped to the end intervals' mean rates (scipy's choice).
@@ -126,12 +160,15 @@ def _knot_rates(dt: np.ndarray, theta: np.ndarray) -> np.ndarray:
     base = np.zeros((n, 3))
     base[0], base[-1] = rate[0], rate[-1]
     base[1:-1] = 6 * (theta[:-1] / dt[:-1, None] ** 2 + theta[1:] / dt[1:, None] ** 2)
+    system = _BlockTridiagonal(low, diag, up)
+    # scipy's iteration: from the mean rates of the intervals ending at each knot, at most 10
+    # solves, stopping when every rate moved less than 1e-9 (1 + |rate|).
     for _ in range(10):
         rd_end = np.einsum("nij,nj->ni", a_inv, rate[1:])
         rhs = base.copy()
         rhs[1:-1] -= _nonlinear(theta[:-1], rd_end[:-1])
-        new = _solve_block_tridiagonal(low, diag, up, rhs)
-        done = np.max(np.abs(new - rate)) <= 1e-12 * max(1.0, np.max(np.abs(new)))
+        new = system.solve(rhs)
+        done = np.all(np.abs(new - rate) < 1e-9 * (1 + np.abs(new)))
         rate = new
         if done:
             break
