@@ -7,10 +7,12 @@ On ``[t_i, t_i+1]``, ``R(t) = R_i exp(r(tau))`` with ``tau = t - t_i`` and the c
 the (body) angular rate at the knot, and ``A(r)`` maps angular rates to rotation-vector rates,
 the inverse of the right Jacobian ``J(r) = I - k1 [r]x + k2 [r]x^2`` (``k1 = (1 - cos t) / t^2``,
 ``k2 = (t - sin t) / t^3``, ``t = |r|``). The knot rates make the angular acceleration
-``J(r) r'' + n(r, r')`` continuous at the inner keys: a block-tridiagonal
-linear system in the ``w_i`` once the small nonlinear term ``n`` is fixed, solved a few times
-until the rates settle. The end rates are the mean rates of the end intervals (scipy's
-boundary condition). Before the first and after the last key the end cubics continue.
+``J(r) r'' + n(r, r')`` continuous at the inner keys: a block-tridiagonal linear system in the
+``w_i`` once the small nonlinear term ``n`` is fixed. It is factorised once (block cyclic
+reduction) and solved again with ``n`` from the last rates, as scipy iterates (at most 10
+solves, until no rate moves by 1e-9 of itself), so the curve is scipy's to rounding. The end
+rates are the mean rates of the end intervals (scipy's boundary condition). Before the first and
+after the last key the end cubics continue.
 """
 
 from __future__ import annotations
