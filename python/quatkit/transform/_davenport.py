@@ -14,6 +14,7 @@ Angles are wrapped to ``[-pi, pi)``, as scipy does.
 
 from __future__ import annotations
 
+from functools import lru_cache
 from typing import Any, Tuple
 
 import numpy as np
@@ -58,16 +59,42 @@ def _about_y(angle: np.ndarray) -> np.ndarray:
     return q
 
 
-def _compose_three(ax: np.ndarray, ang: np.ndarray, extrinsic: bool) -> np.ndarray:
+def _prepared(ax: np.ndarray, strict: bool, reverse: bool) -> tuple:
+    """For axes ``(..., 3, 3)`` (normalised here, then reversed for intrinsic angles): the unit
+    axes, ``lam``, ``R_y(-lam) M^T`` and ``M`` (reading angles), and ``M R_y(lam)`` and ``M^T``
+    (composing them), as quaternions. One set of axes is prepared once and remembered."""
+    if ax.ndim == 2:
+        return _prepared_one(qu.c_of(ax, qu.F64).tobytes(), strict, reverse)
+    return _prepare(ax.astype(qu.F64), strict, reverse)
+
+
+def _prepare(ax: np.ndarray, strict: bool, reverse: bool) -> tuple:
+    ax = _unit_axes(ax, strict)
+    if reverse:
+        ax = ax[..., ::-1, :]
+    m, lam = _frame(ax)
+    m_t = qu.inverse(m)
+    return ax, lam, qu.compose(_about_y(-lam), m_t), m, qu.compose(m, _about_y(lam)), m_t
+
+
+@lru_cache(maxsize=256)
+def _prepared_one(key: bytes, strict: bool, reverse: bool) -> tuple:
+    parts = _prepare(np.frombuffer(key).reshape(3, 3), strict, reverse)
+    for p in parts:
+        p.setflags(write=False)
+    return parts
+
+
+def _compose_three(prep: tuple, ang: np.ndarray, extrinsic: bool) -> np.ndarray:
     """Three axes of one set: ``R = M R_y(lam) E_xyx(a, b - lam, c) M^T`` (the frame identity
     of the module text, inverted), one Euler kernel call and two products per row."""
+    _, lam, _, _, left, m_t = prep
     if not extrinsic:
-        ax, ang = ax[::-1], ang[..., ::-1]
-    m, lam = _frame(ax)
+        ang = ang[..., ::-1]
     e = qu.c_of(ang - [0.0, float(lam), 0.0], qu.F64)
     q = np.empty(e.shape[:-1] + (4,))
     _rs.euler_to_quat(e, q, qu.ORDER, "xyx")
-    return qu.compose(qu.compose(m, _about_y(lam)), qu.compose(q, qu.inverse(m)))
+    return qu.compose(left, qu.compose(q, m_t))
 
 
 def from_davenport(axes: Any, order: Any, angles: Any, degrees: bool) -> np.ndarray:
@@ -79,7 +106,10 @@ def from_davenport(axes: Any, order: Any, angles: Any, degrees: bool) -> np.ndar
     n = ax.shape[-2]
     if n < 1 or n > 3:
         raise ValueError(f"Expected up to 3 axes, got {n}")
-    ax = _unit_axes(ax, strict=True)
+    # Three axes of one set go through the Euler kernel (prepared once per set of axes).
+    prep = _prepared(ax, True, not extrinsic) if n == 3 and ax.ndim == 2 else None
+    if prep is None:
+        ax = _unit_axes(ax, strict=True)
     ang = np.atleast_1d(qu.floats(angles))
     if degrees:
         ang = np.deg2rad(ang)
@@ -94,8 +124,8 @@ def from_davenport(axes: Any, order: Any, angles: Any, degrees: bool) -> np.ndar
             f"{ax.shape} axes."
         )
     dt = qu.common(ax, ang)
-    if n == 3 and ax.ndim == 2:
-        return _compose_three(ax.astype(qu.F64), ang, extrinsic).astype(dt, copy=False)
+    if prep is not None:
+        return _compose_three(prep, ang, extrinsic).astype(dt, copy=False)
     q = qu.identity(ang.shape[:-1], dt)
     for i in range(n):
         qi = qu.from_rotvec(qu.c_of(ang[..., i, None] * ax[..., i, :], dt))
@@ -118,21 +148,20 @@ def as_davenport(quat: np.ndarray, axes: Any, order: Any, degrees: bool) -> Tupl
             f"Expected `axes` to match number of rotations, got {ax.shape} axes and "
             f"{quat.shape} rotations."
         ) from None
-    ax = _unit_axes(ax.astype(qu.F64), strict=False)
-    if not extrinsic:
-        ax = ax[..., ::-1, :]
-    m, lam = _frame(ax)
-    tilt = _about_y(-lam)
-    q = qu.compose(tilt, qu.compose(qu.inverse(m), qu.compose(quat.astype(qu.F64), m)))
-    q = qu.c_of(np.broadcast_to(q, lead + (4,)), qu.F64)
+    ax, lam, left, m, _, _ = _prepared(ax, False, not extrinsic)
+    q = qu.compose(left, qu.compose(quat.astype(qu.F64, copy=False), m))
+    if q.shape[:-1] != lead:
+        q = qu.c_of(np.broadcast_to(q, lead + (4,)), qu.F64)
     angles = np.empty(lead + (3,))
     gimbal = np.empty(lead, dtype=bool)
     locked = _rs.quat_to_euler(q, angles, qu.ORDER, "xyx", gimbal)
     # The kernel's middle angle is in [0, pi], so b in [lam, lam + pi]; scipy's range is
     # [-|lam|, pi - |lam|]: for lam > 0 take the other solution (a + pi, -beta, c + pi). At
     # gimbal lock (beta 0 or pi) both are one rotation with the same wrapped angles.
-    other = (np.broadcast_to(lam, lead) > 0) & ~gimbal
-    angles[other] = angles[other] * [1.0, -1.0, 1.0] + [np.pi, 0.0, np.pi]
+    other = (lam > 0) & ~gimbal
+    if other.any():
+        other = np.broadcast_to(other, lead)
+        angles[other] = angles[other] * [1.0, -1.0, 1.0] + [np.pi, 0.0, np.pi]
     angles[..., 1] += lam
     if not extrinsic:
         angles = angles[..., ::-1].copy()
