@@ -3,7 +3,7 @@
 //! These are short, branch-free loops over rows; LLVM vectorises them across rows, and at large
 //! sizes the short ones run at the memory bandwidth.
 
-use super::rows::{by_lane_groups, normal_norm2, RowKernel};
+use super::rows::{normal_norm2, order_kernel, rows_kernel, RowKernel};
 use super::{kernel, same_len, BatchError, Order};
 use crate::quat::{wedge_angle, wedge_dot, wedge_norm2};
 use crate::{Quat, Real};
@@ -37,44 +37,18 @@ impl<T: Real> RowKernel<T> for AngleBetween {
     }
 }
 
-/// `Quat::normalize` per row: the scalar formula `q / sqrt(|q|^2)`, branch-free while `|q|^2` is
-/// a normal float; a group with another row (zero, tiny, huge, non-finite) is redone by the
-/// scalar function.
-struct Normalize(Order);
-
-impl<T: Real> RowKernel<T> for Normalize {
-    type In = [T; 4];
-    type Out = [T; 4];
-    #[inline(always)]
-    fn fast(&self, r: [T; 4]) -> ([T; 4], bool) {
-        let q = self.0.load(&r);
-        let s = q.norm_squared();
-        (self.0.store(q.scale(T::ONE / s.sqrt())), normal_norm2(s))
-    }
-    #[inline(always)]
-    fn exact(&self, r: [T; 4]) -> [T; 4] {
-        self.0.store(self.0.load(&r).normalize())
-    }
+/// Branch-free `Quat::normalize`, the scalar formula `q / sqrt(|q|^2)`, and whether the row is in
+/// its fast range (`|q|^2` a normal float).
+#[inline(always)]
+fn normalize_fast<T: Real>(q: Quat<T>) -> (Quat<T>, bool) {
+    let s = q.norm_squared();
+    (q.scale(T::ONE / s.sqrt()), normal_norm2(s))
 }
 
-kernel! {
-    /// `out[i] = a[i] * b[i]` (Hamilton product; rotation `b[i]` first, then `a[i]`), each slice in
-    /// its own [`Order`]. Bound as [`Quat`]'s `*`: 2 eps.
-    pub fn compose<T: Real>(
-        a: &[[T; 4]],
-        a_order: Order,
-        b: &[[T; 4]],
-        b_order: Order,
-        out: &mut [[T; 4]],
-        out_order: Order,
-    ) -> Result<(), BatchError> {
-        same_len("b", a.len(), b.len())?;
-        same_len("out", a.len(), out.len())?;
-        for ((o, p), q) in out.iter_mut().zip(a).zip(b) {
-            *o = out_order.store(a_order.load(p) * b_order.load(q));
-        }
-        Ok(())
-    }
+order_kernel! {
+    /// `Quat::normalize` per row: a group with a row out of the fast range (zero, tiny, huge,
+    /// non-finite) is redone by the scalar function.
+    Normalize: quat -> quat, normalize_fast, Quat::normalize;
 }
 
 kernel! {
@@ -103,23 +77,6 @@ kernel! {
 }
 
 kernel! {
-    /// `out[i] = q[i] v[i] q[i]*` for unit quaternions ([`Quat::rotate`]; 3 eps of `|v|`).
-    pub fn rotate<T: Real>(
-        q: &[[T; 4]],
-        order: Order,
-        v: &[[T; 3]],
-        out: &mut [[T; 3]],
-    ) -> Result<(), BatchError> {
-        same_len("v", q.len(), v.len())?;
-        same_len("out", q.len(), out.len())?;
-        for ((o, q), v) in out.iter_mut().zip(q).zip(v) {
-            *o = order.load(q).rotate(*v);
-        }
-        Ok(())
-    }
-}
-
-kernel! {
     /// `out[i] = R v[i]` for one rotation: the quaternion becomes a matrix once (fewer operations
     /// per vector than the quaternion form from two vectors on). 3 eps of `|v|`.
     pub fn rotate_by_one<T: Real>(
@@ -136,81 +93,57 @@ kernel! {
     }
 }
 
-kernel! {
+rows_kernel! {
+    /// `out[i] = a[i] * b[i]` (Hamilton product; rotation `b[i]` first, then `a[i]`), each slice in
+    /// its own [`Order`]. Bound as [`Quat`]'s `*`: 2 eps.
+    pub fn compose(
+        a: &[[T; 4]],
+        a_order: Order,
+        b: &[[T; 4]],
+        b_order: Order,
+        out: &mut [[T; 4]],
+        out_order: Order,
+    );
+    each (a, b) -> (out) { |(p, q)| out_order.store(a_order.load(&p) * b_order.load(&q)) }
+
+    /// `out[i] = q[i] v[i] q[i]*` for unit quaternions ([`Quat::rotate`]; 3 eps of `|v|`).
+    pub fn rotate(q: &[[T; 4]], order: Order, v: &[[T; 3]], out: &mut [[T; 3]]);
+    each (q, v) -> (out) { |(q, v)| order.load(&q).rotate(v) }
+
     /// `out[i] = q[i]^-1 = q[i]* / |q[i]|^2` (NaN rows for zero quaternions).
-    pub fn inverse<T: Real>(
-        q: &[[T; 4]],
-        order: Order,
-        out: &mut [[T; 4]],
-    ) -> Result<(), BatchError> {
-        same_len("out", q.len(), out.len())?;
-        for (o, q) in out.iter_mut().zip(q) {
-            let q = order.load(q);
-            let r = T::ONE / q.norm_squared();
-            *o = order.store(q.conjugate().scale(r));
+    pub fn inverse(q: &[[T; 4]], order: Order, out: &mut [[T; 4]]);
+    each (q) -> (out) {
+        |r| {
+            let q = order.load(&r);
+            order.store(q.conjugate().scale(T::ONE / q.norm_squared()))
         }
-        Ok(())
     }
-}
 
-kernel! {
     /// `out[i] = q[i] / |q[i]|` (NaN rows for zero or non-finite quaternions).
-    pub fn normalize<T: Real>(
-        q: &[[T; 4]],
-        order: Order,
-        out: &mut [[T; 4]],
-    ) -> Result<(), BatchError> {
-        same_len("out", q.len(), out.len())?;
-        by_lane_groups::<T, _, _, _>(&Normalize(order), q, out);
-        Ok(())
-    }
-}
+    pub fn normalize(q: &[[T; 4]], order: Order, out: &mut [[T; 4]]);
+    lanes (q) -> (out) { Normalize(order) }
 
-kernel! {
     /// `out[i]` = the canonical sign of `q[i]` ([`Quat::canonical`]: `w > 0`, or the first non-zero
     /// of `x, y, z` positive). Exact.
-    pub fn canonical<T: Real>(
-        q: &[[T; 4]],
-        order: Order,
-        out: &mut [[T; 4]],
-    ) -> Result<(), BatchError> {
-        same_len("out", q.len(), out.len())?;
-        for (o, q) in out.iter_mut().zip(q) {
-            *o = order.store(order.load(q).canonical());
-        }
-        Ok(())
-    }
-}
+    pub fn canonical(q: &[[T; 4]], order: Order, out: &mut [[T; 4]]);
+    each (q) -> (out) { |r| order.store(order.load(&r).canonical()) }
 
-kernel! {
     /// `out[i]` = the rotation angle of `q[i]` in `[0, pi]` ([`Quat::angle`]; relative 2 eps).
-    pub fn angle<T: Real>(q: &[[T; 4]], order: Order, out: &mut [T]) -> Result<(), BatchError> {
-        same_len("out", q.len(), out.len())?;
-        for (o, q) in out.iter_mut().zip(q) {
-            *o = order.load(q).angle();
-        }
-        Ok(())
-    }
-}
+    pub fn angle(q: &[[T; 4]], order: Order, out: &mut [T]);
+    each (q) -> (out) { |r| order.load(&r).angle() }
 
-kernel! {
     /// `out[i]` = the angle of the rotation taking `a[i]` to `b[i]`, in `[0, pi]`, with `q` and
     /// `-q` one rotation ([`Quat::angle_between`]: `2 atan2(|a ^ b|, |a . b|)` with the wedge
     /// terms as exact differences of products, no normalisation; 2.5 eps relative at every angle;
     /// the same bits). Branch-free across rows; a lane group with a row far from unit size, zero,
     /// non-finite, or with an angle so small that the wedge's squares underflow is redone by the
     /// scalar function. Zero or non-finite rows give NaN. Each slice has its own [`Order`].
-    pub fn angle_between<T: Real>(
+    pub fn angle_between(
         a: &[[T; 4]],
         a_order: Order,
         b: &[[T; 4]],
         b_order: Order,
         out: &mut [T],
-    ) -> Result<(), BatchError> {
-        same_len("b", a.len(), b.len())?;
-        same_len("out", a.len(), out.len())?;
-        let k = AngleBetween { a_order, b_order };
-        by_lane_groups::<T, _, _, _>(&k, (a, b), out);
-        Ok(())
-    }
+    );
+    lanes (a, b) -> (out) { AngleBetween { a_order, b_order } }
 }

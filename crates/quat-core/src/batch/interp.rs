@@ -58,17 +58,48 @@ pub(super) fn slerp_lane<T: Real>(a: [T; 4], b: [T; 4], t: T) -> [T; 4] {
 /// polynomial dependency chains of independent vectors overlap.
 pub(super) const GROUP: usize = 2 * LANES;
 
-/// The shared loop of [`slerp`] and [`slerp_scalar_t`]: `t_at(i)` is the `t` of row `i`.
+/// The `t` of each row of a slerp: one per row (a slice) or one for all.
+trait SlerpT<T>: Copy {
+    /// `Ok` when there is a `t` for each of `rows` rows.
+    fn check(self, rows: usize) -> Result<(), BatchError>;
+    /// The `t` of row `i`.
+    fn at(self, i: usize) -> T;
+}
+
+impl<T: Real> SlerpT<T> for &[T] {
+    #[inline(always)]
+    fn check(self, rows: usize) -> Result<(), BatchError> {
+        same_len("t", rows, self.len())
+    }
+    #[inline(always)]
+    fn at(self, i: usize) -> T {
+        self[i]
+    }
+}
+
+impl<T: Real> SlerpT<T> for T {
+    #[inline(always)]
+    fn check(self, _rows: usize) -> Result<(), BatchError> {
+        Ok(())
+    }
+    #[inline(always)]
+    fn at(self, _i: usize) -> T {
+        self
+    }
+}
+
+/// The shared loop of [`slerp`] and [`slerp_scalar_t`]: the two inputs and the output, each with
+/// its order.
 #[inline(always)]
 fn slerp_rows<T: Real>(
-    a: &[[T; 4]],
-    a_order: Order,
-    b: &[[T; 4]],
-    b_order: Order,
-    t_at: impl Fn(usize) -> T,
-    out: &mut [[T; 4]],
-    out_order: Order,
-) {
+    (a, a_order): (&[[T; 4]], Order),
+    (b, b_order): (&[[T; 4]], Order),
+    ts: impl SlerpT<T>,
+    (out, out_order): (&mut [[T; 4]], Order),
+) -> Result<(), BatchError> {
+    same_len("b", a.len(), b.len())?;
+    ts.check(a.len())?;
+    same_len("out", a.len(), out.len())?;
     for (n, ((ac, bc), oc)) in a
         .chunks(GROUP)
         .zip(b.chunks(GROUP))
@@ -78,7 +109,7 @@ fn slerp_rows<T: Real>(
         let base = n * GROUP;
         let mut t = [T::ZERO; GROUP];
         for (l, tl) in t.iter_mut().enumerate().take(ac.len()) {
-            *tl = t_at(base + l);
+            *tl = ts.at(base + l);
         }
         if ac.len() == GROUP {
             let ok = ac
@@ -98,9 +129,31 @@ fn slerp_rows<T: Real>(
             *o = out_order.store(a_order.load(p).slerp(b_order.load(q), tl));
         }
     }
+    Ok(())
 }
 
-kernel! {
+/// Defines the public slerp kernels, which differ in the type of `t`, each [`slerp_rows`]
+/// compiled per instruction set.
+macro_rules! slerp_kernels {
+    ($($(#[$meta:meta])* pub fn $name:ident(t: $t:ty);)+) => {$(
+        kernel! {
+            $(#[$meta])*
+            pub fn $name<T: Real>(
+                a: &[[T; 4]],
+                a_order: Order,
+                b: &[[T; 4]],
+                b_order: Order,
+                t: $t,
+                out: &mut [[T; 4]],
+                out_order: Order,
+            ) -> Result<(), BatchError> {
+                slerp_rows((a, a_order), (b, b_order), t, (out, out_order))
+            }
+        }
+    )+};
+}
+
+slerp_kernels! {
     /// `out[i] = slerp(a[i], b[i], t[i])`, as [`crate::Quat::slerp`]: shortest path (`b[i]` negated when
     /// `a[i].b[i] < 0`), half angle `alpha = 2 atan2(|b - a|, |b + a|)`,
     /// `(sin((1 - t) alpha) a + sin(t alpha) b) / sin(alpha)`, and `a` when `alpha = 0` (so
@@ -109,38 +162,9 @@ kernel! {
     /// `a[i]` at `t = 0` and exactly `b[i]` (or `-b[i]` after the flip) at `t = 1`; `t` outside
     /// `[0, 1]` extrapolates. Zero or non-finite rows, or a non-finite `t[i]`, give a NaN row.
     /// Each slice has its own [`Order`].
-    pub fn slerp<T: Real>(
-        a: &[[T; 4]],
-        a_order: Order,
-        b: &[[T; 4]],
-        b_order: Order,
-        t: &[T],
-        out: &mut [[T; 4]],
-        out_order: Order,
-    ) -> Result<(), BatchError> {
-        same_len("b", a.len(), b.len())?;
-        same_len("t", a.len(), t.len())?;
-        same_len("out", a.len(), out.len())?;
-        slerp_rows(a, a_order, b, b_order, |i| t[i], out, out_order);
-        Ok(())
-    }
-}
+    pub fn slerp(t: &[T]);
 
-kernel! {
     /// `out[i] = slerp(a[i], b[i], t)` with one `t` for every row: [`slerp`] (same conventions and
     /// bounds) without the `t` slice.
-    pub fn slerp_scalar_t<T: Real>(
-        a: &[[T; 4]],
-        a_order: Order,
-        b: &[[T; 4]],
-        b_order: Order,
-        t: T,
-        out: &mut [[T; 4]],
-        out_order: Order,
-    ) -> Result<(), BatchError> {
-        same_len("b", a.len(), b.len())?;
-        same_len("out", a.len(), out.len())?;
-        slerp_rows(a, a_order, b, b_order, |_| t, out, out_order);
-        Ok(())
-    }
+    pub fn slerp_scalar_t(t: T);
 }

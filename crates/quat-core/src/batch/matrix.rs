@@ -11,7 +11,7 @@
 //! the tolerance through `Quat::from_matrix_refined` (the same loop), the others through the
 //! nearest rotation.
 
-use super::rows::{by_lane_groups, normal_norm2, RowKernel};
+use super::rows::{by_lane_groups, normal_norm2, order_kernel, rows_kernel, RowKernel};
 use super::{kernel, same_len, BatchError, Order};
 use crate::convert::matrix::{markley_columns, power_step, shepperd_column};
 use crate::ortho::is_rotation;
@@ -35,76 +35,51 @@ fn shepperd<T: Real>(m: &Mat3<T>, refined: bool) -> (Quat<T>, bool) {
     (col.scale(T::ONE / s.sqrt()), normal_norm2(s))
 }
 
-/// `Quat::from_matrix` per row, the result in the given storage order.
-struct FromMatrix(Order);
-
-impl<T: Real> RowKernel<T> for FromMatrix {
-    type In = [T; 9];
-    type Out = [T; 4];
-    #[inline(always)]
-    fn fast(&self, m: [T; 9]) -> ([T; 4], bool) {
-        let (q, ok) = shepperd(&mat3(&m), false);
-        (self.0.store(q), ok)
-    }
-    #[inline(always)]
-    fn exact(&self, m: [T; 9]) -> [T; 4] {
-        self.0.store(Quat::from_matrix(&mat3(&m)))
-    }
+/// [`shepperd`] of a matrix row.
+#[inline(always)]
+fn shepperd_row<T: Real>(m: [T; 9]) -> (Quat<T>, bool) {
+    shepperd(&mat3(&m), false)
 }
 
-kernel! {
+/// `Quat::from_matrix` of a matrix row.
+#[inline(always)]
+fn from_matrix_row<T: Real>(m: [T; 9]) -> Quat<T> {
+    Quat::from_matrix(&mat3(&m))
+}
+
+order_kernel! {
+    /// `Quat::from_matrix` per row, the result in the given storage order.
+    FromMatrix: [T; 9] => quat, shepperd_row, from_matrix_row;
+}
+
+rows_kernel! {
     /// `out[i]` = the rotation matrix of `q[i]`, row-major ([`Quat::to_matrix`]: the non-reduced
     /// form, each element within 2 eps of the exact value for unit `q`; a non-unit `q` gives
     /// `|q|² R(q/|q|)`). NaN rows give NaN matrices. Runs at the memory bandwidth at large sizes.
-    pub fn quat_to_matrix<T: Real>(
-        q: &[[T; 4]],
-        order: Order,
-        out: &mut [[T; 9]],
-    ) -> Result<(), BatchError> {
-        same_len("out", q.len(), out.len())?;
-        for (o, r) in out.iter_mut().zip(q) {
-            let [a, b, c] = order.load(r).to_matrix();
-            *o = [a[0], a[1], a[2], b[0], b[1], b[2], c[0], c[1], c[2]];
+    pub fn quat_to_matrix(q: &[[T; 4]], order: Order, out: &mut [[T; 9]]);
+    each (q) -> (out) {
+        |r| {
+            let [a, b, c] = order.load(&r).to_matrix();
+            [a[0], a[1], a[2], b[0], b[1], b[2], c[0], c[1], c[2]]
         }
-        Ok(())
     }
-}
 
-kernel! {
     /// `out[i]` = the unit quaternion of the rotation matrix `m[i]` (row-major), as
     /// [`Quat::from_matrix`]: Shepperd's choice of the largest of `tr, m00, m11, m22`, Markley's
     /// column, normalised; within 2 eps of the exact rotation, 180 degrees included. Sign: the
     /// chosen largest component is positive (not canonicalised). The input is not checked (use
     /// [`matrix_to_quat_nearest`] for noisy or scaled matrices). NaN or infinite entries give a NaN
     /// row. Each row equals the scalar result exactly.
-    pub fn matrix_to_quat<T: Real>(
-        m: &[[T; 9]],
-        out: &mut [[T; 4]],
-        order: Order,
-    ) -> Result<(), BatchError> {
-        same_len("out", m.len(), out.len())?;
-        by_lane_groups::<T, _, _, _>(&FromMatrix(order), m, out);
-        Ok(())
-    }
-}
+    pub fn matrix_to_quat(m: &[[T; 9]], out: &mut [[T; 4]], order: Order);
+    lanes (m) -> (out) { FromMatrix(order) }
 
-kernel! {
     /// `out[i]` = the unit quaternion of the rotation nearest to `m[i]` (row-major) in the
     /// Frobenius norm, as [`Quat::from_matrix_nearest`]: any noise, drift or uniform scale is
     /// absorbed; within 10 eps of the exact polar factor. Sign `w >= 0`. NaN rows for a non-finite
     /// entry or `det <= 0`. Row by row (an iterative 4x4 eigen solve with a fixed sweep cap; no
     /// allocation).
-    pub fn matrix_to_quat_nearest<T: Real>(
-        m: &[[T; 9]],
-        out: &mut [[T; 4]],
-        order: Order,
-    ) -> Result<(), BatchError> {
-        same_len("out", m.len(), out.len())?;
-        for (o, r) in out.iter_mut().zip(m) {
-            *o = order.store(Quat::from_matrix_nearest(&mat3(r)));
-        }
-        Ok(())
-    }
+    pub fn matrix_to_quat_nearest(m: &[[T; 9]], out: &mut [[T; 4]], order: Order);
+    each (m) -> (out) { |r| order.store(Quat::from_matrix_nearest(&mat3(&r))) }
 }
 
 /// `Quat::from_matrix_refined` of rotations within `tol`, `Quat::from_matrix_nearest` of the

@@ -4,8 +4,8 @@
 //! scalar function treats apart (zero, non-finite, or a squared norm outside the normal range) is
 //! redone by the scalar function, so each row equals the scalar result exactly.
 
-use super::rows::{by_lane_groups, normal_norm2, RowKernel};
-use super::{kernel, same_len, BatchError, Order};
+use super::rows::{normal_norm2, order_kernel, rows_kernel};
+use super::Order;
 use crate::vec3::{self, Vec3};
 use crate::{Quat, Real};
 
@@ -32,66 +32,26 @@ fn from_mrp<T: Real>(p: Vec3<T>) -> (Quat<T>, bool) {
     (q, s <= T::MAX)
 }
 
-/// `Quat::to_mrp` per row, in the given storage order.
-struct ToMrp(Order);
-/// `Quat::from_mrp` per row, in the given storage order.
-struct FromMrp(Order);
+order_kernel! {
+    /// `Quat::to_mrp` per row, in the given storage order.
+    ToMrp: quat -> Vec3<T>, to_mrp, Quat::to_mrp;
 
-impl<T: Real> RowKernel<T> for ToMrp {
-    type In = [T; 4];
-    type Out = Vec3<T>;
-    #[inline(always)]
-    fn fast(&self, r: [T; 4]) -> (Vec3<T>, bool) {
-        to_mrp(self.0.load(&r))
-    }
-    #[inline(always)]
-    fn exact(&self, r: [T; 4]) -> Vec3<T> {
-        self.0.load(&r).to_mrp()
-    }
+    /// `Quat::from_mrp` per row, in the given storage order.
+    FromMrp: Vec3<T> => quat, from_mrp, Quat::from_mrp;
 }
 
-impl<T: Real> RowKernel<T> for FromMrp {
-    type In = Vec3<T>;
-    type Out = [T; 4];
-    #[inline(always)]
-    fn fast(&self, p: Vec3<T>) -> ([T; 4], bool) {
-        let (q, ok) = from_mrp(p);
-        (self.0.store(q), ok)
-    }
-    #[inline(always)]
-    fn exact(&self, p: Vec3<T>) -> [T; 4] {
-        self.0.store(Quat::from_mrp(p))
-    }
-}
-
-kernel! {
+rows_kernel! {
     /// `out[i]` = the modified Rodrigues parameters of `q[i]` ([`Quat::to_mrp`]:
     /// `p = v / (|q| + |w|)` with the sign of `q` chosen so that `w >= 0`; `|p| = tan(angle/4) <= 1`;
     /// independent of `|q|`; each component within 2 eps of `|p|`). Zero or non-finite rows give
     /// NaN. Each row equals the scalar result exactly.
-    pub fn quat_to_mrp<T: Real>(
-        q: &[[T; 4]],
-        order: Order,
-        out: &mut [[T; 3]],
-    ) -> Result<(), BatchError> {
-        same_len("out", q.len(), out.len())?;
-        by_lane_groups::<T, _, _, _>(&ToMrp(order), q, out);
-        Ok(())
-    }
-}
+    pub fn quat_to_mrp(q: &[[T; 4]], order: Order, out: &mut [[T; 3]]);
+    lanes (q) -> (out) { ToMrp(order) }
 
-kernel! {
     /// `out[i]` = the unit quaternion of the modified Rodrigues parameters `p[i]` (any length,
     /// shadow sets included), as [`Quat::from_mrp`]: `q = ((1 - |p|^2), 2 p) / (1 + |p|^2)`;
     /// rotation error within 2 eps, `|q|` within 2 eps of 1; `|p|^2` beyond the float range is
     /// handled by scaling. NaN rows give NaN. Each row equals the scalar result exactly.
-    pub fn mrp_to_quat<T: Real>(
-        p: &[[T; 3]],
-        out: &mut [[T; 4]],
-        order: Order,
-    ) -> Result<(), BatchError> {
-        same_len("out", p.len(), out.len())?;
-        by_lane_groups::<T, _, _, _>(&FromMrp(order), p, out);
-        Ok(())
-    }
+    pub fn mrp_to_quat(p: &[[T; 3]], out: &mut [[T; 4]], order: Order);
+    lanes (p) -> (out) { FromMrp(order) }
 }

@@ -6,8 +6,8 @@
 //! finite, has a norm whose square is not a normal float (the scalar path rescales those), or a
 //! half angle beyond `TRIG_LIMIT`, is redone by the scalar function.
 
-use super::rows::{by_lane_groups, normal_norm2, RowKernel};
-use super::{kernel, same_len, BatchError, Order};
+use super::rows::{normal_norm2, order_kernel, rows_kernel, RowKernel};
+use super::Order;
 use crate::vec3::{self, Vec3};
 use crate::{Quat, Real};
 
@@ -48,7 +48,7 @@ fn from_rotvec<T: Real>(r: Vec3<T>) -> (Quat<T>, bool) {
 
 /// Branch-free `Quat::to_axis_angle` and whether the row is in its fast range.
 #[inline(always)]
-fn to_axis_angle<T: Real>(q: Quat<T>) -> (Vec3<T>, T, bool) {
+fn to_axis_angle<T: Real>(q: Quat<T>) -> ((Vec3<T>, T), bool) {
     let s = q.norm_squared();
     let q = if q.w.is_sign_negative() { -q } else { q };
     let v = q.vector();
@@ -63,7 +63,7 @@ fn to_axis_angle<T: Real>(q: Quat<T>) -> (Vec3<T>, T, bool) {
         axis
     };
     let angle = if zero { T::ZERO } else { angle };
-    (axis, angle, normal_norm2(s) & plain_norm(v, vv))
+    ((axis, angle), normal_norm2(s) & plain_norm(v, vv))
 }
 
 /// Branch-free `Quat::from_axis_angle` and whether the row is in its fast range.
@@ -77,55 +77,19 @@ fn from_axis_angle<T: Real>(axis: Vec3<T>, angle: T) -> (Quat<T>, bool) {
     (Quat::from_parts(c, vec3::scale(axis, s / n)), ok)
 }
 
-/// `Quat::to_rotvec` per row, in the given storage order.
-struct ToRotvec(Order);
-/// `Quat::from_rotvec` per row, in the given storage order.
-struct FromRotvec(Order);
-/// `Quat::to_axis_angle` per row, in the given storage order.
-struct ToAxisAngle(Order);
+order_kernel! {
+    /// `Quat::to_rotvec` per row, in the given storage order.
+    ToRotvec: quat -> Vec3<T>, to_rotvec, Quat::to_rotvec;
+
+    /// `Quat::from_rotvec` per row, in the given storage order.
+    FromRotvec: Vec3<T> => quat, from_rotvec, Quat::from_rotvec;
+
+    /// `Quat::to_axis_angle` per row, in the given storage order.
+    ToAxisAngle: quat -> (Vec3<T>, T), to_axis_angle, Quat::to_axis_angle;
+}
+
 /// `Quat::from_axis_angle` per row, in the given storage order.
 struct FromAxisAngle(Order);
-
-impl<T: Real> RowKernel<T> for ToRotvec {
-    type In = [T; 4];
-    type Out = Vec3<T>;
-    #[inline(always)]
-    fn fast(&self, r: [T; 4]) -> (Vec3<T>, bool) {
-        to_rotvec(self.0.load(&r))
-    }
-    #[inline(always)]
-    fn exact(&self, r: [T; 4]) -> Vec3<T> {
-        self.0.load(&r).to_rotvec()
-    }
-}
-
-impl<T: Real> RowKernel<T> for FromRotvec {
-    type In = Vec3<T>;
-    type Out = [T; 4];
-    #[inline(always)]
-    fn fast(&self, v: Vec3<T>) -> ([T; 4], bool) {
-        let (q, ok) = from_rotvec(v);
-        (self.0.store(q), ok)
-    }
-    #[inline(always)]
-    fn exact(&self, v: Vec3<T>) -> [T; 4] {
-        self.0.store(Quat::from_rotvec(v))
-    }
-}
-
-impl<T: Real> RowKernel<T> for ToAxisAngle {
-    type In = [T; 4];
-    type Out = (Vec3<T>, T);
-    #[inline(always)]
-    fn fast(&self, r: [T; 4]) -> ((Vec3<T>, T), bool) {
-        let (axis, angle, ok) = to_axis_angle(self.0.load(&r));
-        ((axis, angle), ok)
-    }
-    #[inline(always)]
-    fn exact(&self, r: [T; 4]) -> (Vec3<T>, T) {
-        self.0.load(&r).to_axis_angle()
-    }
-}
 
 impl<T: Real> RowKernel<T> for FromAxisAngle {
     type In = (Vec3<T>, T);
@@ -141,69 +105,36 @@ impl<T: Real> RowKernel<T> for FromAxisAngle {
     }
 }
 
-kernel! {
+rows_kernel! {
     /// `out[i]` = the rotation vector `angle * axis` of `q[i]`, angle in `[0, pi]`
     /// ([`Quat::to_rotvec`]: `w >= 0` chosen, `r = v (2 atan2(|v|, w) / |v|)`, the limit `2/w` at
     /// `v = 0`; relative error within 2 eps for every angle). The input need not be unit. Zero or
     /// non-finite rows give NaN.
-    pub fn quat_to_rotvec<T: Real>(
-        q: &[[T; 4]],
-        order: Order,
-        out: &mut [[T; 3]],
-    ) -> Result<(), BatchError> {
-        same_len("out", q.len(), out.len())?;
-        by_lane_groups::<T, _, _, _>(&ToRotvec(order), q, out);
-        Ok(())
-    }
-}
+    pub fn quat_to_rotvec(q: &[[T; 4]], order: Order, out: &mut [[T; 3]]);
+    lanes (q) -> (out) { ToRotvec(order) }
 
-kernel! {
     /// `out[i]` = the rotation by `|r[i]|` radians about `r[i]` ([`Quat::from_rotvec`]:
     /// `q = (cos(t/2), r sin(t/2)/t)`, `t = |r|`, the identity at `r = 0`; relative error within
     /// 2 eps). NaN rows give NaN.
-    pub fn rotvec_to_quat<T: Real>(
-        r: &[[T; 3]],
-        out: &mut [[T; 4]],
-        order: Order,
-    ) -> Result<(), BatchError> {
-        same_len("out", r.len(), out.len())?;
-        by_lane_groups::<T, _, _, _>(&FromRotvec(order), r, out);
-        Ok(())
-    }
-}
+    pub fn rotvec_to_quat(r: &[[T; 3]], out: &mut [[T; 4]], order: Order);
+    lanes (r) -> (out) { FromRotvec(order) }
 
-kernel! {
     /// `axis_out[i]`, `angle_out[i]` = the unit axis and the angle in `[0, pi]` of `q[i]`
     /// ([`Quat::to_axis_angle`]: `w >= 0` chosen, `angle = 2 atan2(|v|, w)`, relative error within
     /// 2 eps; the identity gives axis `[1, 0, 0]` and angle 0). Zero or non-finite rows give NaN.
-    pub fn quat_to_axis_angle<T: Real>(
+    pub fn quat_to_axis_angle(
         q: &[[T; 4]],
         order: Order,
         axis_out: &mut [[T; 3]],
         angle_out: &mut [T],
-    ) -> Result<(), BatchError> {
-        same_len("axis_out", q.len(), axis_out.len())?;
-        same_len("angle_out", q.len(), angle_out.len())?;
-        by_lane_groups::<T, _, _, _>(&ToAxisAngle(order), q, (axis_out, angle_out));
-        Ok(())
-    }
-}
+    );
+    lanes (q) -> (axis_out, angle_out) { ToAxisAngle(order) }
 
-kernel! {
     /// `out[i]` = the rotation by `angle[i]` radians about `axis[i]` (right-hand rule; the axis
     /// need not be unit), as [`Quat::from_axis_angle`]: `q = (cos(a/2), sin(a/2) axis/|axis|)`.
     /// Rotation error relative to the angle within 2 eps (the bound of `exp`); in absolute terms
     /// within 3 eps (the polynomial `sin_cos` costs up to 1.5 eps of it; the scalar function, with
     /// libm, stays near 1.7). A zero or non-finite axis, or a NaN angle, gives a NaN row.
-    pub fn axis_angle_to_quat<T: Real>(
-        axis: &[[T; 3]],
-        angle: &[T],
-        out: &mut [[T; 4]],
-        order: Order,
-    ) -> Result<(), BatchError> {
-        same_len("angle", axis.len(), angle.len())?;
-        same_len("out", axis.len(), out.len())?;
-        by_lane_groups::<T, _, _, _>(&FromAxisAngle(order), (axis, angle), out);
-        Ok(())
-    }
+    pub fn axis_angle_to_quat(axis: &[[T; 3]], angle: &[T], out: &mut [[T; 4]], order: Order);
+    lanes (axis, angle) -> (out) { FromAxisAngle(order) }
 }

@@ -8,8 +8,8 @@
 //! inlined into each instruction-set copy of the calling kernel (a closure is compiled apart
 //! from the `target_feature` function that creates it, which measured 5x slower on AVX-512).
 
-use super::LANES;
-use crate::Real;
+use super::{Order, LANES};
+use crate::{Quat, Real};
 
 /// The per-row work of a compute-then-redo batch kernel on rows of `T`.
 pub(crate) trait RowKernel<T: Real> {
@@ -221,3 +221,103 @@ where
 pub(crate) fn normal_norm2<T: Real>(s: T) -> bool {
     (s >= T::MIN_POSITIVE) & (s <= T::MAX)
 }
+
+/// `(q, ok)` with `q` stored as a row in `order`: the `fast` result of a kernel whose branch-free
+/// body gives a quaternion.
+#[inline(always)]
+pub(crate) fn stored<T: Real>(order: Order, (q, ok): (Quat<T>, bool)) -> ([T; 4], bool) {
+    (order.store(q), ok)
+}
+
+/// Defines [`RowKernel`] types with one [`Order`] field from their two row functions, one
+/// definition per `;`: `quat ->` kernels load their input row in that order
+/// (`fast(q: Quat) -> (Out, bool)`, `exact(q: Quat) -> Out`), `=> quat` kernels store their
+/// result in it (`fast(x) -> (Quat, bool)`, `exact(x) -> Quat`), `quat -> quat` kernels do both.
+macro_rules! order_kernel {
+    () => {};
+    (@impl $(#[$meta:meta])* $name:ident($o:ident, $x:ident: $in:ty) -> $out:ty, $fast:expr, $exact:expr) => {
+        $(#[$meta])*
+        struct $name(Order);
+
+        impl<T: Real> $crate::batch::rows::RowKernel<T> for $name {
+            type In = $in;
+            type Out = $out;
+            #[inline(always)]
+            fn fast(&self, $x: $in) -> ($out, bool) {
+                let $o = self.0;
+                $fast
+            }
+            #[inline(always)]
+            fn exact(&self, $x: $in) -> $out {
+                let $o = self.0;
+                $exact
+            }
+        }
+    };
+    ($(#[$meta:meta])* $name:ident: quat -> quat, $fast:path, $exact:path; $($rest:tt)*) => {
+        $crate::batch::rows::order_kernel!(
+            @impl $(#[$meta])* $name(o, r: [T; 4]) -> [T; 4],
+            $crate::batch::rows::stored(o, $fast(o.load(&r))), o.store($exact(o.load(&r)))
+        );
+        $crate::batch::rows::order_kernel! { $($rest)* }
+    };
+    ($(#[$meta:meta])* $name:ident: quat -> $out:ty, $fast:path, $exact:path; $($rest:tt)*) => {
+        $crate::batch::rows::order_kernel!(
+            @impl $(#[$meta])* $name(o, r: [T; 4]) -> $out, $fast(o.load(&r)), $exact(o.load(&r))
+        );
+        $crate::batch::rows::order_kernel! { $($rest)* }
+    };
+    ($(#[$meta:meta])* $name:ident: $in:ty => quat, $fast:path, $exact:path; $($rest:tt)*) => {
+        $crate::batch::rows::order_kernel!(
+            @impl $(#[$meta])* $name(o, x: $in) -> [T; 4],
+            $crate::batch::rows::stored(o, $fast(x)), o.store($exact(x))
+        );
+        $crate::batch::rows::order_kernel! { $($rest)* }
+    };
+}
+pub(crate) use order_kernel;
+
+/// Defines batch kernels over rows: the lengths of the other slices are checked against the
+/// first input's, then every row is computed, `each` by the expression (a plain loop, which LLVM
+/// vectorises across rows) or `lanes` by a [`RowKernel`] through [`by_lane_groups`]; the body is
+/// compiled per instruction set by [`kernel!`](super::kernel). Inputs and outputs are one slice
+/// or a pair of slices read or written in step; the signature is the public one, less `<T: Real>`
+/// and the result `Result<(), BatchError>`.
+macro_rules! rows_kernel {
+    () => {};
+    (@rows $a:ident) => { $a };
+    (@rows $a:ident, $b:ident) => { ($a, $b) };
+    (@run each($input:expr, $out:expr) { |$x:pat_param| $row:expr }) => {{
+        let mut out = $out;
+        let slots = $crate::batch::rows::RowsMut::slots(&mut out);
+        for (mut o, $x) in slots.zip($crate::batch::rows::Rows::iter($input)) {
+            $crate::batch::rows::Slot::set(&mut o, $row);
+        }
+    }};
+    (@run lanes($input:expr, $out:expr) { $k:expr }) => {
+        $crate::batch::rows::by_lane_groups::<T, _, _, _>(&$k, $input, $out)
+    };
+    (
+        $(#[$meta:meta])*
+        pub fn $name:ident($($arg:ident: $ty:ty),* $(,)?);
+        $how:ident ($first:ident $(, $i:ident)?) -> ($($o:ident),+) $k:tt
+        $($rest:tt)*
+    ) => {
+        $crate::batch::kernel! {
+            $(#[$meta])*
+            pub fn $name<T: Real>($($arg: $ty),*) -> Result<(), $crate::batch::BatchError> {
+                $($crate::batch::same_len(stringify!($i), $first.len(), $i.len())?;)?
+                $($crate::batch::same_len(stringify!($o), $first.len(), $o.len())?;)+
+                $crate::batch::rows::rows_kernel!(
+                    @run $how(
+                        $crate::batch::rows::rows_kernel!(@rows $first $(, $i)?),
+                        $crate::batch::rows::rows_kernel!(@rows $($o),+)
+                    ) $k
+                );
+                Ok(())
+            }
+        }
+        $crate::batch::rows::rows_kernel! { $($rest)* }
+    };
+}
+pub(crate) use rows_kernel;

@@ -104,15 +104,13 @@ fn nlerp_lane<T: Real>(a: [T; 4], b: [T; 4], t: T) -> [T; 4] {
     [r[0] * k, r[1] * k, r[2] * k, r[3] * k]
 }
 
-/// The walk and interpolation of [`resample`] and [`resample_f64_times`], for either time type.
+/// The walk and interpolation of [`resample`] and [`resample_f64_times`], for either time type:
+/// the keys, the query times, and the output.
 #[inline(always)]
 fn resample_rows<T: Real, S: Time>(
-    times: &[S],
-    q: &[[T; 4]],
-    order: Order,
+    (times, q, order): (&[S], &[[T; 4]], Order),
     new_times: &[S],
-    out: &mut [[T; 4]],
-    out_order: Order,
+    (out, out_order): (&mut [[T; 4]], Order),
     method: ResampleMethod,
 ) -> Result<usize, BatchError> {
     same_len("q", times.len(), q.len())?;
@@ -207,7 +205,28 @@ fn resample_rows<T: Real, S: Time>(
     Ok(outside)
 }
 
-kernel! {
+/// Defines the public resample kernels, one per time type, each [`resample_rows`] compiled per
+/// instruction set.
+macro_rules! resample_kernels {
+    ($($(#[$meta:meta])* pub fn $name:ident(times: &[$time:ty]);)+) => {$(
+        kernel! {
+            $(#[$meta])*
+            pub fn $name<T: Real>(
+                times: &[$time],
+                q: &[[T; 4]],
+                order: Order,
+                new_times: &[$time],
+                out: &mut [[T; 4]],
+                out_order: Order,
+                method: ResampleMethod,
+            ) -> Result<usize, BatchError> {
+                resample_rows((times, q, order), new_times, (out, out_order), method)
+            }
+        }
+    )+};
+}
+
+resample_kernels! {
     /// Resamples the keyframes `(times[k], q[k])` at the query times `new_times`: a merge walk
     /// over both sorted arrays, O(N + M).
     ///
@@ -226,20 +245,8 @@ kernel! {
     /// [`BatchError::Unsorted`] names the first offending index; lengths: `q` as `times`, `out` as
     /// `new_times`. Nothing is written on error. Returns the number of NaN rows from queries
     /// outside the keyframe range.
-    pub fn resample<T: Real>(
-        times: &[i64],
-        q: &[[T; 4]],
-        order: Order,
-        new_times: &[i64],
-        out: &mut [[T; 4]],
-        out_order: Order,
-        method: ResampleMethod,
-    ) -> Result<usize, BatchError> {
-        resample_rows(times, q, order, new_times, out, out_order, method)
-    }
-}
+    pub fn resample(times: &[i64]);
 
-kernel! {
     /// [`resample`] with `f64` times in any unit (float seconds, hours, microseconds): the walk,
     /// the key and outside rules and the bounds are those of [`resample`]; the fraction of a query
     /// `s` strictly between keys `j` and `j + 1` is `(s - times[j]) / (times[j + 1] - times[j])`
@@ -248,17 +255,7 @@ kernel! {
     /// refused with [`BatchError::NotFinite`] (before the sort check), unsorted ones with
     /// [`BatchError::Unsorted`]; nothing is written on error. Returns the number of NaN rows from
     /// queries outside the keyframe range.
-    pub fn resample_f64_times<T: Real>(
-        times: &[f64],
-        q: &[[T; 4]],
-        order: Order,
-        new_times: &[f64],
-        out: &mut [[T; 4]],
-        out_order: Order,
-        method: ResampleMethod,
-    ) -> Result<usize, BatchError> {
-        resample_rows(times, q, order, new_times, out, out_order, method)
-    }
+    pub fn resample_f64_times(times: &[f64]);
 }
 
 /// The state [`unflip`] carries from one chunk of a series to the next: the last output row that
