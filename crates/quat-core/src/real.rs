@@ -117,141 +117,57 @@ pub trait Real:
     fn max(self, other: Self) -> Self;
 }
 
+/// Methods of [`Real`] that call the function of the same meaning, `$via::f` (an inherent method
+/// of the float type, or `libm`): `name` alone calls the function of that name, `name = f` the
+/// function `f`.
+macro_rules! forward {
+    (@callee $via:ident $name:ident) => { $via::$name };
+    (@callee $via:ident $name:ident $f:ident) => { $via::$f };
+    ($via:ident, (self) -> $ret:ty: $($name:ident $(= $f:ident)?),+) => {
+        $(
+            #[inline]
+            fn $name(self) -> $ret {
+                forward!(@callee $via $name $($f)?)(self)
+            }
+        )+
+    };
+    ($via:ident, (self, $y:ident) -> $ret:ty: $($name:ident $(= $f:ident)?),+) => {
+        $(
+            #[inline]
+            fn $name(self, $y: Self) -> $ret {
+                forward!(@callee $via $name $($f)?)(self, $y)
+            }
+        )+
+    };
+}
+
 #[cfg(feature = "std")]
 macro_rules! elementary {
-    ($t:ty, $libm_suffix:ident) => {
-        #[inline]
-        fn sqrt(self) -> Self {
-            <$t>::sqrt(self)
-        }
-        #[inline]
-        fn sin(self) -> Self {
-            <$t>::sin(self)
-        }
-        #[inline]
-        fn cos(self) -> Self {
-            <$t>::cos(self)
-        }
-        #[inline]
-        fn sin_cos(self) -> (Self, Self) {
-            <$t>::sin_cos(self)
-        }
-        #[inline]
-        fn tan(self) -> Self {
-            <$t>::tan(self)
-        }
-        #[inline]
-        fn asin(self) -> Self {
-            <$t>::asin(self)
-        }
-        #[inline]
-        fn acos(self) -> Self {
-            <$t>::acos(self)
-        }
-        #[inline]
-        fn atan(self) -> Self {
-            <$t>::atan(self)
-        }
-        #[inline]
-        fn atan2(self, x: Self) -> Self {
-            <$t>::atan2(self, x)
-        }
-        #[inline]
-        fn hypot(self, y: Self) -> Self {
-            <$t>::hypot(self, y)
-        }
-        #[inline]
-        fn exp(self) -> Self {
-            <$t>::exp(self)
-        }
-        #[inline]
-        fn ln(self) -> Self {
-            <$t>::ln(self)
-        }
-        #[inline]
-        fn powf(self, y: Self) -> Self {
-            <$t>::powf(self, y)
-        }
-        #[inline]
-        fn floor(self) -> Self {
-            <$t>::floor(self)
-        }
-        #[inline]
-        fn round(self) -> Self {
-            <$t>::round(self)
-        }
+    ($t:ident) => {
+        forward!($t, (self) -> Self: sqrt, sin, cos, tan, asin, acos, atan, exp, ln, floor, round);
+        forward!($t, (self, y) -> Self: atan2, hypot, powf);
+        forward!($t, (self) -> (Self, Self): sin_cos);
     };
 }
 
 #[cfg(all(not(feature = "std"), feature = "libm"))]
 macro_rules! elementary {
-    (f32, $s:ident) => {
-        elementary!(@impl sqrtf sinf cosf tanf asinf acosf atanf atan2f hypotf expf logf powf floorf roundf);
+    (f32) => {
+        forward!(libm, (self) -> Self: sqrt = sqrtf, sin = sinf, cos = cosf, tan = tanf, asin = asinf,
+            acos = acosf, atan = atanf, exp = expf, ln = logf, floor = floorf, round = roundf);
+        forward!(libm, (self, y) -> Self: atan2 = atan2f, hypot = hypotf, powf = powf);
+        elementary!(@sin_cos sinf cosf);
     };
-    (f64, $s:ident) => {
-        elementary!(@impl sqrt sin cos tan asin acos atan atan2 hypot exp log pow floor round);
+    (f64) => {
+        forward!(libm, (self) -> Self: sqrt, sin, cos, tan, asin, acos, atan, exp, ln = log, floor,
+            round);
+        forward!(libm, (self, y) -> Self: atan2, hypot, powf = pow);
+        elementary!(@sin_cos sin cos);
     };
-    (@impl $sqrt:ident $sin:ident $cos:ident $tan:ident $asin:ident $acos:ident $atan:ident
-        $atan2:ident $hypot:ident $exp:ident $log:ident $pow:ident $floor:ident $round:ident) => {
-        #[inline]
-        fn sqrt(self) -> Self {
-            libm::$sqrt(self)
-        }
-        #[inline]
-        fn sin(self) -> Self {
-            libm::$sin(self)
-        }
-        #[inline]
-        fn cos(self) -> Self {
-            libm::$cos(self)
-        }
+    (@sin_cos $sin:ident $cos:ident) => {
         #[inline]
         fn sin_cos(self) -> (Self, Self) {
             (libm::$sin(self), libm::$cos(self))
-        }
-        #[inline]
-        fn tan(self) -> Self {
-            libm::$tan(self)
-        }
-        #[inline]
-        fn asin(self) -> Self {
-            libm::$asin(self)
-        }
-        #[inline]
-        fn acos(self) -> Self {
-            libm::$acos(self)
-        }
-        #[inline]
-        fn atan(self) -> Self {
-            libm::$atan(self)
-        }
-        #[inline]
-        fn atan2(self, x: Self) -> Self {
-            libm::$atan2(self, x)
-        }
-        #[inline]
-        fn hypot(self, y: Self) -> Self {
-            libm::$hypot(self, y)
-        }
-        #[inline]
-        fn exp(self) -> Self {
-            libm::$exp(self)
-        }
-        #[inline]
-        fn ln(self) -> Self {
-            libm::$log(self)
-        }
-        #[inline]
-        fn powf(self, y: Self) -> Self {
-            libm::$pow(self, y)
-        }
-        #[inline]
-        fn floor(self) -> Self {
-            libm::$floor(self)
-        }
-        #[inline]
-        fn round(self) -> Self {
-            libm::$round(self)
         }
     };
 }
@@ -280,35 +196,11 @@ macro_rules! impl_real {
             fn to_f64(self) -> f64 {
                 self as f64
             }
-            elementary!($t, x);
-            #[inline]
-            fn abs(self) -> Self {
-                $t::abs(self)
-            }
-            #[inline]
-            fn copysign(self, sign: Self) -> Self {
-                $t::copysign(self, sign)
-            }
-            #[inline]
-            fn is_finite(self) -> bool {
-                $t::is_finite(self)
-            }
-            #[inline]
-            fn is_nan(self) -> bool {
-                $t::is_nan(self)
-            }
-            #[inline]
-            fn is_sign_negative(self) -> bool {
-                $t::is_sign_negative(self)
-            }
-            #[inline]
-            fn min(self, other: Self) -> Self {
-                $t::min(self, other)
-            }
-            #[inline]
-            fn max(self, other: Self) -> Self {
-                $t::max(self, other)
-            }
+            elementary!($t);
+            forward!($t, (self) -> Self: abs);
+            forward!($t, (self, sign) -> Self: copysign);
+            forward!($t, (self) -> bool: is_finite, is_nan, is_sign_negative);
+            forward!($t, (self, other) -> Self: min, max);
         }
     };
 }
