@@ -187,20 +187,18 @@ impl<T: Real> Quat<T> {
     /// correctly rounded.
     #[inline(never)]
     fn rescaled(self) -> Option<Self> {
+        self.largest_component().map(|m| self / m)
+    }
+
+    /// The largest absolute value of the components, the divisor that rescales `q` to a norm in
+    /// `[1, 2]`; `None` when `q` is zero, NaN or infinite.
+    #[inline]
+    pub(crate) fn largest_component(self) -> Option<T> {
         if !self.is_finite() {
             return None;
         }
-        let m = self
-            .w
-            .abs()
-            .max(self.x.abs())
-            .max(self.y.abs())
-            .max(self.z.abs());
-        if m == T::ZERO {
-            None
-        } else {
-            Some(self / m)
-        }
+        let m = (self.w.abs().max(self.x.abs())).max(self.y.abs().max(self.z.abs()));
+        (m != T::ZERO).then_some(m)
     }
 
     /// The multiplicative inverse `q* / |q|^2` (for a unit quaternion, equal to the conjugate).

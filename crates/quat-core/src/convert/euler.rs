@@ -215,18 +215,7 @@ impl<T: Real> Quat<T> {
     /// ```
     #[inline]
     pub fn try_to_euler(self, seq: EulerSeq) -> Option<([T; 3], bool)> {
-        if !self.is_finite() {
-            return None;
-        }
-        let m = self
-            .w
-            .abs()
-            .max(self.x.abs())
-            .max(self.y.abs())
-            .max(self.z.abs());
-        if m == T::ZERO {
-            return None;
-        }
+        let m = self.largest_component()?;
         // The outer angles use products of components: rescale (rarely) so that they neither
         // overflow nor lose precision to underflow. Division by m keeps every ratio.
         let mm = m * m;
