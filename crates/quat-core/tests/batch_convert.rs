@@ -34,10 +34,6 @@ fn round9<T: Real>(m: &HM) -> [T; 9] {
     std::array::from_fn(|k| T::from_f64(m[k / 3][k % 3].to_f64()))
 }
 
-fn vnorm(v: &[Hp; 3]) -> Hp {
-    (&(&(&v[0] * &v[0]) + &(&v[1] * &v[1])) + &(&v[2] * &v[2])).sqrt()
-}
-
 // ---------------------------------------------------------------------------------------------
 // Inputs.
 
@@ -762,15 +758,7 @@ fn mrp_suite<T: Real>() {
                         to_errs.push(rel_to_norm(p[i], &r[i], &rn));
                     }
                     let hpv = hv(*p);
-                    let s = &(&(&hpv[0] * &hpv[0]) + &(&hpv[1] * &hpv[1])) + &(&hpv[2] * &hpv[2]);
-                    let k = &hp(1.0) / &(&hp(1.0) + &s);
-                    let two_k = &hp(2.0) * &k;
-                    let reference = [
-                        &(&hp(1.0) - &s) * &k,
-                        &hpv[0] * &two_k,
-                        &hpv[1] * &two_k,
-                        &hpv[2] * &two_k,
-                    ];
+                    let reference = hmrp_to_quat(&hpv);
                     from_errs.push(rot_err(g, &reference).max(norm_err(g)));
                 }
                 let name = band_name(path, band, order);

@@ -29,16 +29,8 @@ fn is_nan_row<T: Real>(r: [T; 4]) -> bool {
 type Band<T> = (String, Vec<(Quat<T>, Quat<T>, T)>, Vec<HQ>);
 
 fn slerp_bands<T: Real>() -> Vec<Band<T>> {
-    let pi = std::f64::consts::PI;
     let mut rng = Rng::new(31);
-    let spans: [(&str, f64, f64); 6] = [
-        ("theta 1e-9..1e-8", 1e-9, 1e-8),
-        ("theta 1e-8..1e-7", 1e-8, 1e-7),
-        ("theta 1e-4..1e-3", 1e-4, 1e-3),
-        ("theta 1e-2..1e-1", 1e-2, 1e-1),
-        ("theta 0.1..3", 0.1, 3.0),
-        ("theta 3..pi", 3.0, pi),
-    ];
+    let spans = SLERP_SPANS;
     let ts = |i: usize, rng: &mut Rng| match i % 5 {
         0 => 0.0,
         1 => 0.5,

@@ -3,24 +3,13 @@
 use crate::common::*;
 use quat_core::{Quat, Real};
 
-fn vnorm(v: &[Hp; 3]) -> Hp {
-    (&(&(&v[0] * &v[0]) + &(&v[1] * &v[1])) + &(&v[2] * &v[2])).sqrt()
-}
 fn vt<T: Real>(v: [f64; 3]) -> [T; 3] {
     [T::from_f64(v[0]), T::from_f64(v[1]), T::from_f64(v[2])]
 }
 
 fn slerp_bands<T: Real>() {
-    let pi = std::f64::consts::PI;
     let mut rng = Rng::new(21);
-    let bands: [(&str, f64, f64); 6] = [
-        ("theta 1e-9..1e-8", 1e-9, 1e-8),
-        ("theta 1e-8..1e-7", 1e-8, 1e-7),
-        ("theta 1e-4..1e-3", 1e-4, 1e-3),
-        ("theta 1e-2..1e-1", 1e-2, 1e-1),
-        ("theta 0.1..3", 0.1, 3.0),
-        ("theta 3..pi", 3.0, pi),
-    ];
+    let bands = SLERP_SPANS;
     let ty = type_name::<T>();
     let mut all_exact = true;
     let mut run = |band: &str, pairs: Vec<(Quat<T>, Quat<T>)>, rng: &mut Rng| {
@@ -160,23 +149,6 @@ fn squad_band<T: Real>() {
     }
 }
 
-/// [`hslerp`] with a high-precision `t`.
-fn hslerp_h(a: &HQ, b: &HQ, t: &Hp) -> HQ {
-    let a = hunit(a);
-    let mut b = hunit(b);
-    if hdot(&a, &b).is_neg() {
-        b = hscale(&b, &hp(-1.0));
-    }
-    let alpha = &hp(2.0) * &hnorm(&hsub(&b, &a)).atan2(&hnorm(&hadd(&b, &a)));
-    if alpha.is_zero() {
-        return a;
-    }
-    let s = alpha.sin();
-    let wa = &(&(&hp(1.0) - t) * &alpha).sin() / &s;
-    let wb = &(t * &alpha).sin() / &s;
-    hadd(&hscale(&a, &wa), &hscale(&b, &wb))
-}
-
 fn hmrp(q: &HQ) -> [Hp; 3] {
     let q = if q[0].is_neg() {
         hscale(q, &hp(-1.0))
@@ -224,15 +196,7 @@ fn mrp_bands<T: Real>() {
             }
             // from_mrp on the rounded p.
             let hpv = hv(p);
-            let s = &(&(&hpv[0] * &hpv[0]) + &(&hpv[1] * &hpv[1])) + &(&hpv[2] * &hpv[2]);
-            let k = &hp(1.0) / &(&hp(1.0) + &s);
-            let two_k = &hp(2.0) * &k;
-            let reference = [
-                &(&hp(1.0) - &s) * &k,
-                &hpv[0] * &two_k,
-                &hpv[1] * &two_k,
-                &hpv[2] * &two_k,
-            ];
+            let reference = hmrp_to_quat(&hpv);
             let g = Quat::from_mrp(p);
             from_errs.push(rot_err(g, &reference).max(norm_err(g)));
         }

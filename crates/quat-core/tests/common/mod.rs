@@ -148,8 +148,31 @@ pub fn hunit(a: &HQ) -> HQ {
     hscale(a, &(&hp(1.0) / &hnorm(a)))
 }
 
+/// `|v|` of a high-precision vector.
+pub fn vnorm(v: &[Hp; 3]) -> Hp {
+    (&(&(&v[0] * &v[0]) + &(&v[1] * &v[1])) + &(&v[2] * &v[2])).sqrt()
+}
+
+/// Reference `Quat::from_mrp`: `((1 - |p|^2), 2 p) / (1 + |p|^2)`, in high precision.
+pub fn hmrp_to_quat(p: &[Hp; 3]) -> HQ {
+    let s = &(&(&p[0] * &p[0]) + &(&p[1] * &p[1])) + &(&p[2] * &p[2]);
+    let k = &hp(1.0) / &(&hp(1.0) + &s);
+    let two_k = &hp(2.0) * &k;
+    [
+        &(&hp(1.0) - &s) * &k,
+        &p[0] * &two_k,
+        &p[1] * &two_k,
+        &p[2] * &two_k,
+    ]
+}
+
 /// Reference slerp on the normalised exact inputs, shortest path.
 pub fn hslerp(a: &HQ, b: &HQ, t: f64) -> HQ {
+    hslerp_h(a, b, &hp(t))
+}
+
+/// [`hslerp`] with a high-precision `t`.
+pub fn hslerp_h(a: &HQ, b: &HQ, t: &Hp) -> HQ {
     let a = hunit(a);
     let mut b = hunit(b);
     if hdot(&a, &b).is_neg() {
@@ -160,11 +183,20 @@ pub fn hslerp(a: &HQ, b: &HQ, t: f64) -> HQ {
         return a;
     }
     let s = alpha.sin();
-    let t = hp(t);
-    let wa = &(&(&hp(1.0) - &t) * &alpha).sin() / &s;
-    let wb = &(&t * &alpha).sin() / &s;
+    let wa = &(&(&hp(1.0) - t) * &alpha).sin() / &s;
+    let wb = &(t * &alpha).sin() / &s;
     hadd(&hscale(&a, &wa), &hscale(&b, &wb))
 }
+
+/// The slerp bands of the angle between the two rotations: (name, lowest, highest angle).
+pub const SLERP_SPANS: [(&str, f64, f64); 6] = [
+    ("theta 1e-9..1e-8", 1e-9, 1e-8),
+    ("theta 1e-8..1e-7", 1e-8, 1e-7),
+    ("theta 1e-4..1e-3", 1e-4, 1e-3),
+    ("theta 1e-2..1e-1", 1e-2, 1e-1),
+    ("theta 0.1..3", 0.1, 3.0),
+    ("theta 3..pi", 3.0, std::f64::consts::PI),
+];
 
 /// The rotation bands of the accuracy contract (ACCURACY.md) as f64 quaternions: uniform, near identity, near pi,
 /// exactly pi (random axes), axis-aligned and diagonal pi (with `w = 0` exactly and `w =
