@@ -50,6 +50,7 @@ pub type Named<F> = Vec<(&'static str, F)>;
 /// `euler_angles`) and intrinsic `ZYZ` (proper Euler). nalgebra has no proper-Euler conversion:
 /// `Rotation3::euler_angles_ordered` asserts that the first and third axes are orthogonal (it
 /// panics for `[z, y, z]`), so its `ZYZ` entries are missing.
+#[derive(Default)]
 pub struct Impls<T> {
     pub compose: Named<Compose<T>>,
     pub rotate: Named<Rotate<T>>,
@@ -77,121 +78,53 @@ pub trait Float: Real {
     fn impls() -> Impls<Self>;
 }
 
+/// `(name, function)` of the operation `$op` of `$t` for each peer listed, in that order.
+macro_rules! named {
+    ($t:ident, $op:ident, [$($peer:ident)+]) => {
+        vec![$(named!(@fn $t, $op, $peer)),+]
+    };
+    (@fn $t:ident, $op:ident, ours) => { ("ours", ours::$op::<$t> as _) };
+    (@fn $t:ident, $op:ident, glam) => { ("glam", glam_impl::$t::$op as _) };
+    (@fn $t:ident, $op:ident, nalgebra) => { ("nalgebra", nalgebra_impl::$op::<$t> as _) };
+    (@fn $t:ident, $op:ident, uv) => { ("uv", uv_impl::$t::$op as _) };
+    (@fn $t:ident, $op:ident, qcore) => { ("qcore", qcore_impl::$op::<$t> as _) };
+}
+
+/// Sets the operations of `$im` (an [`Impls`] of `$t`) from lists of the peers that have them:
+/// `[peers] => operations;`.
+macro_rules! by_peers {
+    ($im:ident, $t:ident:) => {};
+    ($im:ident, $t:ident: $peers:tt => $($op:ident)+; $($rest:tt)*) => {
+        $($im.$op = named!($t, $op, $peers);)+
+        by_peers!($im, $t: $($rest)*);
+    };
+}
+
 macro_rules! float_impls {
-    ($t:ident, $glam:ident, $uv:ident) => {
+    ($t:ident) => {
         impl Float for $t {
             const NAME: &'static str = stringify!($t);
             fn impls() -> Impls<$t> {
-                use glam_impl::$glam as g;
-                use nalgebra_impl as n;
-                use ours as o;
-                use qcore_impl as c;
-                use uv_impl::$uv as u;
-                Impls {
-                    compose: vec![
-                        ("ours", o::compose::<$t>),
-                        ("glam", g::compose),
-                        ("nalgebra", n::compose::<$t>),
-                        ("uv", u::compose),
-                        ("qcore", c::compose::<$t>),
-                    ],
-                    rotate: vec![
-                        ("ours", o::rotate::<$t>),
-                        ("glam", g::rotate),
-                        ("nalgebra", n::rotate::<$t>),
-                        ("uv", u::rotate),
-                        ("qcore", c::rotate::<$t>),
-                    ],
-                    rotate_by_one: vec![
-                        ("ours", o::rotate_by_one::<$t>),
-                        ("glam", g::rotate_by_one),
-                        ("nalgebra", n::rotate_by_one::<$t>),
-                        ("uv", u::rotate_by_one),
-                        ("qcore", c::rotate_by_one::<$t>),
-                    ],
-                    quat_to_matrix: vec![
-                        ("ours", o::quat_to_matrix::<$t>),
-                        ("glam", g::quat_to_matrix),
-                        ("nalgebra", n::quat_to_matrix::<$t>),
-                        ("uv", u::quat_to_matrix),
-                        ("qcore", c::quat_to_matrix::<$t>),
-                    ],
-                    matrix_to_quat: vec![
-                        ("ours", o::matrix_to_quat::<$t>),
-                        ("glam", g::matrix_to_quat),
-                        ("nalgebra", n::matrix_to_quat::<$t>),
-                        ("uv", u::matrix_to_quat),
-                        ("qcore", c::matrix_to_quat::<$t>),
-                    ],
-                    quat_to_euler_zyx: vec![
-                        ("ours", o::quat_to_euler_zyx::<$t>),
-                        ("glam", g::quat_to_euler_zyx),
-                        ("nalgebra", n::quat_to_euler_zyx::<$t>),
-                        ("qcore", c::quat_to_euler_zyx::<$t>),
-                    ],
-                    quat_to_euler_zyz: vec![
-                        ("ours", o::quat_to_euler_zyz::<$t>),
-                        ("glam", g::quat_to_euler_zyz),
-                        ("qcore", c::quat_to_euler_zyz::<$t>),
-                    ],
-                    euler_to_quat_zyx: vec![
-                        ("ours", o::euler_to_quat_zyx::<$t>),
-                        ("glam", g::euler_to_quat_zyx),
-                        ("nalgebra", n::euler_to_quat_zyx::<$t>),
-                        ("uv", u::euler_to_quat_yxz),
-                        ("qcore", c::euler_to_quat_zyx::<$t>),
-                    ],
-                    euler_to_quat_zyz: vec![
-                        ("ours", o::euler_to_quat_zyz::<$t>),
-                        ("glam", g::euler_to_quat_zyz),
-                        ("qcore", c::euler_to_quat_zyz::<$t>),
-                    ],
-                    quat_to_rotvec: vec![
-                        ("ours", o::quat_to_rotvec::<$t>),
-                        ("glam", g::quat_to_rotvec),
-                        ("nalgebra", n::quat_to_rotvec::<$t>),
-                        ("qcore", c::quat_to_rotvec::<$t>),
-                    ],
-                    rotvec_to_quat: vec![
-                        ("ours", o::rotvec_to_quat::<$t>),
-                        ("glam", g::rotvec_to_quat),
-                        ("nalgebra", n::rotvec_to_quat::<$t>),
-                        ("qcore", c::rotvec_to_quat::<$t>),
-                    ],
-                    slerp: vec![
-                        ("ours", o::slerp::<$t>),
-                        ("glam", g::slerp),
-                        ("nalgebra", n::slerp::<$t>),
-                        ("uv", u::slerp),
-                        ("qcore", c::slerp::<$t>),
-                    ],
-                    resample: vec![
-                        ("ours", o::resample::<$t>),
-                        ("glam", g::resample),
-                        ("nalgebra", n::resample::<$t>),
-                        ("qcore", c::resample::<$t>),
-                    ],
-                    unflip: vec![
-                        ("ours", o::unflip::<$t>),
-                        ("glam", g::unflip),
-                        ("nalgebra", n::unflip::<$t>),
-                        ("qcore", c::unflip::<$t>),
-                    ],
-                    normalize: vec![
-                        ("ours", o::normalize::<$t>),
-                        ("glam", g::normalize),
-                        ("nalgebra", n::normalize::<$t>),
-                        ("uv", u::normalize),
-                        ("qcore", c::normalize::<$t>),
-                    ],
+                let mut im = Impls::default();
+                by_peers! { im, $t:
+                    [ours glam nalgebra uv qcore] => compose rotate rotate_by_one quat_to_matrix
+                        matrix_to_quat slerp normalize;
+                    [ours glam nalgebra qcore] => quat_to_euler_zyx quat_to_rotvec rotvec_to_quat
+                        resample unflip;
+                    [ours glam qcore] => quat_to_euler_zyz euler_to_quat_zyz;
                 }
+                // ultraviolet's Euler order is named from its own axes: its `yxz` is our `ZYX`.
+                im.euler_to_quat_zyx = named!($t, euler_to_quat_zyx, [ours glam nalgebra]);
+                im.euler_to_quat_zyx.push(("uv", uv_impl::$t::euler_to_quat_yxz));
+                im.euler_to_quat_zyx.push(("qcore", qcore_impl::euler_to_quat_zyx::<$t>));
+                im
             }
         }
     };
 }
 
-float_impls!(f32, f32, f32);
-float_impls!(f64, f64, f64);
+float_impls!(f32);
+float_impls!(f64);
 
 /// The memory floor: reads every byte of `src` once and writes every byte of `dst` once, as
 /// a kernel reading `src.len()` bytes and writing `dst.len()` bytes must. The common
