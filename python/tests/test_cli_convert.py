@@ -30,6 +30,11 @@ def run(*argv):
     return main([str(a) for a in argv])
 
 
+def convert(src, src_format, to, out, *options):
+    """`quatkit convert SRC --from SRC_FORMAT --to TO -o OUT OPTIONS...`: the exit status."""
+    return run("convert", src, "--from", src_format, "--to", to, "-o", out, *options)
+
+
 def xyzw(q):
     return np.roll(q, -1, axis=-1)
 
@@ -57,32 +62,8 @@ def test_python_dash_m():
 
 def test_tum_euroc_tum_exact(tmp_path):
     t, q, p = synth_tum(tmp_path / "a.tum")
-    assert (
-        run(
-            "convert",
-            tmp_path / "a.tum",
-            "--from",
-            "tum",
-            "--to",
-            "euroc",
-            "-o",
-            tmp_path / "b.csv",
-        )
-        == 0
-    )
-    assert (
-        run(
-            "convert",
-            tmp_path / "b.csv",
-            "--from",
-            "euroc",
-            "--to",
-            "tum",
-            "-o",
-            tmp_path / "c.tum",
-        )
-        == 0
-    )
+    assert convert(tmp_path / "a.tum", "tum", "euroc", tmp_path / "b.csv") == 0
+    assert convert(tmp_path / "b.csv", "euroc", "tum", tmp_path / "c.tum") == 0
     assert (tmp_path / "a.tum").read_text() == (tmp_path / "c.tum").read_text()
     c = qio.read(str(tmp_path / "c.tum"), "tum")
     np.testing.assert_array_equal(c.t, t)
@@ -115,29 +96,21 @@ def test_kitti_times_tum_kitti(tmp_path):
         times=str(tmp_path / "times.txt"),
     )
     assert (
-        run(
-            "convert",
+        convert(
             tmp_path / "k.txt",
-            "--from",
             "kitti",
+            "tum",
+            tmp_path / "k.tum",
             "--times",
             tmp_path / "times.txt",
-            "--to",
-            "tum",
-            "-o",
-            tmp_path / "k.tum",
         )
         == 0
     )
     assert (
-        run(
-            "convert",
+        convert(
             tmp_path / "k.tum",
-            "--from",
             "tum",
-            "--to",
             "kitti",
-            "-o",
             tmp_path / "k2.txt",
             "--times-out",
             tmp_path / "t2.txt",
@@ -167,14 +140,10 @@ def test_rounded_quaternions_give_rotation_matrices(tmp_path):
     q = np.round(np.roll(Rot.random(n, rng=rng).as_quat(), 1, axis=1), 4)
     qio.write(str(tmp_path / "r.tum"), "tum", qio.Log(t=t, q=q, p=np.zeros((n, 3))))
     assert (
-        run(
-            "convert",
+        convert(
             tmp_path / "r.tum",
-            "--from",
             "tum",
-            "--to",
             "kitti",
-            "-o",
             tmp_path / "r.txt",
             "--times-out",
             tmp_path / "rt.txt",
@@ -196,21 +165,7 @@ def test_euler_matrix_rotvec_against_scipy(tmp_path):
         ("rotvec", r.as_rotvec()),
     ):
         out = tmp_path / "o.csv"
-        assert (
-            run(
-                "convert",
-                tmp_path / "a.tum",
-                "--from",
-                "tum",
-                "--to",
-                "csv",
-                "--repr",
-                rep,
-                "-o",
-                out,
-            )
-            == 0
-        )
+        assert convert(tmp_path / "a.tum", "tum", "csv", out, "--repr", rep) == 0
         header = out.read_text().split("\n", 1)[0].split(",")
         data = np.loadtxt(out, delimiter=",", skiprows=1, dtype=str)
         assert len(header) == data.shape[1]
@@ -227,19 +182,15 @@ def test_euler_unwrap(tmp_path):
     out = tmp_path / "e.csv"
     # small blocks: many chunks, the unwrap state is carried
     assert (
-        run(
-            "convert",
+        convert(
             tmp_path / "y.tum",
-            "--from",
             "tum",
-            "--to",
             "csv",
+            out,
             "--repr",
             "euler:ZYX:unwrap",
             "--block-bytes",
             2000,
-            "-o",
-            out,
         )
         == 0
     )
@@ -256,9 +207,7 @@ def test_frames_px4_ned_frd_to_enu_flu(tmp_path):
         f"1000,{q_ned[0]!r},{q_ned[1]!r},{q_ned[2]!r},{q_ned[3]!r},0\n"
     )
     out = tmp_path / "enu.tum"
-    assert (
-        run("convert", f, "--from", "px4", "--to", "tum", "--frame-out", "ENU/FLU", "-o", out) == 0
-    )
+    assert convert(f, "px4", "tum", out, "--frame-out", "ENU/FLU") == 0
     q = qio.read(str(out), "tum").q[0]
     r = Rot.from_quat(xyzw(q))
     np.testing.assert_allclose(
@@ -267,35 +216,17 @@ def test_frames_px4_ned_frd_to_enu_flu(tmp_path):
     # nose up 10 degrees (NED pitch +10 = nose up): ENU z positive; FLU left -> ENU north
     np.testing.assert_allclose(r.apply([0, 1, 0]), [0, 1, 0], atol=1e-12)
     # the same through --frame-in on a format without a default, and the error without it
+    assert convert(out, "tum", "tum", tmp_path / "x.tum", "--frame-out", "NED/FRD") == 2
     assert (
-        run(
-            "convert",
+        convert(
             out,
-            "--from",
             "tum",
-            "--to",
-            "tum",
-            "--frame-out",
-            "NED/FRD",
-            "-o",
-            tmp_path / "x.tum",
-        )
-        == 2
-    )
-    assert (
-        run(
-            "convert",
-            out,
-            "--from",
-            "tum",
+            "px4",
+            tmp_path / "back.csv",
             "--frame-in",
             "ENU/FLU",
-            "--to",
-            "px4",
             "--frame-out",
             "NED/FRD",
-            "-o",
-            tmp_path / "back.csv",
         )
         == 0
     )
@@ -313,14 +244,10 @@ def test_jpl_and_direction(tmp_path):
         )
         np.testing.assert_array_equal(qio.read(str(out), "euroc").q, q * [1, -1, -1, -1])
     assert (
-        run(
-            "convert",
+        convert(
             tmp_path / "a.tum",
-            "--from",
             "tum",
-            "--to",
             "euroc",
-            "-o",
             tmp_path / "o2.csv",
             "--out-convention",
             "jpl",
@@ -338,24 +265,10 @@ def test_malformed_line_error_and_atomic(tmp_path, capsys):
     lines[30] = lines[30].replace(" ", " x", 1)
     (tmp_path / "bad.tum").write_text("\n".join(lines) + "\n")
     out = tmp_path / "out.csv"
-    assert run("convert", tmp_path / "bad.tum", "--from", "tum", "--to", "euroc", "-o", out) == 2
+    assert convert(tmp_path / "bad.tum", "tum", "euroc", out) == 2
     assert "bad.tum:31:" in capsys.readouterr().err
     assert not out.exists() and sorted(os.listdir(tmp_path)) == ["a.tum", "bad.tum"]
-    assert (
-        run(
-            "convert",
-            tmp_path / "bad.tum",
-            "--from",
-            "tum",
-            "--to",
-            "euroc",
-            "-o",
-            out,
-            "--on-error",
-            "skip",
-        )
-        == 0
-    )
+    assert convert(tmp_path / "bad.tum", "tum", "euroc", out, "--on-error", "skip") == 0
     err = capsys.readouterr().err
     assert "skipped (malformed) 1" in err and "written 49" in err
 
@@ -363,45 +276,23 @@ def test_malformed_line_error_and_atomic(tmp_path, capsys):
 def test_sample_policies(tmp_path, capsys):
     out = tmp_path / "o.csv"
     # A plain conversion keeps every row, counts the quirks and says how to resolve them.
-    assert run("convert", SAMPLE, "--from", "tum", "--to", "euroc", "-o", out) == 0
+    assert convert(SAMPLE, "tum", "euroc", out) == 0
     err = capsys.readouterr().err
     assert "rows read 2000" in err and "written 2000" in err
     assert "duplicate stamps 1 kept: --duplicates first|last|mean" in err
     assert "stamps going backwards 1 kept: --unsorted drop" in err
     assert qio.read(str(out), "euroc").t.tolist() == qio.read(SAMPLE, "tum").t.tolist()
     # Resampling needs increasing time: the error names the policy and the line.
-    assert (
-        run("convert", SAMPLE, "--from", "tum", "--to", "euroc", "--resample", "50", "-o", out) == 2
-    )
+    assert convert(SAMPLE, "tum", "euroc", out, "--resample", "50") == 2
     err = capsys.readouterr().err
     assert "sample.tum:" in err and "--unsorted drop" in err
-    assert (
-        run(
-            "convert",
-            SAMPLE,
-            "--from",
-            "tum",
-            "--to",
-            "euroc",
-            "--resample",
-            "50",
-            "--unsorted",
-            "drop",
-            "-o",
-            out,
-        )
-        == 2
-    )
+    assert convert(SAMPLE, "tum", "euroc", out, "--resample", "50", "--unsorted", "drop") == 2
     assert "--duplicates first|last|mean" in capsys.readouterr().err
     assert (
-        run(
-            "convert",
+        convert(
             SAMPLE,
-            "--from",
             "tum",
-            "--to",
             "euroc",
-            "-o",
             out,
             "--unsorted",
             "drop",
@@ -434,21 +325,7 @@ def test_duplicates_mean_changes_only_the_groups(tmp_path):
     ]
     (tmp_path / "d.tum").write_text("\n".join(rows) + "\n")
     out = tmp_path / "m.tum"
-    assert (
-        run(
-            "convert",
-            tmp_path / "d.tum",
-            "--from",
-            "tum",
-            "--to",
-            "tum",
-            "--duplicates",
-            "mean",
-            "-o",
-            out,
-        )
-        == 0
-    )
+    assert convert(tmp_path / "d.tum", "tum", "tum", out, "--duplicates", "mean") == 0
     lines = out.read_text().splitlines()[1:]
     assert lines[0] == "1 0.0 0.0 0.0 0.0 0.0 0.6 0.8"  # untouched, not renormalised
     assert lines[2] == "3 0.0 0.0 0.0 0.01 0.0 0.6 0.8"
@@ -461,19 +338,7 @@ def test_duplicates_mean_changes_only_the_groups(tmp_path):
 
 def test_empty_input_says_so(tmp_path, capsys):
     (tmp_path / "e.tum").write_text("# nothing here\n")
-    assert (
-        run(
-            "convert",
-            tmp_path / "e.tum",
-            "--from",
-            "tum",
-            "--to",
-            "euroc",
-            "-o",
-            tmp_path / "o.csv",
-        )
-        == 0
-    )
+    assert convert(tmp_path / "e.tum", "tum", "euroc", tmp_path / "o.csv") == 0
     assert "e.tum: no data rows" in capsys.readouterr().err
 
 
@@ -488,22 +353,7 @@ def test_unflip_across_chunks_equals_whole(tmp_path):
     qio.write(str(tmp_path / "a.tum"), "tum", qio.Log(t=t, q=q))
     assert len(list(qio.iter_chunks(str(tmp_path / "a.tum"), "tum", block_bytes=4000))) > 20
     out = tmp_path / "u.csv"
-    assert (
-        run(
-            "convert",
-            tmp_path / "a.tum",
-            "--from",
-            "tum",
-            "--to",
-            "euroc",
-            "--unflip",
-            "--block-bytes",
-            4000,
-            "-o",
-            out,
-        )
-        == 0
-    )
+    assert convert(tmp_path / "a.tum", "tum", "euroc", out, "--unflip", "--block-bytes", 4000) == 0
     np.testing.assert_array_equal(qio.read(str(out), "euroc").q, qk.unflip(q))
 
 
@@ -517,21 +367,7 @@ def test_resample_against_scipy_and_gaps(tmp_path, capsys):
     qio.write(str(tmp_path / "a.tum"), "tum", qio.Log(t=t, q=q))
     out = tmp_path / "r.tum"
     assert (
-        run(
-            "convert",
-            tmp_path / "a.tum",
-            "--from",
-            "tum",
-            "--to",
-            "tum",
-            "--resample",
-            "33",
-            "--max-gap",
-            "0.5",
-            "-o",
-            out,
-        )
-        == 0
+        convert(tmp_path / "a.tum", "tum", "tum", out, "--resample", "33", "--max-gap", "0.5") == 0
     )
     res = qio.read(str(out), "tum")
     assert not ((res.t > t[199]) & (res.t < t[200])).any()  # nothing inside the gap
@@ -539,21 +375,17 @@ def test_resample_against_scipy_and_gaps(tmp_path, capsys):
     ref = Slerp(t.astype(float), r)(res.t.astype(float))
     assert (ref.inv() * Rot.from_quat(xyzw(res.q))).magnitude().max() < 1e-12
     assert (
-        run(
-            "convert",
+        convert(
             tmp_path / "a.tum",
-            "--from",
             "tum",
-            "--to",
             "tum",
+            out,
             "--resample",
             "33",
             "--max-gap",
             "0.5",
             "--gap-policy",
             "nan",
-            "-o",
-            out,
         )
         == 0
     )
@@ -562,19 +394,8 @@ def test_resample_against_scipy_and_gaps(tmp_path, capsys):
     assert inside.sum() > 50 and np.isnan(res2.q[inside]).all()
     # --at another file's stamps, nearest
     assert (
-        run(
-            "convert",
-            tmp_path / "a.tum",
-            "--from",
-            "tum",
-            "--to",
-            "tum",
-            "--at",
-            out,
-            "--method",
-            "nearest",
-            "-o",
-            tmp_path / "n.tum",
+        convert(
+            tmp_path / "a.tum", "tum", "tum", tmp_path / "n.tum", "--at", out, "--method", "nearest"
         )
         == 0
     )
@@ -589,7 +410,7 @@ def test_px4_reset_counter_not_interpolated(tmp_path):
         rows.append(f"{k * 10000},{qq[0]!r},{qq[1]!r},{qq[2]!r},{qq[3]!r},{0 if k < 5 else 1}")
     f.write_text("\n".join(rows) + "\n")
     out = tmp_path / "r.csv"
-    assert run("convert", f, "--from", "px4", "--to", "px4", "--resample", "200", "-o", out) == 0
+    assert convert(f, "px4", "px4", out, "--resample", "200") == 0
     res = qio.read(str(out), "px4")
     assert not ((res.t > 40_000_000) & (res.t < 50_000_000)).any()
     assert (
@@ -602,39 +423,11 @@ def test_invalid_rows(tmp_path, capsys):
         "1 0 0 0 0 0 0 1\n2 0 0 0 nan 0 0 1\n3 0 0 0 0 0 0 0\n4 0 0 0 0 0 0 1\n"
     )
     out = tmp_path / "o.csv"
-    assert run("convert", tmp_path / "n.tum", "--from", "tum", "--to", "euroc", "-o", out) == 2
+    assert convert(tmp_path / "n.tum", "tum", "euroc", out) == 2
     assert "--invalid" in capsys.readouterr().err and not out.exists()
-    assert (
-        run(
-            "convert",
-            tmp_path / "n.tum",
-            "--from",
-            "tum",
-            "--to",
-            "euroc",
-            "-o",
-            out,
-            "--invalid",
-            "drop",
-        )
-        == 0
-    )
+    assert convert(tmp_path / "n.tum", "tum", "euroc", out, "--invalid", "drop") == 0
     assert len(qio.read(str(out), "euroc")) == 2
-    assert (
-        run(
-            "convert",
-            tmp_path / "n.tum",
-            "--from",
-            "tum",
-            "--to",
-            "euroc",
-            "-o",
-            out,
-            "--invalid",
-            "nan",
-        )
-        == 0
-    )
+    assert convert(tmp_path / "n.tum", "tum", "euroc", out, "--invalid", "nan") == 0
     assert np.isnan(qio.read(str(out), "euroc").q[1:3]).all()
 
 
@@ -643,32 +436,16 @@ def test_ambiguous_inputs_name_the_option(tmp_path, capsys):
     assert run("convert", tmp_path / "x.txt", "--to", "euroc") == 2
     assert "--from" in capsys.readouterr().err
     (tmp_path / "c.csv").write_text("a,b,c,d,e\n1,1,0,0,0\n")
-    assert (
-        run(
-            "convert",
-            tmp_path / "c.csv",
-            "--from",
-            "csv",
-            "--to",
-            "euroc",
-            "-o",
-            tmp_path / "o.csv",
-        )
-        == 2
-    )
+    assert convert(tmp_path / "c.csv", "csv", "euroc", tmp_path / "o.csv") == 2
     assert "--columns" in capsys.readouterr().err
     assert (
-        run(
-            "convert",
+        convert(
             tmp_path / "c.csv",
-            "--from",
             "csv",
+            "euroc",
+            tmp_path / "o.csv",
             "--columns",
             "t=a,w=b,x=c,y=d,z=e",
-            "--to",
-            "euroc",
-            "-o",
-            tmp_path / "o.csv",
         )
         == 2
     )
@@ -712,21 +489,17 @@ def test_ulog_to_euler_against_scipy(path, tmp_path):
     q = np.stack([d[f"q[{k}]"].astype(np.float64) for k in range(4)], axis=1)
     out = tmp_path / "e.csv"
     assert (
-        run(
-            "convert",
+        convert(
             path,
-            "--from",
             "ulog",
-            "--to",
             "csv",
+            out,
             "--repr",
             "euler:ZYX",
             "--renormalize",
             "1e-5",
             "--duplicates",
             "last",
-            "-o",
-            out,
         )
         == 0
     )

@@ -44,53 +44,25 @@ def test_api_round_trip_and_columns(tmp_path):
     assert np.array_equal(back.p, log.p)
 
 
-def test_cli_round_trip_exact(tmp_path):
+def _euroc_to_parquet(tmp_path, *options):
+    """`_log()` written as EuRoC, then converted by the CLI to Parquet with `options`."""
     log = _log()
     src = tmp_path / "in.csv"
     qio.write(str(src), "euroc", log)
     pqf = tmp_path / "out.parquet"
-    assert (
-        run(
-            "convert",
-            src,
-            "--from",
-            "euroc",
-            "--to",
-            "parquet",
-            "--out-order",
-            "xyzw",
-            "-o",
-            pqf,
-            "-q",
-        )
-        == 0
-    )
+    assert run("convert", src, "--from", "euroc", "--to", "parquet", *options, "-o", pqf, "-q") == 0
+    return log, src, pqf
+
+
+def test_cli_round_trip_exact(tmp_path):
+    _, src, pqf = _euroc_to_parquet(tmp_path, "--out-order", "xyzw")
     again = tmp_path / "again.csv"
     assert run("convert", pqf, "--to", "euroc", "-o", again, "-q") == 0
     assert again.read_bytes() == src.read_bytes()
 
 
 def test_conventions_are_read_back(tmp_path):
-    log = _log()
-    src = tmp_path / "in.csv"
-    qio.write(str(src), "euroc", log)
-    jpl = tmp_path / "jpl.parquet"
-    assert (
-        run(
-            "convert",
-            src,
-            "--from",
-            "euroc",
-            "--to",
-            "parquet",
-            "--out-convention",
-            "jpl",
-            "-o",
-            jpl,
-            "-q",
-        )
-        == 0
-    )
+    log, src, jpl = _euroc_to_parquet(tmp_path, "--out-convention", "jpl")
     stored = qio.read_parquet(jpl).q
     assert np.array_equal(stored[:, 1:], -log.q[:, 1:])
     assert np.array_equal(stored[:, 0], log.q[:, 0])
