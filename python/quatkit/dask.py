@@ -76,25 +76,26 @@ def _call(f, n, extra, kwargs, *blocks):
     return f(*blocks[:n], *extra, **kwargs)
 
 
-multiply = _blockwise("multiply", "qq", "q")
-conjugate = _blockwise("conjugate", "q", "q")
-inverse = _blockwise("inverse", "q", "q")
-normalize = _blockwise("normalize", "q", "q")
-canonical = _blockwise("canonical", "q", "q")
-rotate = _blockwise("rotate", "qv", "v")
-angle = _blockwise("angle", "q", "s")
-angle_between = _blockwise("angle_between", "qq", "s")
-as_matrix = _blockwise("as_matrix", "q", "m")
-from_matrix = _blockwise("from_matrix", "m", "q")
-as_euler = _blockwise("as_euler", "q", "v")  # as_euler(q, seq, degrees=...)
-from_euler = _blockwise("from_euler", "v", "q")  # from_euler(angles, seq, degrees=...)
-as_rotvec = _blockwise("as_rotvec", "q", "v")
-from_rotvec = _blockwise("from_rotvec", "v", "q")
-as_mrp = _blockwise("as_mrp", "q", "v")
-from_mrp = _blockwise("from_mrp", "v", "q")
-as_axis_angle = _blockwise("as_axis_angle", "q", "vs")
-from_axis_angle = _blockwise("from_axis_angle", "vs", "q")
-slerp = _blockwise("slerp", "qqs", "q")  # slerp(p, q, t): row-wise, t broadcast with the rows
+#: The block-wise functions by their arrays: the letters of the array arguments, and of the
+#: results. ``as_euler`` and ``from_euler`` take ``seq`` after the array; ``slerp(p, q, t)`` is
+#: row-wise, ``t`` broadcast with the rows.
+_BLOCKWISE = {
+    ("q", "q"): ("conjugate", "inverse", "normalize", "canonical"),
+    ("qq", "q"): ("multiply",),
+    ("qv", "v"): ("rotate",),
+    ("q", "s"): ("angle",),
+    ("qq", "s"): ("angle_between",),
+    ("q", "m"): ("as_matrix",),
+    ("m", "q"): ("from_matrix",),
+    ("q", "v"): ("as_euler", "as_rotvec", "as_mrp"),
+    ("v", "q"): ("from_euler", "from_rotvec", "from_mrp"),
+    ("q", "vs"): ("as_axis_angle",),
+    ("vs", "q"): ("from_axis_angle",),
+    ("qqs", "q"): ("slerp",),
+}
+for (_ins, _outs), _names in _BLOCKWISE.items():
+    for _name in _names:
+        globals()[_name] = _blockwise(_name, _ins, _outs)
 
 
 def _frame(path: str, fmt: str, opts: dict):
@@ -133,25 +134,4 @@ def read_many(paths: List[str], fmt: str, **opts):
     return dd.from_map(_frame, paths, fmt=fmt, opts=opts, meta=meta, enforce_metadata=True)
 
 
-__all__ = [
-    "angle",
-    "angle_between",
-    "as_axis_angle",
-    "as_euler",
-    "as_matrix",
-    "as_mrp",
-    "as_rotvec",
-    "canonical",
-    "conjugate",
-    "from_axis_angle",
-    "from_euler",
-    "from_matrix",
-    "from_mrp",
-    "from_rotvec",
-    "inverse",
-    "multiply",
-    "normalize",
-    "read_many",
-    "rotate",
-    "slerp",
-]
+__all__ = sorted([*(n for names in _BLOCKWISE.values() for n in names), "read_many"])
