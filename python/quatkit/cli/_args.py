@@ -9,6 +9,7 @@ from .fleet import add_arguments as add_fleet_arguments
 
 CONVENTIONS = ("hamilton", "jpl")
 DIRECTIONS = ("body->world", "world->body")
+ORDERS = ["wxyz", "xyzw"]
 
 EPILOG_MAIN = """\
 examples:
@@ -64,7 +65,73 @@ examples:
 """
 
 
-def _add_input(p, with_times=True, many=False):
+#: The input options of every command, after ``--from`` and ``--times``: the flag, its help,
+#: and ``add_argument``'s other keywords.
+_INPUT_OPTIONS = (
+    (
+        "--topic",
+        "ulog: topic (default vehicle_attitude); rosbag: topic (default: the only one of a "
+        "decoded type)",
+        {},
+    ),
+    (
+        "--tf",
+        "rosbag: the transform PARENT<-CHILD through the tf tree (/tf, /tf_static)",
+        dict(metavar="PARENT:CHILD"),
+    ),
+    (
+        "--stamp",
+        "rosbag: time from header.stamp (default) or the bag's receive time",
+        dict(choices=["header", "bag"], default="header"),
+    ),
+    ("--instance", "ulog: topic instance (multi_id, default 0)", dict(type=int, default=0)),
+    ("--columns", "csv: mapping t=COL,w=COL,x=COL,y=COL,z=COL[,px=,py=,pz=,reset=]", {}),
+    ("--time-unit", "csv: unit of the time column", dict(choices=list(TIME_DIGITS))),
+    ("--sep", "csv: delimiter (default ,)", dict(default=",")),
+    (
+        "--block-bytes",
+        "bytes read per block (default 8 MiB): the memory per stage, and the longest line",
+        dict(type=int, metavar="N"),
+    ),
+    (
+        "--on-error",
+        "a malformed line: error naming file:line (default), or skip and count it",
+        dict(choices=["error", "skip"], default="error"),
+    ),
+    ("--in-order", "override the format's quaternion column order", dict(choices=ORDERS)),
+    (
+        "--in-convention",
+        "input quaternion convention (default hamilton)",
+        dict(choices=CONVENTIONS),
+    ),
+    ("--in-direction", "input direction (default body->world)", dict(choices=DIRECTIONS)),
+    ("--frame-in", "input frames WORLD/BODY (px4/ulog default NED/FRD)", {}),
+)
+
+
+#: The convert options for invalid, repeated and out-of-order rows: the flag, its help, and the
+#: choices (the first is the default).
+_ROW_POLICIES = (
+    (
+        "--invalid",
+        "NaN/inf/all-zero quaternions: error (default), drop the row, or write NaN",
+        ["error", "drop", "nan"],
+    ),
+    (
+        "--duplicates",
+        "rows with the same stamp: keep and count them (default), error, or keep the first, the "
+        "last or the mean (Markley) of each group",
+        ["keep", "error", "first", "last", "mean"],
+    ),
+    (
+        "--unsorted",
+        "a stamp earlier than an earlier one: keep and count it (default), error, or drop it",
+        ["keep", "error", "drop"],
+    ),
+)
+
+
+def _add_input(p, many=False):
     if many:
         p.add_argument("input", metavar="IN", nargs="+", help="input logs, globs or folders")
     else:
@@ -76,56 +143,22 @@ def _add_input(p, with_times=True, many=False):
         help="input format (default: from the extension, .ulg/.tum/.bag/.mcap/.db3/.parquet, "
         "or a ROS 2 bag folder)",
     )
-    if with_times:
-        p.add_argument("--times", help="KITTI: the times file (seconds, one per line)")
-    p.add_argument(
-        "--topic",
-        help="ulog: topic (default vehicle_attitude); rosbag: topic (default: the only one of a "
-        "decoded type)",
+    p.add_argument("--times", help="KITTI: the times file (seconds, one per line)")
+    for flag, help, options in _INPUT_OPTIONS:
+        p.add_argument(flag, help=help, **options)
+
+
+#: ``--gap`` of ``info`` and ``plot``.
+_GAP = dict(type=float, metavar="SECONDS", help="gap threshold (default 5 x median dt)")
+
+
+def _command(sub, name, help, epilog, many=False):
+    """The parser of the command ``name``, with the input options."""
+    p = sub.add_parser(
+        name, help=help, epilog=epilog, formatter_class=argparse.RawDescriptionHelpFormatter
     )
-    p.add_argument(
-        "--tf",
-        metavar="PARENT:CHILD",
-        help="rosbag: the transform PARENT<-CHILD through the tf tree (/tf, /tf_static)",
-    )
-    p.add_argument(
-        "--stamp",
-        choices=["header", "bag"],
-        default="header",
-        help="rosbag: time from header.stamp (default) or the bag's receive time",
-    )
-    p.add_argument(
-        "--instance", type=int, default=0, help="ulog: topic instance (multi_id, default 0)"
-    )
-    p.add_argument(
-        "--columns", help="csv: mapping t=COL,w=COL,x=COL,y=COL,z=COL[,px=,py=,pz=,reset=]"
-    )
-    p.add_argument("--time-unit", choices=list(TIME_DIGITS), help="csv: unit of the time column")
-    p.add_argument("--sep", default=",", help="csv: delimiter (default ,)")
-    p.add_argument(
-        "--block-bytes",
-        type=int,
-        metavar="N",
-        help="bytes read per block (default 8 MiB): the memory per stage, and the longest line",
-    )
-    p.add_argument(
-        "--on-error",
-        choices=["error", "skip"],
-        default="error",
-        help="a malformed line: error naming file:line (default), or skip and count it",
-    )
-    p.add_argument(
-        "--in-order", choices=["wxyz", "xyzw"], help="override the format's quaternion column order"
-    )
-    p.add_argument(
-        "--in-convention",
-        choices=CONVENTIONS,
-        help="input quaternion convention (default hamilton)",
-    )
-    p.add_argument(
-        "--in-direction", choices=DIRECTIONS, help="input direction (default body->world)"
-    )
-    p.add_argument("--frame-in", help="input frames WORLD/BODY (px4/ulog default NED/FRD)")
+    _add_input(p, many=many)
+    return p
 
 
 class _Version(argparse.Action):
@@ -149,13 +182,13 @@ def build_parser() -> argparse.ArgumentParser:
     ap.add_argument("--version", action=_Version, nargs=0, help="show the version and exit")
     sub = ap.add_subparsers(dest="cmd", metavar="COMMAND")
 
-    c = sub.add_parser(
+    c = _command(
+        sub,
         "convert",
-        help="convert a log between formats, conventions and representations",
-        epilog=EPILOG_CONVERT,
-        formatter_class=argparse.RawDescriptionHelpFormatter,
+        "convert a log between formats, conventions and representations",
+        EPILOG_CONVERT,
+        many=True,
     )
-    _add_input(c, many=True)
     c.add_argument("-o", "--output", help="output file (default: stdout); written atomically")
     c.add_argument(
         "--to",
@@ -173,9 +206,7 @@ def build_parser() -> argparse.ArgumentParser:
     c.add_argument(
         "--repr", default="quat", help="csv output representation (see below; default quat)"
     )
-    c.add_argument(
-        "--out-order", choices=["wxyz", "xyzw"], help="csv quaternion order (default wxyz)"
-    )
+    c.add_argument("--out-order", choices=ORDERS, help="csv quaternion order (default wxyz)")
     c.add_argument(
         "--out-time-unit",
         choices=list(TIME_DIGITS),
@@ -205,25 +236,8 @@ def build_parser() -> argparse.ArgumentParser:
         metavar="TOL",
         help="normalise every quaternion; count the rows with ||q|-1| > TOL",
     )
-    c.add_argument(
-        "--invalid",
-        choices=["error", "drop", "nan"],
-        default="error",
-        help="NaN/inf/all-zero quaternions: error (default), drop the row, or write NaN",
-    )
-    c.add_argument(
-        "--duplicates",
-        choices=["keep", "error", "first", "last", "mean"],
-        default="keep",
-        help="rows with the same stamp: keep and count them (default), error, or keep the "
-        "first, the last or the mean (Markley) of each group",
-    )
-    c.add_argument(
-        "--unsorted",
-        choices=["keep", "error", "drop"],
-        default="keep",
-        help="a stamp earlier than an earlier one: keep and count it (default), error, or drop it",
-    )
+    for flag, help, choices in _ROW_POLICIES:
+        c.add_argument(flag, choices=choices, default=choices[0], help=help)
     c.add_argument(
         "--resample",
         metavar="RATE",
@@ -248,16 +262,13 @@ def build_parser() -> argparse.ArgumentParser:
     c.add_argument("--quiet", "-q", action="store_true", help="no defaults/summary on stderr")
     add_fleet_arguments(c)
 
-    i = sub.add_parser(
+    i = _command(
+        sub,
         "info",
-        help="rows, duration, rate, gaps, duplicates, flips, norm error, NaN and gimbal rows",
-        epilog=EPILOG_INFO,
-        formatter_class=argparse.RawDescriptionHelpFormatter,
+        "rows, duration, rate, gaps, duplicates, flips, norm error, NaN and gimbal rows",
+        EPILOG_INFO,
     )
-    _add_input(i)
-    i.add_argument(
-        "--gap", type=float, metavar="SECONDS", help="gap threshold (default 5 x median dt)"
-    )
+    i.add_argument("--gap", **_GAP)
     i.add_argument(
         "--gimbal-deg",
         type=float,
@@ -265,17 +276,11 @@ def build_parser() -> argparse.ArgumentParser:
         help="gimbal-lock band around ZYX pitch +-90 (degrees)",
     )
 
-    p = sub.add_parser(
-        "plot",
-        help="Euler angles and quaternion components over time (matplotlib)",
-        epilog=EPILOG_PLOT,
-        formatter_class=argparse.RawDescriptionHelpFormatter,
+    p = _command(
+        sub, "plot", "Euler angles and quaternion components over time (matplotlib)", EPILOG_PLOT
     )
-    _add_input(p)
     p.add_argument("-o", "--output", required=True, help="figure file (png, pdf, svg)")
     p.add_argument("--euler", default="ZYX", help="Euler sequence (default ZYX: yaw, pitch, roll)")
-    p.add_argument(
-        "--gap", type=float, metavar="SECONDS", help="gap threshold (default 5 x median dt)"
-    )
+    p.add_argument("--gap", **_GAP)
     p.add_argument("--gimbal-deg", type=float, default=0.5, help="gimbal band (degrees)")
     return ap

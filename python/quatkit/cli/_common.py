@@ -66,15 +66,15 @@ class Progress:
         self.on = enabled and sys.stderr.isatty()
         self.t0 = time.time()
 
-    def __call__(self, rows: int) -> None:
+    def show(self, text: str) -> None:
+        """Rewrites the report's line: ``text`` and the seconds since the start."""
         if self.on:
-            print(
-                f"\r  {rows:,} rows  {time.time() - self.t0:.1f} s",
-                end="",
-                file=sys.stderr,
-                flush=True,
-            )
+            line = f"\r  {text}  {time.time() - self.t0:.1f} s"
+            print(line, end="", file=sys.stderr, flush=True)
+
+    def __call__(self, rows: int) -> None:
+        self.show(f"{rows:,} rows")
 
     def done(self) -> None:
         if self.on:
-            print("\r" + " " * 40 + "\r", end="", file=sys.stderr, flush=True)
+            print("\r" + " " * 70 + "\r", end="", file=sys.stderr, flush=True)

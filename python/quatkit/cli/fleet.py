@@ -18,12 +18,11 @@ import hashlib
 import json
 import multiprocessing
 import os
-import sys
 import time
 from dataclasses import dataclass
 from typing import Dict, Iterable, List, Optional
 
-from ._common import CliError, err, guess_format, note
+from ._common import CliError, Progress, err, guess_format, note
 
 MANIFEST = "quatkit-manifest.jsonl"
 # The file name extension of each output format.
@@ -263,30 +262,18 @@ class Manifest:
         self.f.close()
 
 
-class FleetProgress:
+class FleetProgress(Progress):
     """Files done of all, rows and failures, on one line of a terminal (nothing when piped)."""
 
     def __init__(self, total: int, enabled: bool):
+        super().__init__(enabled)
         self.total, self.files, self.rows, self.failed = total, 0, 0, 0
-        self.on = enabled and sys.stderr.isatty()
-        self.t0 = time.time()
 
     def __call__(self, rec: Dict) -> None:
         self.files += 1
         self.rows += rec["read"]
         self.failed += rec["status"] != "ok"
-        if self.on:
-            print(
-                f"\r  {self.files}/{self.total} files  {self.rows:,} rows  "
-                f"{self.failed} failed  {time.time() - self.t0:.1f} s",
-                end="",
-                file=sys.stderr,
-                flush=True,
-            )
-
-    def done(self) -> None:
-        if self.on:
-            print("\r" + " " * 70 + "\r", end="", file=sys.stderr, flush=True)
+        self.show(f"{self.files}/{self.total} files  {self.rows:,} rows  {self.failed} failed")
 
 
 def _worker_init(threads: int) -> None:
