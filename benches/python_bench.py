@@ -40,6 +40,7 @@ import scipy
 from scipy.spatial.transform import Rotation, Slerp
 
 import quatkit as qk
+from report import cpu_model, figure
 
 try:
     import quaternion as npq
@@ -51,17 +52,6 @@ except ImportError:  # pragma: no cover
     qn = None
 
 SIZES = (1, 1000, 1_000_000)
-
-
-def cpu_name() -> str:
-    try:
-        with open("/proc/cpuinfo") as f:
-            for line in f:
-                if line.startswith("model name"):
-                    return line.split(":", 1)[1].strip()
-    except OSError:
-        pass
-    return platform.processor() or "unknown"
 
 
 def med_time(f, n: int, quick: bool) -> float:
@@ -187,13 +177,7 @@ def quaternionic_cases(d, n):
 
 
 def fmt(x):
-    if x is None:
-        return "–"
-    if x >= 100:
-        return f"{x:.0f}"
-    if x >= 10:
-        return f"{x:.1f}"
-    return f"{x:.2f}"
+    return figure(x, "–")
 
 
 def main():
@@ -243,7 +227,7 @@ def main():
     w = lines.append
     w("# quatkit Python benchmark results\n")
     w(f"- Date: {datetime.datetime.now().strftime('%Y-%m-%d %H:%M')}")
-    w(f"- Machine: {cpu_name()}, {os.cpu_count()} logical CPUs, {platform.system()} {platform.release()}")
+    w(f"- Machine: {cpu_model()}, {os.cpu_count()} logical CPUs, {platform.system()} {platform.release()}")
     w(f"- Python {platform.python_version()}, numpy {np.__version__}, scipy {scipy.__version__}, "
       f"numpy-quaternion {getattr(npq, '__version__', 'absent')}, "
       f"quaternionic {getattr(qn, '__version__', 'absent')}, quatkit {qk.__version__} "

@@ -17,10 +17,12 @@ import datetime as dt
 import json
 import math
 import os
-import platform
 import subprocess
 import sys
 from collections import defaultdict
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "benches"))
+from report import cpu_model, figure, simd_flags  # noqa: E402
 
 IMPLS = ["ours", "glam", "nalgebra", "uv", "qcore"]
 PEERS = ["glam", "nalgebra", "uv", "qcore"]
@@ -61,16 +63,6 @@ NOTES = {
     "uv: n/a.",
     "slerp": "uv's wide slerp takes no shortest path and has no small-angle fallback (see the accuracy table).",
 }
-
-
-def fmt_ns(x):
-    if x is None:
-        return "n/a"
-    if x >= 100:
-        return f"{x:.0f}"
-    if x >= 10:
-        return f"{x:.1f}"
-    return f"{x:.2f}"
 
 
 def fmt_ratio(x):
@@ -143,29 +135,6 @@ def read_accuracy(path):
     return acc, machine, probes, bands
 
 
-def cpu_model():
-    try:
-        with open("/proc/cpuinfo") as f:
-            for line in f:
-                if line.startswith("model name"):
-                    return line.split(":", 1)[1].strip()
-    except OSError:
-        pass
-    return platform.processor() or "unknown"
-
-
-def cpu_flags():
-    try:
-        with open("/proc/cpuinfo") as f:
-            for line in f:
-                if line.startswith("flags"):
-                    fl = set(line.split(":", 1)[1].split())
-                    return " ".join(x for x in ["sse4_2", "avx2", "fma", "avx512f", "avx512vl", "avx512dq", "avx512bw"] if x in fl)
-    except OSError:
-        pass
-    return ""
-
-
 def rustc_version():
     try:
         return subprocess.run(["rustc", "-V"], capture_output=True, text=True, check=True).stdout.strip()
@@ -205,7 +174,7 @@ def main():
     when = dt.datetime.fromtimestamp(run["unix_time"], dt.timezone.utc) if run.get("unix_time") else None
     w("| | |")
     w("|---|---|")
-    w(f"| CPU | {cpu_model()} ({os.cpu_count()} logical cores; flags: {cpu_flags()}) |")
+    w(f"| CPU | {cpu_model()} ({os.cpu_count()} logical cores; flags: {simd_flags()}) |")
     w(f"| rustc | {rustc_version()} |")
     w(f"| SIMD path of the kernels (`quat_core::batch::active_path()`) | {run.get('active_path') or amachine.get('active_path', 'unknown')} |")
     w(f"| benchmark run | {when.strftime('%Y-%m-%d %H:%M UTC') if when else 'unknown'} |")
@@ -256,7 +225,7 @@ def main():
             ours = r.get("ours")
             vs_peer = best / ours if (best and ours) else None
             vs_floor = ours / r["memcpy"] if (ours and r.get("memcpy")) else None
-            cells = [fmt_ns(r.get(i)) for i in IMPLS] + [fmt_ns(r.get("memcpy")), fmt_ratio(vs_peer), fmt_ratio(vs_floor)]
+            cells = [figure(r.get(i)) for i in IMPLS] + [figure(r.get("memcpy")), fmt_ratio(vs_peer), fmt_ratio(vs_floor)]
             w(f"| {ty} | {n} | " + " | ".join(cells) + " |")
         w("")
 
@@ -274,7 +243,7 @@ def main():
                     r = speed.get((op, ty, n), {})
                     if not any(p in r for p in pathed):
                         continue
-                    w(f"| {op} | {ty} | {n} | {fmt_ns(r.get('ours'))} | " + " | ".join(fmt_ns(r.get(p)) for p in pathed) + " |")
+                    w(f"| {op} | {ty} | {n} | {figure(r.get('ours'))} | " + " | ".join(figure(r.get(p)) for p in pathed) + " |")
         w("")
 
     w("## Accuracy")
@@ -330,26 +299,26 @@ def main():
             best = min(sc)
             name = [p for p in SCALAR_PEERS if get(op, ty, 4096, p) == best][0]
             ratio = best / ours
-            w(f"| {op} {ty}, N = 4096: 2x or better over the best of glam and nalgebra | ours {fmt_ns(ours)} ns, {name} {fmt_ns(best)} ns: "
+            w(f"| {op} {ty}, N = 4096: 2x or better over the best of glam and nalgebra | ours {figure(ours)} ns, {name} {figure(best)} ns: "
               f"{ratio:.2f}x | {yes(ratio >= 2)} |")
     for op in ["quat_to_matrix", "compose"]:
         for ty in ["f64", "f32"]:
             ours, fl = get(op, ty, 1000000, "ours"), get(op, ty, 1000000, "memcpy")
             if ours is None or fl is None:
                 continue
-            w(f"| {op} {ty}, N = 1e6: within 1.5x of the memcpy floor | ours {fmt_ns(ours)} ns, floor {fmt_ns(fl)} ns: {ours / fl:.2f}x | {yes(ours / fl <= 1.5)} |")
+            w(f"| {op} {ty}, N = 1e6: within 1.5x of the memcpy floor | ours {figure(ours)} ns, floor {figure(fl)} ns: {ours / fl:.2f}x | {yes(ours / fl <= 1.5)} |")
     for op in ["quat_to_euler_zyx", "quat_to_euler_zyz"]:
         for ty, lim in [("f64", 25), ("f32", 12)]:
             ours = get(op, ty, 1000000, "ours")
             if ours is None:
                 continue
-            w(f"| {op} {ty}, N = 1e6: <= {lim} ns/element | {fmt_ns(ours)} ns (N = 4096: {fmt_ns(get(op, ty, 4096, 'ours'))}) | {yes(ours <= lim)} |")
+            w(f"| {op} {ty}, N = 1e6: <= {lim} ns/element | {figure(ours)} ns (N = 4096: {figure(get(op, ty, 4096, 'ours'))}) | {yes(ours <= lim)} |")
     for op, lim in [("resample", 35), ("unflip", 5)]:
         for ty in ["f64", "f32"]:
             ours = get(op, ty, 1000000, "ours")
             if ours is None:
                 continue
-            w(f"| {op} {ty}, N = 1e6: <= {lim} ns per output element | {fmt_ns(ours)} ns (N = 4096: {fmt_ns(get(op, ty, 4096, 'ours'))}) | {yes(ours <= lim)} |")
+            w(f"| {op} {ty}, N = 1e6: <= {lim} ns per output element | {figure(ours)} ns (N = 4096: {figure(get(op, ty, 4096, 'ours'))}) | {yes(ours <= lim)} |")
     w("")
     w("The ns targets are for float64 at N = 1e6; f32 rows are shown beside them.")
     w("")
