@@ -27,6 +27,24 @@ pub enum Dtype {
     F64,
 }
 
+/// `$body` for the float type `$T` of a [`Dtype`]: the one dispatch from a numpy dtype to the
+/// kernels' type parameter.
+macro_rules! by_dtype {
+    ($dtype:expr, $T:ident => $body:expr) => {
+        match $dtype {
+            $crate::arrays::Dtype::F64 => {
+                type $T = f64;
+                $body
+            }
+            $crate::arrays::Dtype::F32 => {
+                type $T = f32;
+                $body
+            }
+        }
+    };
+}
+pub(crate) use by_dtype;
+
 /// The dtype of `a`: float32 or float64, else a `TypeError`.
 pub fn dtype(a: &Bound<'_, PyAny>, name: &str) -> PyResult<Dtype> {
     if a.cast::<PyArrayDyn<f64>>().is_ok() {

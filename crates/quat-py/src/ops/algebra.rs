@@ -6,7 +6,7 @@ use quat_core::batch::{self, Order};
 use quat_core::Quat;
 
 use super::{map, map2, one_row, single, One};
-use crate::arrays::{dtype, one_row, read, Arr, Dtype, Float};
+use crate::arrays::{by_dtype, dtype, one_row, read, Arr, Float};
 use crate::conversion::OrderArg;
 
 /// `out = p * q` row by row (Hamilton product), all three in `order`.
@@ -14,14 +14,7 @@ use crate::conversion::OrderArg;
 pub fn compose(py: Python<'_>, p: &Arr, q: &Arr, out: &Arr, order: OrderArg) -> PyResult<()> {
     let o = order.0;
     let (p, q) = ((p, "p"), (q, "q"));
-    match dtype(p.0, "p")? {
-        Dtype::F64 => {
-            map2::<f64, 4, 4, 4>(py, p, q, out, |p, q, r| batch::compose(p, o, q, o, r, o))
-        }
-        Dtype::F32 => {
-            map2::<f32, 4, 4, 4>(py, p, q, out, |p, q, r| batch::compose(p, o, q, o, r, o))
-        }
-    }
+    by_dtype!(dtype(p.0, "p")?, T => map2::<T, 4, 4, 4>(py, p, q, out, |p, q, r| batch::compose(p, o, q, o, r, o)))
 }
 
 /// The one quaternion of a `(4,)` array.
@@ -52,10 +45,7 @@ pub fn compose_one(
     order: OrderArg,
     p_first: bool,
 ) -> PyResult<()> {
-    match dtype(q, "q")? {
-        Dtype::F64 => compose_one_t::<f64>(py, (p, q, out), order.0, p_first),
-        Dtype::F32 => compose_one_t::<f32>(py, (p, q, out), order.0, p_first),
-    }
+    by_dtype!(dtype(q, "q")?, T => compose_one_t::<T>(py, (p, q, out), order.0, p_first))
 }
 
 /// `out[i] = q[i] v[i] q[i]*`.
@@ -63,10 +53,7 @@ pub fn compose_one(
 pub fn rotate(py: Python<'_>, q: &Arr, v: &Arr, out: &Arr, order: OrderArg) -> PyResult<()> {
     let o = order.0;
     let (q, v) = ((q, "q"), (v, "v"));
-    match dtype(q.0, "q")? {
-        Dtype::F64 => map2::<f64, 4, 3, 3>(py, q, v, out, |q, v, r| batch::rotate(q, o, v, r)),
-        Dtype::F32 => map2::<f32, 4, 3, 3>(py, q, v, out, |q, v, r| batch::rotate(q, o, v, r)),
-    }
+    by_dtype!(dtype(q.0, "q")?, T => map2::<T, 4, 3, 3>(py, q, v, out, |q, v, r| batch::rotate(q, o, v, r)))
 }
 
 fn rotate_by_one_t<T: Float>(
@@ -81,10 +68,7 @@ fn rotate_by_one_t<T: Float>(
 /// `out[i] = R v[i]` for one quaternion `q` of shape `(4,)`.
 #[pyfunction]
 pub fn rotate_by_one(py: Python<'_>, q: &Arr, v: &Arr, out: &Arr, order: OrderArg) -> PyResult<()> {
-    match dtype(v, "v")? {
-        Dtype::F64 => rotate_by_one_t::<f64>(py, (q, v, out), order.0),
-        Dtype::F32 => rotate_by_one_t::<f32>(py, (q, v, out), order.0),
-    }
+    by_dtype!(dtype(v, "v")?, T => rotate_by_one_t::<T>(py, (q, v, out), order.0))
 }
 
 /// [`compose`] of one float64 or float32 pair.

@@ -6,7 +6,7 @@ use quat_core::batch::{self, Order};
 use quat_core::{EulerSeq, Real};
 
 use super::{map, map2, new_array, one_row, single, with_rows, One};
-use crate::arrays::{dtype, flat_mut, read, rows, rows_mut, write, Arr, Dtype, Float};
+use crate::arrays::{by_dtype, dtype, flat_mut, read, rows, rows_mut, write, Arr, Float};
 use crate::conversion::{EulerSeqArg, MatrixMode, OrderArg};
 use crate::error::batch_err;
 use crate::par;
@@ -39,10 +39,7 @@ pub fn quat_to_euler(
 ) -> PyResult<usize> {
     let mut ga = gimbal.map(|g| write::<bool, 1>(g, "gimbal")).transpose()?;
     let g = ga.as_mut().map(|g| flat_mut(g));
-    match dtype(q, "q")? {
-        Dtype::F64 => quat_to_euler_t::<f64>(py, (q, out, g), order.0, seq.0),
-        Dtype::F32 => quat_to_euler_t::<f32>(py, (q, out, g), order.0, seq.0),
-    }
+    by_dtype!(dtype(q, "q")?, T => quat_to_euler_t::<T>(py, (q, out, g), order.0, seq.0))
 }
 
 /// `out[i]` = the quaternion of the Euler angles `angles[i]` (radians) in convention `seq`.
@@ -55,10 +52,7 @@ pub fn euler_to_quat(
     seq: EulerSeqArg,
 ) -> PyResult<()> {
     let (o, s, a) = (order.0, seq.0, (angles, "angles"));
-    match dtype(angles, "angles")? {
-        Dtype::F64 => map::<f64, 3, 4>(py, a, out, |a, r| batch::euler_to_quat(a, s, r, o)),
-        Dtype::F32 => map::<f32, 3, 4>(py, a, out, |a, r| batch::euler_to_quat(a, s, r, o)),
-    }
+    by_dtype!(dtype(angles, "angles")?, T => map::<T, 3, 4>(py, a, out, |a, r| batch::euler_to_quat(a, s, r, o)))
 }
 
 /// [`euler_to_quat`] of one float64 or float32 triple of angles.
@@ -152,10 +146,7 @@ pub fn matrix_to_quat(
     mode: MatrixMode,
     tol: f64,
 ) -> PyResult<(usize, i64)> {
-    match dtype(m, "m")? {
-        Dtype::F64 => matrix_to_quat_t::<f64>(py, (m, out), order.0, mode, tol),
-        Dtype::F32 => matrix_to_quat_t::<f32>(py, (m, out), order.0, mode, tol as f32),
-    }
+    by_dtype!(dtype(m, "m")?, T => matrix_to_quat_t::<T>(py, (m, out), order.0, mode, T::from_f64(tol)))
 }
 
 /// [`matrix_to_quat`] `"checked"` of one float64 or float32 matrix, within `tols.0` (float64)
@@ -192,10 +183,7 @@ fn matrix_validity_t<T: Float>(py: Python<'_>, m: &Arr, tol: T) -> PyResult<(usi
 /// `(invalid rows, first invalid row or -1)`.
 #[pyfunction]
 pub fn matrix_validity(py: Python<'_>, m: &Arr, tol: f64) -> PyResult<(usize, i64)> {
-    match dtype(m, "m")? {
-        Dtype::F64 => matrix_validity_t::<f64>(py, m, tol),
-        Dtype::F32 => matrix_validity_t::<f32>(py, m, tol as f32),
-    }
+    by_dtype!(dtype(m, "m")?, T => matrix_validity_t::<T>(py, m, T::from_f64(tol)))
 }
 
 fn validity_t<T: Float>(
@@ -215,10 +203,7 @@ fn validity_t<T: Float>(
 pub fn validity(py: Python<'_>, q: &Arr, out: &Arr, order: OrderArg, tol: f64) -> PyResult<usize> {
     let mut ma = write::<bool, 1>(out, "out")?;
     let mask = flat_mut(&mut ma);
-    match dtype(q, "q")? {
-        Dtype::F64 => validity_t::<f64>(py, q, mask, order.0, tol),
-        Dtype::F32 => validity_t::<f32>(py, q, mask, order.0, tol as f32),
-    }
+    by_dtype!(dtype(q, "q")?, T => validity_t::<T>(py, q, mask, order.0, T::from_f64(tol)))
 }
 
 fn quat_to_axis_angle_t<T: Float>(
@@ -245,10 +230,7 @@ pub fn quat_to_axis_angle(
     angle_out: &Arr,
     order: OrderArg,
 ) -> PyResult<()> {
-    match dtype(q, "q")? {
-        Dtype::F64 => quat_to_axis_angle_t::<f64>(py, (q, axis_out, angle_out), order.0),
-        Dtype::F32 => quat_to_axis_angle_t::<f32>(py, (q, axis_out, angle_out), order.0),
-    }
+    by_dtype!(dtype(q, "q")?, T => quat_to_axis_angle_t::<T>(py, (q, axis_out, angle_out), order.0))
 }
 
 /// `out[i]` = the rotation by `angle[i]` radians about `axis[i]`.
@@ -261,12 +243,5 @@ pub fn axis_angle_to_quat(
     order: OrderArg,
 ) -> PyResult<()> {
     let (o, a, t) = (order.0, (axis, "axis"), (angle, "angle"));
-    match dtype(axis, "axis")? {
-        Dtype::F64 => map2::<f64, 3, 1, 4>(py, a, t, out, |a, t, r| {
-            batch::axis_angle_to_quat(a, t.as_flattened(), r, o)
-        }),
-        Dtype::F32 => map2::<f32, 3, 1, 4>(py, a, t, out, |a, t, r| {
-            batch::axis_angle_to_quat(a, t.as_flattened(), r, o)
-        }),
-    }
+    by_dtype!(dtype(axis, "axis")?, T => map2::<T, 3, 1, 4>(py, a, t, out, |a, t, r| batch::axis_angle_to_quat(a, t.as_flattened(), r, o)))
 }

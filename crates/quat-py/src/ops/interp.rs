@@ -5,7 +5,7 @@ use quat_core::batch::{self, Order};
 use quat_core::Real;
 
 use super::{map2, one_row, single, One};
-use crate::arrays::{dtype, flat, read, rows, rows_mut, write, Arr, Dtype, Float};
+use crate::arrays::{by_dtype, dtype, flat, read, rows, rows_mut, write, Arr, Float};
 use crate::conversion::OrderArg;
 use crate::par;
 
@@ -43,10 +43,7 @@ pub fn slerp(
     out: &Arr,
     order: OrderArg,
 ) -> PyResult<()> {
-    match dtype(a, "a")? {
-        Dtype::F64 => slerp_t::<f64>(py, (a, b, t, out), order.0),
-        Dtype::F32 => slerp_t::<f32>(py, (a, b, t, out), order.0),
-    }
+    by_dtype!(dtype(a, "a")?, T => slerp_t::<T>(py, (a, b, t, out), order.0))
 }
 
 /// [`slerp`] of one float64 or float32 pair at one fraction `t` (rounded to the pair's dtype,

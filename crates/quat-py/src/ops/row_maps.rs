@@ -7,7 +7,7 @@ use pyo3::prelude::*;
 use quat_core::batch;
 
 use super::{map, one_row, single, One};
-use crate::arrays::{dtype, Arr, Dtype};
+use crate::arrays::{by_dtype, dtype, Arr};
 use crate::conversion::OrderArg;
 
 /// `fn name(x: A -> B) [, one_name [shape]] = |x, order, out| kernel;` (`B = 1`: one value per
@@ -28,10 +28,7 @@ macro_rules! row_maps {
         ) -> PyResult<()> {
             let $o = order.0;
             let x = ($x, stringify!($x));
-            match dtype($x, stringify!($x))? {
-                Dtype::F64 => map::<f64, $a, $b>(py, x, out, |$i, $out| $call),
-                Dtype::F32 => map::<f32, $a, $b>(py, x, out, |$i, $out| $call),
-            }
+            by_dtype!(dtype($x, stringify!($x))?, T => map::<T, $a, $b>(py, x, out, |$i, $out| $call))
         }
         $(
             #[doc = concat!("[`", stringify!($name), "`] of one float64 or float32 rotation.")]

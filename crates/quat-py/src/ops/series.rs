@@ -7,7 +7,7 @@ use quat_core::batch::{self, Order, ResampleMethod, UnflipState};
 use quat_core::Quat;
 
 use super::with_rows;
-use crate::arrays::{dtype, flat, read, Arr, Dtype, Float};
+use crate::arrays::{by_dtype, dtype, flat, read, Arr, Float};
 use crate::conversion::{MethodArg, OrderArg};
 use crate::par;
 
@@ -51,10 +51,7 @@ pub fn resample(
     method: MethodArg,
 ) -> PyResult<usize> {
     let arrays = (times, q, new_times, out);
-    match dtype(q, "q")? {
-        Dtype::F64 => resample_t::<f64>(py, arrays, order.0, method.0),
-        Dtype::F32 => resample_t::<f32>(py, arrays, order.0, method.0),
-    }
+    by_dtype!(dtype(q, "q")?, T => resample_t::<T>(py, arrays, order.0, method.0))
 }
 
 /// The reference row carried between chunks, as Python holds it: wxyz float64.
@@ -86,8 +83,5 @@ pub fn unflip(
     order: OrderArg,
     state: State,
 ) -> PyResult<(usize, State)> {
-    match dtype(q, "q")? {
-        Dtype::F64 => unflip_t::<f64>(py, (q, out), order.0, state),
-        Dtype::F32 => unflip_t::<f32>(py, (q, out), order.0, state),
-    }
+    by_dtype!(dtype(q, "q")?, T => unflip_t::<T>(py, (q, out), order.0, state))
 }

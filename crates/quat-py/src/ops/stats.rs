@@ -5,7 +5,7 @@ use pyo3::prelude::*;
 use quat_core::batch::{self, Order};
 
 use super::map2;
-use crate::arrays::{dtype, flat, read, rows, rows_mut, write, Arr, Dtype, Float};
+use crate::arrays::{by_dtype, dtype, flat, read, rows, rows_mut, write, Arr, Float};
 use crate::conversion::OrderArg;
 use crate::par;
 
@@ -36,22 +36,12 @@ pub fn mean(
     order: OrderArg,
     weights: Option<&Arr>,
 ) -> PyResult<bool> {
-    match dtype(q, "q")? {
-        Dtype::F64 => mean_t::<f64>(py, (q, out, weights), order.0),
-        Dtype::F32 => mean_t::<f32>(py, (q, out, weights), order.0),
-    }
+    by_dtype!(dtype(q, "q")?, T => mean_t::<T>(py, (q, out, weights), order.0))
 }
 
 /// `out[i]` = the angle between the rotations `p[i]` and `q[i]`, one value per row.
 #[pyfunction]
 pub fn angle_between(py: Python<'_>, p: &Arr, q: &Arr, out: &Arr, order: OrderArg) -> PyResult<()> {
     let (o, p, q) = (order.0, (p, "p"), (q, "q"));
-    match dtype(p.0, "p")? {
-        Dtype::F64 => map2::<f64, 4, 4, 1>(py, p, q, out, |p, q, r| {
-            batch::angle_between(p, o, q, o, r.as_flattened_mut())
-        }),
-        Dtype::F32 => map2::<f32, 4, 4, 1>(py, p, q, out, |p, q, r| {
-            batch::angle_between(p, o, q, o, r.as_flattened_mut())
-        }),
-    }
+    by_dtype!(dtype(p.0, "p")?, T => map2::<T, 4, 4, 1>(py, p, q, out, |p, q, r| batch::angle_between(p, o, q, o, r.as_flattened_mut())))
 }
