@@ -251,6 +251,12 @@ pub fn write_ns(ns: i64, unit: TimeUnit, out: &mut Vec<u8>) {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use TimeError::{NotFinite, Overflow, TooPrecise};
+    use TimeUnit::{Ms, Ns, Us, S};
+
+    fn ns(text: &str, unit: TimeUnit) -> Result<i64, TimeError> {
+        parse_ns(text.as_bytes(), unit)
+    }
 
     fn s(ns: i64, unit: TimeUnit) -> String {
         let mut v = Vec::new();
@@ -260,66 +266,42 @@ mod tests {
 
     #[test]
     fn parses_exactly() {
-        assert_eq!(parse_ns(b"0.000000001", TimeUnit::S), Ok(1));
-        assert_eq!(parse_ns(b"-1.5", TimeUnit::S), Ok(-1_500_000_000));
-        assert_eq!(parse_ns(b"1.5e3", TimeUnit::Ms), Ok(1_500_000_000));
-        assert_eq!(parse_ns(b"1000e-3", TimeUnit::Ns), Ok(1));
-        assert_eq!(parse_ns(b"12.5", TimeUnit::Us), Ok(12_500));
-        assert_eq!(parse_ns(b"0.0", TimeUnit::S), Ok(0));
-        assert_eq!(parse_ns(b"5.", TimeUnit::S), Ok(5_000_000_000));
-        assert_eq!(parse_ns(b".5", TimeUnit::S), Ok(500_000_000));
-        assert_eq!(parse_ns(b"1.0000000010000", TimeUnit::S), Ok(1_000_000_001));
+        assert_eq!(ns("0.000000001", S), Ok(1));
+        assert_eq!(ns("-1.5", S), Ok(-1_500_000_000));
+        assert_eq!(ns("1.5e3", Ms), Ok(1_500_000_000));
+        assert_eq!(ns("1000e-3", Ns), Ok(1));
+        assert_eq!(ns("12.5", Us), Ok(12_500));
+        assert_eq!(ns("0.0", S), Ok(0));
+        assert_eq!(ns("5.", S), Ok(5_000_000_000));
+        assert_eq!(ns(".5", S), Ok(500_000_000));
+        assert_eq!(ns("1.0000000010000", S), Ok(1_000_000_001));
     }
 
     #[test]
     fn int64_edges() {
-        assert_eq!(parse_ns(b"9223372036854775807", TimeUnit::Ns), Ok(i64::MAX));
-        assert_eq!(
-            parse_ns(b"-9223372036854775808", TimeUnit::Ns),
-            Ok(i64::MIN)
-        );
-        assert_eq!(
-            parse_ns(b"9223372036854775808", TimeUnit::Ns),
-            Err(TimeError::Overflow)
-        );
-        assert_eq!(
-            parse_ns(b"-9223372036854775809", TimeUnit::Ns),
-            Err(TimeError::Overflow)
-        );
-        assert_eq!(parse_ns(b"9223372036.854775807", TimeUnit::S), Ok(i64::MAX));
-        assert_eq!(
-            parse_ns(b"9223372036.854775808", TimeUnit::S),
-            Err(TimeError::Overflow)
-        );
-        assert_eq!(parse_ns(b"1e300", TimeUnit::S), Err(TimeError::Overflow));
-        assert_eq!(
-            parse_ns(b"1e99999999999999999999", TimeUnit::S),
-            Err(TimeError::Overflow)
-        );
-        assert_eq!(parse_ns(b"0e99999999999999999999", TimeUnit::S), Ok(0));
-        assert_eq!(s(i64::MAX, TimeUnit::S), "9223372036.854775807");
-        assert_eq!(s(i64::MIN, TimeUnit::S), "-9223372036.854775808");
-        assert_eq!(s(i64::MIN, TimeUnit::Ns), "-9223372036854775808");
+        assert_eq!(ns("9223372036854775807", Ns), Ok(i64::MAX));
+        assert_eq!(ns("-9223372036854775808", Ns), Ok(i64::MIN));
+        assert_eq!(ns("9223372036854775808", Ns), Err(Overflow));
+        assert_eq!(ns("-9223372036854775809", Ns), Err(Overflow));
+        assert_eq!(ns("9223372036.854775807", S), Ok(i64::MAX));
+        assert_eq!(ns("9223372036.854775808", S), Err(Overflow));
+        assert_eq!(ns("1e300", S), Err(Overflow));
+        assert_eq!(ns("1e99999999999999999999", S), Err(Overflow));
+        assert_eq!(ns("0e99999999999999999999", S), Ok(0));
+        assert_eq!(s(i64::MAX, S), "9223372036.854775807");
+        assert_eq!(s(i64::MIN, S), "-9223372036.854775808");
+        assert_eq!(s(i64::MIN, Ns), "-9223372036854775808");
     }
 
     #[test]
     fn both_paths_agree() {
         // Found by fuzzing: more than 19 digits overflowed the one-pass accumulator.
-        assert_eq!(
-            parse_ns(b"-9223372036.854775037208", TimeUnit::S),
-            Err(TimeError::TooPrecise)
-        );
-        assert_eq!(
-            parse_ns(b"-92233723372036.854775808", TimeUnit::Ms),
-            Err(TimeError::TooPrecise)
-        );
-        assert_eq!(
-            parse_ns(b"99999999999999999999999", TimeUnit::Ns),
-            Err(TimeError::Overflow)
-        );
+        assert_eq!(ns("-9223372036.854775037208", S), Err(TooPrecise));
+        assert_eq!(ns("-92233723372036.854775808", Ms), Err(TooPrecise));
+        assert_eq!(ns("99999999999999999999999", Ns), Err(Overflow));
         let long = "000000000000000001.5"; // 19 digits: the general path only
-        assert!(plain(long.as_bytes(), TimeUnit::S).is_none());
-        assert_eq!(parse_ns(long.as_bytes(), TimeUnit::S), Ok(1_500_000_000));
+        assert!(plain(long.as_bytes(), S).is_none());
+        assert_eq!(parse_ns(long.as_bytes(), S), Ok(1_500_000_000));
         for s in [
             "1305031102.175304",
             "-0.5",
@@ -340,16 +322,10 @@ mod tests {
 
     #[test]
     fn refuses() {
-        assert_eq!(
-            parse_ns(b"1.0000000001", TimeUnit::S),
-            Err(TimeError::TooPrecise)
-        );
-        assert_eq!(parse_ns(b"1.5", TimeUnit::Ns), Err(TimeError::TooPrecise));
-        assert_eq!(parse_ns(b"nan", TimeUnit::S), Err(TimeError::NotFinite));
-        assert_eq!(
-            parse_ns(b"-Infinity", TimeUnit::S),
-            Err(TimeError::NotFinite)
-        );
+        assert_eq!(ns("1.0000000001", S), Err(TooPrecise));
+        assert_eq!(ns("1.5", Ns), Err(TooPrecise));
+        assert_eq!(ns("nan", S), Err(NotFinite));
+        assert_eq!(ns("-Infinity", S), Err(NotFinite));
         for bad in [
             &b""[..],
             b".",
@@ -361,20 +337,16 @@ mod tests {
             b"1 2",
             b"1,5",
         ] {
-            assert_eq!(
-                parse_ns(bad, TimeUnit::S),
-                Err(TimeError::NotANumber),
-                "{bad:?}"
-            );
+            assert_eq!(parse_ns(bad, S), Err(TimeError::NotANumber), "{bad:?}");
         }
     }
 
     #[test]
     fn writes_shortest() {
-        assert_eq!(s(1_500_000_000, TimeUnit::S), "1.5");
-        assert_eq!(s(-1, TimeUnit::S), "-0.000000001");
-        assert_eq!(s(12_000, TimeUnit::Us), "12");
-        assert_eq!(s(12_500, TimeUnit::Us), "12.5");
-        assert_eq!(s(0, TimeUnit::Ms), "0");
+        assert_eq!(s(1_500_000_000, S), "1.5");
+        assert_eq!(s(-1, S), "-0.000000001");
+        assert_eq!(s(12_000, Us), "12");
+        assert_eq!(s(12_500, Us), "12.5");
+        assert_eq!(s(0, Ms), "0");
     }
 }
