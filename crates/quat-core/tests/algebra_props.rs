@@ -78,7 +78,8 @@ fn vdiff<T: Real>(a: Vec3<T>, b: Vec3<T>, scale: f64) -> f64 {
         / (eps::<T>() * scale)
 }
 
-fn check(op: &str, ty: &str, err: f64, bound: f64) -> R {
+fn check<T: Real>(op: &str, err: f64, bound: f64) -> R {
+    let ty = ty::<T>();
     prop_assert!(
         err <= bound,
         "{op} ({ty}): {err:.3} eps exceeds the tolerance {bound} eps"
@@ -122,41 +123,29 @@ fn axis() -> impl Strategy<Value = [f64; 3]> {
 fn product<T: Real + RealField>(p: [f64; 4], q: [f64; 4]) -> R {
     let (p, q) = (qt::<T>(p), qt::<T>(q));
     let s = p.norm().to_f64() * q.norm().to_f64();
-    check(
-        "mul",
-        ty::<T>(),
-        diff(p * q, ours(&(na(p) * na(q))), s),
-        2.0,
-    )?;
+    check::<T>("mul", diff(p * q, ours(&(na(p) * na(q))), s), 2.0)?;
     // As rotations: p * q applies q first, in both crates.
     let (pu, qu) = (p.normalize(), q.normalize());
     let v = [T::ONE, tf::<T>(-0.5), tf::<T>(0.25)];
     let both = (pu * qu).rotate(v);
     let nv = (unit_na(pu) * unit_na(qu)) * Vector3::from(v);
-    check("mul order", ty::<T>(), vdiff(both, nv.into(), 1.0), 8.0)
+    check::<T>("mul order", vdiff(both, nv.into(), 1.0), 8.0)
 }
 
 fn conj_norm_dot<T: Real + RealField>(p: [f64; 4], q: [f64; 4]) -> R {
     let (p, q) = (qt::<T>(p), qt::<T>(q));
     prop_assert_eq!(p.conjugate(), ours(&na(p).conjugate()));
     let n = p.norm().to_f64();
-    check(
-        "norm",
-        ty::<T>(),
-        (n - na(p).norm().to_f64()).abs() / n,
-        1.0,
-    )?;
+    check::<T>("norm", (n - na(p).norm().to_f64()).abs() / n, 1.0)?;
     let sq = p.norm_squared().to_f64();
-    check(
+    check::<T>(
         "norm_squared",
-        ty::<T>(),
         (sq - na(p).norm_squared().to_f64()).abs() / sq,
         2.0,
     )?;
     let s = n * q.norm().to_f64();
-    check(
+    check::<T>(
         "dot",
-        ty::<T>(),
         (p.dot(q).to_f64() - na(p).dot(&na(q)).to_f64()).abs() / (eps::<T>() * s),
         2.0,
     )
@@ -164,9 +153,8 @@ fn conj_norm_dot<T: Real + RealField>(p: [f64; 4], q: [f64; 4]) -> R {
 
 fn normalize_inverse_div<T: Real + RealField>(p: [f64; 4], q: [f64; 4]) -> R {
     let (p, q) = (qt::<T>(p), qt::<T>(q));
-    check(
+    check::<T>(
         "normalize",
-        ty::<T>(),
         diff(p.normalize(), ours(&na(p).normalize()), 1.0),
         // nalgebra divides (1 rounding); we multiply by 1/|q| (2 roundings).
         2.0,
@@ -174,7 +162,7 @@ fn normalize_inverse_div<T: Real + RealField>(p: [f64; 4], q: [f64; 4]) -> R {
     let n = q.norm().to_f64();
     let inv = ours(&na(q).try_inverse().unwrap());
     // Two roundings apart: ours q* (1/|q|)(1/|q|), nalgebra's q* / |q|^2.
-    check("inverse", ty::<T>(), diff(q.inverse(), inv, 1.0 / n), 5.0)?;
+    check::<T>("inverse", diff(q.inverse(), inv, 1.0 / n), 5.0)?;
     let h = hq(q);
     let n2 = (0..4).fold(hp(0.0), |s, i| &s + &(&h[i] * &h[i]));
     let hinv = [
@@ -187,10 +175,10 @@ fn normalize_inverse_div<T: Real + RealField>(p: [f64; 4], q: [f64; 4]) -> R {
     let e = (0..4)
         .map(|i| (got[i] - hinv[i].to_f64()).abs() * n / eps::<T>())
         .fold(0.0, f64::max);
-    check("inverse (vs Hp)", ty::<T>(), e, 3.0)?;
+    check::<T>("inverse (vs Hp)", e, 3.0)?;
     let d = ours(&na(p).right_div(&na(q)).unwrap());
     let s = p.norm().to_f64() / n;
-    check("div", ty::<T>(), diff(p / q, d, s), 5.0)
+    check::<T>("div", diff(p / q, d, s), 5.0)
 }
 
 fn exp<T: Real + RealField>(w: f64, v: [f64; 3]) -> R {
@@ -198,11 +186,11 @@ fn exp<T: Real + RealField>(w: f64, v: [f64; 3]) -> R {
     let e = q.w.to_f64().exp();
     let t = Real::to_f64(quat_core::vec3::norm(q.vector()));
     if t > eps::<T>() {
-        check("exp", ty::<T>(), diff(q.exp(), ours(&na(q).exp()), e), 3.0)
+        check::<T>("exp", diff(q.exp(), ours(&na(q).exp()), e), 3.0)
     } else {
         // nalgebra returns the identity here, without the factor e^w: compare with e^w (1, v).
         let reference = Quat::from_parts(tf::<T>(e), vt::<T>(v.map(|x| x * e)));
-        check("exp (tiny v)", ty::<T>(), diff(q.exp(), reference, e), 1.0)
+        check::<T>("exp (tiny v)", diff(q.exp(), reference, e), 1.0)
     }
 }
 
@@ -213,12 +201,7 @@ fn ln<T: Real + RealField>(q: [f64; 4]) -> R {
     let vn = Real::to_f64(quat_core::vec3::norm(q.vector()));
     // ln |q|: absolute error 1 eps of ln|q| plus the rounding of |q|.
     let lw = na(q).ln().w.to_f64();
-    check(
-        "ln scalar",
-        ty::<T>(),
-        (l.w.to_f64() - lw).abs() / eps::<T>(),
-        2.0,
-    )?;
+    check::<T>("ln scalar", (l.w.to_f64() - lw).abs() / eps::<T>(), 2.0)?;
     let h = hq(q);
     let hv = (&(&(&h[1] * &h[1]) + &(&h[2] * &h[2])) + &(&h[3] * &h[3])).sqrt();
     let phi = hv.atan2(&h[0]);
@@ -231,13 +214,13 @@ fn ln<T: Real + RealField>(q: [f64; 4]) -> R {
         // acos is well conditioned here: nalgebra is a fair reference.
         let nl = ours(&na(q).ln());
         let angle = phi.to_f64();
-        check("ln", ty::<T>(), diff(l, nl, angle.max(1.0)), 4.0)?;
+        check::<T>("ln", diff(l, nl, angle.max(1.0)), 4.0)?;
     }
     // The angle of ln, against the 192-bit reference, everywhere: 2 eps for the angle itself, plus
     // the roundings of `phi / |a|` and of the scaled components that the length of the vector
     // part adds (2.08 eps found by proptest in f32).
     let e = (got - phi.to_f64()).abs() / (phi.to_f64() * eps::<T>());
-    check("ln |vector| (vs Hp)", ty::<T>(), e, 2.5)
+    check::<T>("ln |vector| (vs Hp)", e, 2.5)
 }
 
 fn powf<T: Real + RealField>(q: [f64; 4], s: f64) -> R {
@@ -247,17 +230,12 @@ fn powf<T: Real + RealField>(q: [f64; 4], s: f64) -> R {
     let scale = n.powf(s) * (1.0 + s.abs() * (1.0 + n.ln().abs()));
     if Real::to_f64(quat_core::vec3::norm(q.vector())) / n > 0.5 && q.w.to_f64() / n > -0.5 {
         let nl = ours(&na(q).powf(st));
-        check("powf", ty::<T>(), diff(q.powf(st), nl, scale), 8.0)?;
+        check::<T>("powf", diff(q.powf(st), nl, scale), 8.0)?;
         // Unit: the rotation by s times the angle. nalgebra's UnitQuaternion::powf takes the
         // short way (angle in [0, pi]); ours follows the sign of q, so canonicalise first.
         let u = q.normalize().canonical();
         let up = ours(unit_na(u).powf(st).quaternion());
-        check(
-            "powf unit",
-            ty::<T>(),
-            diff_pm(u.powf(st), up, 1.0 + s.abs()),
-            8.0,
-        )?;
+        check::<T>("powf unit", diff_pm(u.powf(st), up, 1.0 + s.abs()), 8.0)?;
     }
     Ok(())
 }
@@ -266,16 +244,11 @@ fn rotate<T: Real + RealField>(q: [f64; 4], v: [f64; 3]) -> R {
     let (q, v) = (qt::<T>(q), vt::<T>(v));
     let nv: [T; 3] = (unit_na(q) * Vector3::from(v)).into();
     let s = Real::to_f64(quat_core::vec3::norm(v)).max(eps::<T>());
-    check("rotate", ty::<T>(), vdiff(q.rotate(v), nv, s), 3.0)?;
+    check::<T>("rotate", vdiff(q.rotate(v), nv, s), 3.0)?;
     let ni: [T; 3] = unit_na(q)
         .inverse_transform_vector(&Vector3::from(v))
         .into();
-    check(
-        "rotate_inverse",
-        ty::<T>(),
-        vdiff(q.rotate_inverse(v), ni, s),
-        3.0,
-    )
+    check::<T>("rotate_inverse", vdiff(q.rotate_inverse(v), ni, s), 3.0)
 }
 
 fn angle_between<T: Real + RealField>(a: [f64; 4], b: [f64; 4]) -> R {
@@ -285,12 +258,7 @@ fn angle_between<T: Real + RealField>(a: [f64; 4], b: [f64; 4]) -> R {
     let na_angle = unit_na(au).angle_to(&unit_na(bu)).to_f64();
     // nalgebra's product b a* carries about 2 eps of absolute error into the angle.
     let e = (ours_angle - na_angle).abs() / eps::<T>();
-    check(
-        "angle_between vs angle_to",
-        ty::<T>(),
-        e,
-        4.0 + 2.0 * ours_angle,
-    )?;
+    check::<T>("angle_between vs angle_to", e, 4.0 + 2.0 * ours_angle)?;
     // q and -q are one rotation.
     prop_assert_eq!(a.angle_between(-b), a.angle_between(b));
     prop_assert!(a.angle_between(a) == T::ZERO);
@@ -323,7 +291,7 @@ fn angle_between_tiny<T: Real + RealField>(a: [f64; 4], axis: [f64; 3], log_t: f
     // Relative at every angle: the wedge terms are exact differences of products of the inputs
     // as given (no normalisation in T), so the error is a few ulps of the angle itself.
     let e = (got - reference).abs() / reference.max(f64::MIN_POSITIVE) / eps::<T>();
-    check("angle_between tiny (vs Hp, relative)", ty::<T>(), e, 4.0)
+    check::<T>("angle_between tiny (vs Hp, relative)", e, 4.0)
 }
 
 fn canonical<T: Real + RealField>(q: [f64; 4], zero_mask: u8) -> R {
@@ -352,9 +320,8 @@ fn from_axis_angle<T: Real + RealField>(axis: [f64; 3], angle: f64) -> R {
     let (a, t) = (vt::<T>(axis), tf::<T>(angle));
     let q = Quat::from_axis_angle(a, t);
     let nq = UnitQuaternion::from_axis_angle(&Unit::new_normalize(Vector3::from(a)), t);
-    check(
+    check::<T>(
         "from_axis_angle",
-        ty::<T>(),
         diff_pm(q, ours(nq.quaternion()), 1.0),
         2.0,
     )
@@ -367,9 +334,8 @@ fn to_axis_angle<T: Real + RealField>(q: [f64; 4]) -> R {
     let (na_axis, na_angle) = u.axis_angle().unwrap();
     let na_axis: [T; 3] = na_axis.into_inner().into();
     let (angle, na_angle) = (angle.to_f64(), na_angle.to_f64());
-    check(
+    check::<T>(
         "to_axis_angle angle",
-        ty::<T>(),
         (angle - na_angle).abs() / (angle * eps::<T>()),
         2.0,
     )?;
@@ -379,12 +345,11 @@ fn to_axis_angle<T: Real + RealField>(q: [f64; 4]) -> R {
     } else {
         vdiff(axis, na_axis, 1.0)
     };
-    check("to_axis_angle axis", ty::<T>(), e, 2.0)?;
+    check::<T>("to_axis_angle axis", e, 2.0)?;
     // Round trip.
     let back = Quat::from_axis_angle(axis, tf::<T>(angle));
-    check(
+    check::<T>(
         "axis-angle round trip",
-        ty::<T>(),
         diff_pm(back, q.normalize(), 1.0),
         4.0,
     )
@@ -394,12 +359,7 @@ fn from_rotvec<T: Real + RealField>(r: [f64; 3]) -> R {
     let r = vt::<T>(r);
     let q = Quat::from_rotvec(r);
     let nq = UnitQuaternion::from_scaled_axis(Vector3::from(r));
-    check(
-        "from_rotvec",
-        ty::<T>(),
-        diff(q, ours(nq.quaternion()), 1.0),
-        2.0,
-    )
+    check::<T>("from_rotvec", diff(q, ours(nq.quaternion()), 1.0), 2.0)
 }
 
 fn to_rotvec<T: Real + RealField>(q: [f64; 4]) -> R {
@@ -412,14 +372,9 @@ fn to_rotvec<T: Real + RealField>(q: [f64; 4]) -> R {
     } else {
         vdiff(r, nr, s)
     };
-    check("to_rotvec", ty::<T>(), e, 3.0)?;
+    check::<T>("to_rotvec", e, 3.0)?;
     let back = Quat::from_rotvec(r);
-    check(
-        "rotvec round trip",
-        ty::<T>(),
-        diff_pm(back, q.normalize(), 1.0),
-        4.0,
-    )
+    check::<T>("rotvec round trip", diff_pm(back, q.normalize(), 1.0), 4.0)
 }
 
 /// Small rotation vectors. nalgebra's `from_scaled_axis` goes through `exp`, which returns the
@@ -439,61 +394,52 @@ fn rotvec_tiny<T: Real + RealField>(axis: [f64; 3], log_t: f64) -> R {
         .map(|i| (got[i] - reference[i]).abs() / (reference[i].abs() * eps::<T>()))
         .filter(|e| !e.is_nan())
         .fold(0.0, f64::max);
-    check("from_rotvec tiny (vs Hp, relative)", ty::<T>(), e, 2.0)?;
+    check::<T>("from_rotvec tiny (vs Hp, relative)", e, 2.0)?;
     let back = q.to_rotvec();
-    check("to_rotvec tiny", ty::<T>(), vdiff(back, r, t), 3.0)
+    check::<T>("to_rotvec tiny", vdiff(back, r, t), 3.0)
+}
+
+/// Checks a property, a generic function returning a `TestCaseResult`, at f64 and at f32.
+macro_rules! both {
+    ($check:ident($($arg:expr),*)) => {
+        $check::<f64>($($arg),*)?;
+        $check::<f32>($($arg),*)?;
+    };
 }
 
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(512))]
 
     #[test]
-    fn hamilton_product(p in quat(), q in quat()) {
-        product::<f64>(p, q)?;
-        product::<f32>(p, q)?;
+    fn two_quaternions(p in quat(), q in quat()) {
+        both!(product(p, q));
+        both!(conj_norm_dot(p, q));
+        both!(normalize_inverse_div(p, q));
+        both!(angle_between(p, q));
     }
 
     #[test]
-    fn conjugate_norm_dot(p in quat(), q in quat()) {
-        conj_norm_dot::<f64>(p, q)?;
-        conj_norm_dot::<f32>(p, q)?;
-    }
-
-    #[test]
-    fn normalize_inverse_division(p in quat(), q in quat()) {
-        normalize_inverse_div::<f64>(p, q)?;
-        normalize_inverse_div::<f32>(p, q)?;
+    fn one_quaternion(q in quat(), mask in 0u8..16) {
+        both!(ln(q));
+        both!(to_axis_angle(q));
+        both!(to_rotvec(q));
+        both!(canonical(q, mask));
     }
 
     #[test]
     fn exponential(w in -3.0f64..3.0, v in vec3(4.0), tiny in any::<bool>()) {
         let v = if tiny { v.map(|x| x * 1e-17) } else { v };
-        exp::<f64>(w, v)?;
-        exp::<f32>(w, v)?;
-    }
-
-    #[test]
-    fn logarithm(q in quat()) {
-        ln::<f64>(q)?;
-        ln::<f32>(q)?;
+        both!(exp(w, v));
     }
 
     #[test]
     fn power(q in quat(), s in -3.0f64..3.0) {
-        powf::<f64>(q, s)?;
-        powf::<f32>(q, s)?;
+        both!(powf(q, s));
     }
 
     #[test]
     fn rotate_vector(q in unit(), v in vec3(10.0)) {
-        rotate::<f64>(q, v)?;
-        rotate::<f32>(q, v)?;
-    }
-
-    #[test]
-    fn angle_between_rotations(a in quat(), b in quat()) {
-        angle_between::<f64>(a, b)?;
-        angle_between::<f32>(a, b)?;
+        both!(rotate(q, v));
     }
 
     #[test]
@@ -503,39 +449,18 @@ proptest! {
     }
 
     #[test]
-    fn canonical_sign(q in quat(), mask in 0u8..16) {
-        canonical::<f64>(q, mask)?;
-        canonical::<f32>(q, mask)?;
-    }
-
-    #[test]
     fn axis_angle_from(axis in axis(), angle in -7.0f64..7.0) {
-        from_axis_angle::<f64>(axis, angle)?;
-        from_axis_angle::<f32>(axis, angle)?;
-    }
-
-    #[test]
-    fn axis_angle_to(q in quat()) {
-        to_axis_angle::<f64>(q)?;
-        to_axis_angle::<f32>(q)?;
+        both!(from_axis_angle(axis, angle));
     }
 
     #[test]
     fn rotvec_from(r in vec3(4.0)) {
-        from_rotvec::<f64>(r)?;
-        from_rotvec::<f32>(r)?;
-    }
-
-    #[test]
-    fn rotvec_to(q in quat()) {
-        to_rotvec::<f64>(q)?;
-        to_rotvec::<f32>(q)?;
+        both!(from_rotvec(r));
     }
 
     #[test]
     fn rotvec_small_angles(axis in axis(), log_t in -12.0f64..-1.0) {
-        rotvec_tiny::<f64>(axis, log_t)?;
-        rotvec_tiny::<f32>(axis, log_t)?;
+        both!(rotvec_tiny(axis, log_t));
     }
 }
 
