@@ -25,6 +25,45 @@ fn walk<T: Real>(
     }
 }
 
+/// `out[i] = f(&input[i])`: the loop of a one-in, one-out operation over a peer's scalar API.
+#[inline(always)]
+fn each<I, O>(input: &[I], out: &mut [O], f: impl Fn(&I) -> O) {
+    for (o, x) in out.iter_mut().zip(input) {
+        *o = f(x);
+    }
+}
+
+/// `out[i] = f(&a[i], &b[i])`: [`each`] over two inputs read in step.
+#[inline(always)]
+fn each2<A, B, O>(a: &[A], b: &[B], out: &mut [O], f: impl Fn(&A, &B) -> O) {
+    for ((o, x), y) in out.iter_mut().zip(a).zip(b) {
+        *o = f(x, y);
+    }
+}
+
+/// The hand-written sign continuity loop of the peers (none has `unflip`): a row whose `dot`
+/// with the previous output row is negative is negated.
+#[inline(always)]
+fn unflip_rows<T: Real, P: Copy>(
+    q: &[Q<T>],
+    out: &mut [Q<T>],
+    load: impl Fn(&Q<T>) -> P,
+    dot: impl Fn(P, P) -> T,
+    neg: impl Fn(P) -> P,
+    store: impl Fn(P) -> Q<T>,
+) {
+    let Some(first) = q.first() else { return };
+    let mut prev = load(first);
+    for (o, r) in out.iter_mut().zip(q) {
+        let mut x = load(r);
+        if dot(prev, x) < T::ZERO {
+            x = neg(x);
+        }
+        *o = store(x);
+        prev = x;
+    }
+}
+
 /// quat-core's batch kernels (run-time dispatched SIMD path), quaternions in `Order::Xyzw`.
 pub mod ours {
     use crate::{M, Q, V};
@@ -112,30 +151,20 @@ macro_rules! glam_mod {
             }
 
             pub fn compose(a: &[Q<T>], b: &[Q<T>], out: &mut [Q<T>]) {
-                for ((o, p), q) in out.iter_mut().zip(a).zip(b) {
-                    *o = (ld(p) * ld(q)).to_array();
-                }
+                super::super::each2(a, b, out, |p, q| (ld(p) * ld(q)).to_array());
             }
             pub fn rotate(q: &[Q<T>], v: &[V<T>], out: &mut [V<T>]) {
-                for ((o, q), v) in out.iter_mut().zip(q).zip(v) {
-                    *o = (ld(q) * lv(v)).to_array();
-                }
+                super::super::each2(q, v, out, |q, v| (ld(q) * lv(v)).to_array());
             }
             pub fn rotate_by_one(q: Q<T>, v: &[V<T>], out: &mut [V<T>]) {
                 let m = $M::from_quat(ld(&q));
-                for (o, v) in out.iter_mut().zip(v) {
-                    *o = (m * lv(v)).to_array();
-                }
+                super::super::each(v, out, |v| (m * lv(v)).to_array());
             }
             pub fn quat_to_matrix(q: &[Q<T>], out: &mut [M<T>]) {
-                for (o, q) in out.iter_mut().zip(q) {
-                    *o = rows($M::from_quat(ld(q)));
-                }
+                super::super::each(q, out, |q| rows($M::from_quat(ld(q))));
             }
             pub fn matrix_to_quat(m: &[M<T>], out: &mut [Q<T>]) {
-                for (o, m) in out.iter_mut().zip(m) {
-                    *o = $Q::from_mat3(&mat(m)).to_array();
-                }
+                super::super::each(m, out, |m| $Q::from_mat3(&mat(m)).to_array());
             }
             fn to_euler(q: &[Q<T>], out: &mut [V<T>], e: EulerRot) {
                 for (o, q) in out.iter_mut().zip(q) {
@@ -144,9 +173,7 @@ macro_rules! glam_mod {
                 }
             }
             fn from_euler(a: &[V<T>], out: &mut [Q<T>], e: EulerRot) {
-                for (o, a) in out.iter_mut().zip(a) {
-                    *o = $Q::from_euler(e, a[0], a[1], a[2]).to_array();
-                }
+                super::super::each(a, out, |a| $Q::from_euler(e, a[0], a[1], a[2]).to_array());
             }
             pub fn quat_to_euler_zyx(q: &[Q<T>], out: &mut [V<T>]) {
                 to_euler(q, out, EulerRot::ZYX)
@@ -161,14 +188,10 @@ macro_rules! glam_mod {
                 from_euler(a, out, EulerRot::ZYZ)
             }
             pub fn quat_to_rotvec(q: &[Q<T>], out: &mut [V<T>]) {
-                for (o, q) in out.iter_mut().zip(q) {
-                    *o = ld(q).to_scaled_axis().to_array();
-                }
+                super::super::each(q, out, |q| ld(q).to_scaled_axis().to_array());
             }
             pub fn rotvec_to_quat(r: &[V<T>], out: &mut [Q<T>]) {
-                for (o, r) in out.iter_mut().zip(r) {
-                    *o = $Q::from_scaled_axis(lv(r)).to_array();
-                }
+                super::super::each(r, out, |r| $Q::from_scaled_axis(lv(r)).to_array());
             }
             pub fn slerp(a: &[Q<T>], b: &[Q<T>], t: &[T], out: &mut [Q<T>]) {
                 for (((o, p), q), &t) in out.iter_mut().zip(a).zip(b).zip(t) {
@@ -181,21 +204,10 @@ macro_rules! glam_mod {
                 });
             }
             pub fn unflip(q: &[Q<T>], out: &mut [Q<T>]) {
-                let Some(first) = q.first() else { return };
-                let mut prev = ld(first);
-                for (o, r) in out.iter_mut().zip(q) {
-                    let mut x = ld(r);
-                    if prev.dot(x) < 0.0 {
-                        x = -x;
-                    }
-                    *o = x.to_array();
-                    prev = x;
-                }
+                super::super::unflip_rows(q, out, ld, |a, b| a.dot(b), |x| -x, |x| x.to_array());
             }
             pub fn normalize(q: &[Q<T>], out: &mut [Q<T>]) {
-                for (o, q) in out.iter_mut().zip(q) {
-                    *o = ld(q).normalize().to_array();
-                }
+                super::super::each(q, out, |q| ld(q).normalize().to_array());
             }
         }
     };
@@ -213,9 +225,9 @@ pub mod nalgebra_impl {
     use nalgebra::{Matrix3, Quaternion, RealField, Rotation3, UnitQuaternion, Vector3};
     use quat_core::Real;
 
+    /// The float types nalgebra and quat-core share.
     pub trait F: RealField + Copy + Real {}
-    impl F for f32 {}
-    impl F for f64 {}
+    impl<T: RealField + Copy + Real> F for T {}
 
     #[inline(always)]
     fn raw<T: F>(r: &Q<T>) -> Quaternion<T> {
@@ -240,20 +252,14 @@ pub mod nalgebra_impl {
     }
 
     pub fn compose<T: F>(a: &[Q<T>], b: &[Q<T>], out: &mut [Q<T>]) {
-        for ((o, p), q) in out.iter_mut().zip(a).zip(b) {
-            *o = st(&(ld(p) * ld(q)));
-        }
+        super::each2(a, b, out, |p, q| st(&(ld(p) * ld(q))));
     }
     pub fn rotate<T: F>(q: &[Q<T>], v: &[V<T>], out: &mut [V<T>]) {
-        for ((o, q), v) in out.iter_mut().zip(q).zip(v) {
-            *o = sv(&(ld(q) * lv(v)));
-        }
+        super::each2(q, v, out, |q, v| sv(&(ld(q) * lv(v))));
     }
     pub fn rotate_by_one<T: F>(q: Q<T>, v: &[V<T>], out: &mut [V<T>]) {
         let m = ld(&q).to_rotation_matrix();
-        for (o, v) in out.iter_mut().zip(v) {
-            *o = sv(&(m * lv(v)));
-        }
+        super::each(v, out, |v| sv(&(m * lv(v))));
     }
     pub fn quat_to_matrix<T: F>(q: &[Q<T>], out: &mut [M<T>]) {
         for (o, q) in out.iter_mut().zip(q) {
@@ -287,19 +293,15 @@ pub mod nalgebra_impl {
         }
     }
     pub fn euler_to_quat_zyx<T: F>(a: &[V<T>], out: &mut [Q<T>]) {
-        for (o, a) in out.iter_mut().zip(a) {
-            *o = st(&UnitQuaternion::from_euler_angles(a[2], a[1], a[0]));
-        }
+        super::each(a, out, |a| {
+            st(&UnitQuaternion::from_euler_angles(a[2], a[1], a[0]))
+        });
     }
     pub fn quat_to_rotvec<T: F>(q: &[Q<T>], out: &mut [V<T>]) {
-        for (o, q) in out.iter_mut().zip(q) {
-            *o = sv(&ld(q).scaled_axis());
-        }
+        super::each(q, out, |q| sv(&ld(q).scaled_axis()));
     }
     pub fn rotvec_to_quat<T: F>(r: &[V<T>], out: &mut [Q<T>]) {
-        for (o, r) in out.iter_mut().zip(r) {
-            *o = st(&UnitQuaternion::from_scaled_axis(lv(r)));
-        }
+        super::each(r, out, |r| st(&UnitQuaternion::from_scaled_axis(lv(r))));
     }
     pub fn slerp<T: F>(a: &[Q<T>], b: &[Q<T>], t: &[T], out: &mut [Q<T>]) {
         for (((o, p), q), &t) in out.iter_mut().zip(a).zip(b).zip(t) {
@@ -312,21 +314,10 @@ pub mod nalgebra_impl {
         });
     }
     pub fn unflip<T: F>(q: &[Q<T>], out: &mut [Q<T>]) {
-        let Some(first) = q.first() else { return };
-        let mut prev = raw(first);
-        for (o, r) in out.iter_mut().zip(q) {
-            let mut x = raw(r);
-            if prev.dot(&x) < <T as Real>::ZERO {
-                x = -x;
-            }
-            *o = st(&x);
-            prev = x;
-        }
+        super::unflip_rows(q, out, raw, |a, b| a.dot(&b), |x| -x, |x| st(&x));
     }
     pub fn normalize<T: F>(q: &[Q<T>], out: &mut [Q<T>]) {
-        for (o, q) in out.iter_mut().zip(q) {
-            *o = st(&raw(q).normalize());
-        }
+        super::each(q, out, |q| st(&raw(q).normalize()));
     }
 }
 
@@ -338,9 +329,9 @@ pub mod qcore_impl {
     use quaternion_core as qc;
     use quaternion_core::{Quaternion, RotationSequence as S, RotationType::Intrinsic};
 
+    /// The float types quaternion-core and quat-core share.
     pub trait F: Float + FloatConst + Real {}
-    impl F for f32 {}
-    impl F for f64 {}
+    impl<T: Float + FloatConst + Real> F for T {}
 
     #[inline(always)]
     fn ld<T: F>(r: &Q<T>) -> Quaternion<T> {
@@ -352,20 +343,14 @@ pub mod qcore_impl {
     }
 
     pub fn compose<T: F>(a: &[Q<T>], b: &[Q<T>], out: &mut [Q<T>]) {
-        for ((o, p), q) in out.iter_mut().zip(a).zip(b) {
-            *o = st(qc::mul(ld(p), ld(q)));
-        }
+        super::each2(a, b, out, |p, q| st(qc::mul(ld(p), ld(q))));
     }
     pub fn rotate<T: F>(q: &[Q<T>], v: &[V<T>], out: &mut [V<T>]) {
-        for ((o, q), v) in out.iter_mut().zip(q).zip(v) {
-            *o = qc::point_rotation(ld(q), *v);
-        }
+        super::each2(q, v, out, |q, v| qc::point_rotation(ld(q), *v));
     }
     pub fn rotate_by_one<T: F>(q: Q<T>, v: &[V<T>], out: &mut [V<T>]) {
         let m = qc::to_dcm(ld(&q));
-        for (o, v) in out.iter_mut().zip(v) {
-            *o = qc::matrix_product(m, *v);
-        }
+        super::each(v, out, |v| qc::matrix_product(m, *v));
     }
     pub fn quat_to_matrix<T: F>(q: &[Q<T>], out: &mut [M<T>]) {
         for (o, q) in out.iter_mut().zip(q) {
@@ -380,34 +365,22 @@ pub mod qcore_impl {
         }
     }
     pub fn quat_to_euler_zyx<T: F>(q: &[Q<T>], out: &mut [V<T>]) {
-        for (o, q) in out.iter_mut().zip(q) {
-            *o = qc::to_euler_angles(Intrinsic, S::ZYX, ld(q));
-        }
+        super::each(q, out, |q| qc::to_euler_angles(Intrinsic, S::ZYX, ld(q)));
     }
     pub fn quat_to_euler_zyz<T: F>(q: &[Q<T>], out: &mut [V<T>]) {
-        for (o, q) in out.iter_mut().zip(q) {
-            *o = qc::to_euler_angles(Intrinsic, S::ZYZ, ld(q));
-        }
+        super::each(q, out, |q| qc::to_euler_angles(Intrinsic, S::ZYZ, ld(q)));
     }
     pub fn euler_to_quat_zyx<T: F>(a: &[V<T>], out: &mut [Q<T>]) {
-        for (o, a) in out.iter_mut().zip(a) {
-            *o = st(qc::from_euler_angles(Intrinsic, S::ZYX, *a));
-        }
+        super::each(a, out, |a| st(qc::from_euler_angles(Intrinsic, S::ZYX, *a)));
     }
     pub fn euler_to_quat_zyz<T: F>(a: &[V<T>], out: &mut [Q<T>]) {
-        for (o, a) in out.iter_mut().zip(a) {
-            *o = st(qc::from_euler_angles(Intrinsic, S::ZYZ, *a));
-        }
+        super::each(a, out, |a| st(qc::from_euler_angles(Intrinsic, S::ZYZ, *a)));
     }
     pub fn quat_to_rotvec<T: F>(q: &[Q<T>], out: &mut [V<T>]) {
-        for (o, q) in out.iter_mut().zip(q) {
-            *o = qc::to_rotation_vector(ld(q));
-        }
+        super::each(q, out, |q| qc::to_rotation_vector(ld(q)));
     }
     pub fn rotvec_to_quat<T: F>(r: &[V<T>], out: &mut [Q<T>]) {
-        for (o, r) in out.iter_mut().zip(r) {
-            *o = st(qc::from_rotation_vector(*r));
-        }
+        super::each(r, out, |r| st(qc::from_rotation_vector(*r)));
     }
     pub fn slerp<T: F>(a: &[Q<T>], b: &[Q<T>], t: &[T], out: &mut [Q<T>]) {
         for (((o, p), q), &t) in out.iter_mut().zip(a).zip(b).zip(t) {
@@ -420,21 +393,10 @@ pub mod qcore_impl {
         });
     }
     pub fn unflip<T: F>(q: &[Q<T>], out: &mut [Q<T>]) {
-        let Some(first) = q.first() else { return };
-        let mut prev = ld(first);
-        for (o, r) in out.iter_mut().zip(q) {
-            let mut x = ld(r);
-            if qc::dot(prev, x) < <T as Real>::ZERO {
-                x = qc::negate(x);
-            }
-            *o = st(x);
-            prev = x;
-        }
+        super::unflip_rows(q, out, ld, qc::dot, qc::negate, st);
     }
     pub fn normalize<T: F>(q: &[Q<T>], out: &mut [Q<T>]) {
-        for (o, q) in out.iter_mut().zip(q) {
-            *o = st(qc::normalize(ld(q)));
-        }
+        super::each(q, out, |q| st(qc::normalize(ld(q))));
     }
 }
 

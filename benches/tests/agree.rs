@@ -4,11 +4,21 @@
 use quat_benches::data::{
     angles, fractions, matrices, quats, resample_times, rotvecs, vecs, walk_quats,
 };
-use quat_benches::{Float, Q};
+use quat_benches::{Float, Named, Q};
 use quat_core::batch::{self, Order};
 use quat_core::EulerSeq;
 
 const N: usize = 37; // not a multiple of the uv lane counts
+
+/// The implementations of `list` other than `name`.
+fn without<F: Copy>(list: &Named<F>, name: &str) -> Named<F> {
+    list.iter().filter(|(n, _)| *n != name).copied().collect()
+}
+
+/// The implementation called `name` in `list`.
+fn named<F: Copy>(list: &Named<F>, name: &str) -> F {
+    list.iter().find(|(n, _)| *n == name).unwrap().1
+}
 
 fn tol<T: Float>() -> f64 {
     if T::NAME == "f32" {
@@ -114,22 +124,12 @@ fn agree<T: Float>() {
         }
     }
     let ang = angles::<T>(N, 5);
-    let zyx: Vec<_> = im
-        .euler_to_quat_zyx
-        .iter()
-        .filter(|(n, _)| *n != "uv")
-        .copied()
-        .collect();
+    let zyx = without(&im.euler_to_quat_zyx, "uv");
     check_q!(zyx, "euler_to_quat_zyx", |f, o| f(&ang, o));
     check_q!(im.euler_to_quat_zyz, "euler_to_quat_zyz", |f, o| f(&ang, o));
     // uv: yaw = a, pitch = b, roll = c is intrinsic YXZ with [-a, b, c].
     {
-        let uv = im
-            .euler_to_quat_zyx
-            .iter()
-            .find(|(n, _)| *n == "uv")
-            .unwrap()
-            .1;
+        let uv = named(&im.euler_to_quat_zyx, "uv");
         let mut got = vec![[T::ZERO; 4]; N];
         uv(&ang, &mut got);
         let flipped: Vec<_> = ang.iter().map(|a| [-a[0], a[1], a[2]]).collect();
@@ -167,17 +167,12 @@ fn agree<T: Float>() {
     let (times, queries) = resample_times(N + 1, N, 9);
     // quaternion-core's slerp falls back to an unnormalised lerp for dot > 0.9995 (steps of these
     // keys are 0.05 rad): up to 2e-5 off, so it is checked apart with that tolerance.
-    let no_qcore: Vec<_> = im
-        .resample
-        .iter()
-        .filter(|(n, _)| *n != "qcore")
-        .copied()
-        .collect();
+    let no_qcore = without(&im.resample, "qcore");
     check_q!(no_qcore, "resample", |f, o| f(&times, &keys, &queries, o));
     {
         let (mut want, mut got) = (vec![[T::ZERO; 4]; N], vec![[T::ZERO; 4]; N]);
         (im.resample[0].1)(&times, &keys, &queries, &mut want);
-        let qc = im.resample.iter().find(|(n, _)| *n == "qcore").unwrap().1;
+        let qc = named(&im.resample, "qcore");
         qc(&times, &keys, &queries, &mut got);
         for (x, y) in got.iter().zip(&want) {
             let e = (0..4)
