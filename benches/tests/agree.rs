@@ -195,11 +195,7 @@ fn agree<T: Float>() {
 }
 
 #[test]
-fn peers_agree_f32() {
+fn peers_agree() {
     agree::<f32>();
-}
-
-#[test]
-fn peers_agree_f64() {
     agree::<f64>();
 }

@@ -159,25 +159,9 @@ fn euler_rows_match_scalar<T: Real>() {
     });
 }
 
-#[test]
-fn algebra_f32() {
-    algebra_matches_scalar::<f32>();
-}
+typed_tests!(algebra_f32, algebra_f64 => algebra_matches_scalar);
 
-#[test]
-fn algebra_f64() {
-    algebra_matches_scalar::<f64>();
-}
-
-#[test]
-fn euler_rows_f32() {
-    euler_rows_match_scalar::<f32>();
-}
-
-#[test]
-fn euler_rows_f64() {
-    euler_rows_match_scalar::<f64>();
-}
+typed_tests!(euler_rows_f32, euler_rows_f64 => euler_rows_match_scalar);
 
 #[test]
 fn length_mismatch_is_an_error_and_writes_nothing() {

@@ -19,8 +19,10 @@ use common::*;
 use quat_core::batch::{self, BatchError, Order, SimdPath};
 use quat_core::{Mat3, Quat, Real};
 
-fn band_name(path: SimdPath, band: &str, order: Order) -> String {
-    format!("{band}, {path}, {order:?}")
+/// [`check_band_of`] for a band of a kernel on one path and order.
+fn band_check<T: Real>(path: SimdPath, band: &str, order: Order) -> impl Fn(&str, Vec<f64>, f64) {
+    let name = format!("{band}, {path}, {order:?}");
+    move |op, errs, bound| check_band_of::<T>(op, &name, errs, bound)
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -141,20 +143,15 @@ fn close<T: Real>(a: &[T], b: &[T], scale: f64, tol: f64) -> bool {
 /// For each length of `LENGTHS` (on `input[..n]`), then on `input` with the `odd` rows spread
 /// through it and one NaN row in the middle of a lane group: `batch` against `scalar` row by row
 /// with `agree`; the NaN row must give NaN everywhere.
-#[allow(clippy::too_many_arguments)] // a test helper: each argument is one aspect of a kernel
-fn check_rows<I: Copy, O: Copy + std::fmt::Debug>(
+fn check_rows<I: Copy, O: OutRow>(
     what: &str,
-    input: &[I],
-    odd: &[I],
-    nan_row: I,
-    fill: O,
+    (input, odd, nan_row): (&[I], &[I], I),
     batch: BatchFn<I, O>,
     scalar: &dyn Fn(&I) -> O,
     agree: &dyn Fn(&O, &O) -> bool,
-    all_nan: &dyn Fn(&O) -> bool,
 ) {
     let run = |inp: &[I]| {
-        let mut out = vec![fill; inp.len()];
+        let mut out = vec![O::fill(); inp.len()];
         batch(inp, &mut out).unwrap();
         out
     };
@@ -184,15 +181,48 @@ fn check_rows<I: Copy, O: Copy + std::fmt::Debug>(
             );
         }
         assert!(
-            all_nan(&out[nan_at]),
+            out[nan_at].all_nan(),
             "{what}: NaN row gave {:?}",
             out[nan_at]
         );
     }
 }
 
+/// The mixed quaternion rows and the odd ones, in `order`.
+fn quat_rows<T: Real>(order: Order) -> (Vec<[T; 4]>, Vec<[T; 4]>) {
+    (
+        rows(&mixed_quats::<T>(), order),
+        rows(&odd_quats::<T>(), order),
+    )
+}
+
 fn is_all_nan<T: Real>(a: &[T]) -> bool {
     a.iter().all(|x| x.is_nan())
+}
+
+/// An output row of a kernel under test: what the output starts as, and whether it is all NaN.
+trait OutRow: Copy + std::fmt::Debug {
+    fn fill() -> Self;
+    fn all_nan(&self) -> bool;
+}
+
+impl<T: Real, const N: usize> OutRow for [T; N] {
+    fn fill() -> Self {
+        [T::ZERO; N]
+    }
+    fn all_nan(&self) -> bool {
+        is_all_nan(self)
+    }
+}
+
+/// An axis and an angle.
+impl<T: Real> OutRow for ([T; 3], T) {
+    fn fill() -> Self {
+        ([T::ZERO; 3], T::ZERO)
+    }
+    fn all_nan(&self) -> bool {
+        is_all_nan(&self.0) && self.1.is_nan()
+    }
 }
 
 /// A length mismatch is refused and nothing is written.
@@ -223,7 +253,6 @@ fn check_mismatch<O: Copy + PartialEq + std::fmt::Debug>(
 // quat -> matrix, matrix -> quat, nearest.
 
 fn quat_to_matrix_suite<T: Real>() {
-    let ty = type_name::<T>();
     let bands = quat_bands::<T>(1);
     on_paths(|path| {
         for order in ORDERS {
@@ -238,21 +267,16 @@ fn quat_to_matrix_suite<T: Real>() {
                         errs.push(abs_err(m[k], &poly[k / 3][k % 3]));
                     }
                 }
-                let name = band_name(path, band, order);
-                check_band("batch quat_to_matrix (per element)", &name, ty, errs, 2.0);
+                let check = band_check::<T>(path, band, order);
+                check("batch quat_to_matrix (per element)", errs, 2.0);
             }
-            let q = rows(&mixed_quats::<T>(), order);
-            let odd = rows(&odd_quats::<T>(), order);
+            let (q, odd) = quat_rows::<T>(order);
             check_rows(
                 "quat_to_matrix",
-                &q,
-                &odd,
-                [T::NAN, T::ONE, T::ZERO, T::ZERO],
-                [T::ZERO; 9],
+                (&q, &odd, [T::NAN, T::ONE, T::ZERO, T::ZERO]),
                 &|i, o| batch::quat_to_matrix(i, order, o),
                 &|r| flat(&order.load(r).to_matrix()),
                 &|a, b| all_same(a, b),
-                &|m| is_all_nan(m),
             );
             let nine = vec![[T::ONE; 4]; 9];
             check_mismatch("quat_to_matrix", [T::ZERO; 9], "out", &|o| {
@@ -349,7 +373,6 @@ fn mixed_matrices<T: Real>() -> Vec<[T; 9]> {
 }
 
 fn matrix_to_quat_suite<T: Real>() {
-    let ty = type_name::<T>();
     let bands = matrix_bands::<T>(2);
     let noisy = noisy_bands::<T>(3);
     on_paths(|path| {
@@ -372,10 +395,10 @@ fn matrix_to_quat_suite<T: Real>() {
                     norms.push(norm_err(q));
                     nerrs.push(rot_err(qn, r));
                 }
-                let name = band_name(path, band, order);
-                check_band("batch matrix_to_quat", &name, ty, errs, 2.0);
-                check_band("batch matrix_to_quat |norm - 1|", &name, ty, norms, 2.0);
-                check_band("batch matrix_to_quat_nearest", &name, ty, nerrs, 10.0);
+                let check = band_check::<T>(path, band, order);
+                check("batch matrix_to_quat", errs, 2.0);
+                check("batch matrix_to_quat |norm - 1|", norms, 2.0);
+                check("batch matrix_to_quat_nearest", nerrs, 10.0);
             }
             for (band, ms, refs) in &noisy {
                 let mut near = vec![[T::ZERO; 4]; ms.len()];
@@ -384,8 +407,8 @@ fn matrix_to_quat_suite<T: Real>() {
                     .iter()
                     .zip(refs)
                     .map(|(n, r)| rot_err(order.load(n), r));
-                let name = band_name(path, band, order);
-                check_band("batch matrix_to_quat_nearest", &name, ty, errs, 10.0);
+                let check = band_check::<T>(path, band, order);
+                check("batch matrix_to_quat_nearest", errs.collect(), 10.0);
             }
             let ms = mixed_matrices::<T>();
             let odd = odd_matrices::<T>();
@@ -393,25 +416,17 @@ fn matrix_to_quat_suite<T: Real>() {
             nan_m[5] = T::NAN;
             check_rows(
                 "matrix_to_quat",
-                &ms,
-                &odd,
-                nan_m,
-                [T::ZERO; 4],
+                (&ms, &odd, nan_m),
                 &|i, o| batch::matrix_to_quat(i, o, order),
                 &|m| order.store(Quat::from_matrix(&mat3(m))),
                 &|a, b| all_same(a, b),
-                &|q| is_all_nan(q),
             );
             check_rows(
                 "matrix_to_quat_nearest",
-                &ms,
-                &odd,
-                nan_m,
-                [T::ZERO; 4],
+                (&ms, &odd, nan_m),
                 &|i, o| batch::matrix_to_quat_nearest(i, o, order),
                 &|m| order.store(Quat::from_matrix_nearest(&mat3(m))),
                 &|a, b| all_same(a, b),
-                &|q| is_all_nan(q),
             );
             let nine = vec![[T::ONE; 9]; 9];
             check_mismatch("matrix_to_quat", [T::ZERO; 4], "out", &|o| {
@@ -463,22 +478,6 @@ fn rotvec_bands<T: Real>(seed: u64) -> Vec<(&'static str, Vec<[T; 3]>)> {
         .collect()
 }
 
-/// The Hp `exp` of a rounded rotation vector.
-fn h_from_rotvec<T: Real>(r: [T; 3]) -> (HQ, f64) {
-    let hr = hv(r);
-    let t = vnorm(&hr);
-    let half = &t * &hp(0.5);
-    let k = if t.is_zero() {
-        hp(0.5)
-    } else {
-        &half.sin() / &t
-    };
-    (
-        [half.cos(), &hr[0] * &k, &hr[1] * &k, &hr[2] * &k],
-        t.to_f64(),
-    )
-}
-
 fn rotvec_suite<T: Real>() {
     let ty = type_name::<T>();
     let qbands = quat_bands::<T>(4);
@@ -490,8 +489,8 @@ fn rotvec_suite<T: Real>() {
                 let mut out = vec![[T::ZERO; 3]; qs.len()];
                 batch::quat_to_rotvec(&rows(qs, order), order, &mut out).unwrap();
                 let errs = out.iter().zip(qs).map(|(r, q)| rotvec_err(*r, *q));
-                let name = band_name(path, band, order);
-                check_band("batch quat_to_rotvec (relative)", &name, ty, errs, 2.0);
+                let check = band_check::<T>(path, band, order);
+                check("batch quat_to_rotvec (relative)", errs.collect(), 2.0);
             }
             for (band, rs) in &rbands {
                 let mut out = vec![[T::ZERO; 4]; rs.len()];
@@ -503,14 +502,13 @@ fn rotvec_suite<T: Real>() {
                     errs.push(rot_angle(q, &reference) / t.max(f64::MIN_POSITIVE) / eps::<T>());
                     norms.push(norm_err(q));
                 }
-                let name = band_name(path, band, order);
-                check_band("batch rotvec_to_quat (relative)", &name, ty, errs, 2.0);
-                check_band("batch rotvec_to_quat |norm - 1|", &name, ty, norms, 2.0);
+                let check = band_check::<T>(path, band, order);
+                check("batch rotvec_to_quat (relative)", errs, 2.0);
+                check("batch rotvec_to_quat |norm - 1|", norms, 2.0);
             }
 
             // Agreement with the scalar: within 2 + 2 eps relative to the vector's length.
-            let q = rows(&mixed_quats::<T>(), order);
-            let odd = rows(&odd_quats::<T>(), order);
+            let (q, odd) = quat_rows::<T>(order);
             let agree_rv = |a: &[T; 3], b: &[T; 3]| {
                 let len = b
                     .iter()
@@ -521,14 +519,10 @@ fn rotvec_suite<T: Real>() {
             };
             check_rows(
                 "quat_to_rotvec",
-                &q,
-                &odd,
-                [T::ONE, T::ZERO, T::NAN, T::ZERO],
-                [T::ZERO; 3],
+                (&q, &odd, [T::ONE, T::ZERO, T::NAN, T::ZERO]),
                 &|i, o| batch::quat_to_rotvec(i, order, o),
                 &|r| order.load(r).to_rotvec(),
                 &agree_rv,
-                &|v| is_all_nan(v),
             );
             let rs: Vec<[T; 3]> = q
                 .iter()
@@ -547,14 +541,10 @@ fn rotvec_suite<T: Real>() {
             ];
             check_rows(
                 "rotvec_to_quat",
-                &rs,
-                &odd_r,
-                nan3(),
-                [T::ZERO; 4],
+                (&rs, &odd_r, nan3()),
                 &|i, o| batch::rotvec_to_quat(i, o, order),
                 &|r| order.store(Quat::from_rotvec(*r)),
                 &|a, b| close(a, b, 1.0, 4.0),
-                &|q| is_all_nan(q),
             );
             let nine4 = vec![[T::ONE; 4]; 9];
             let nine3 = vec![[T::ONE; 3]; 9];
@@ -613,14 +603,8 @@ fn axis_angle_suite<T: Real>() {
                         rel_err(*t, &(&hp(2.0) * &vn.atan2(&h[0])))
                     });
                 }
-                let name = band_name(path, band, order);
-                check_band(
-                    "batch quat_to_axis_angle angle (relative)",
-                    &name,
-                    ty,
-                    errs,
-                    2.0,
-                );
+                let check = band_check::<T>(path, band, order);
+                check("batch quat_to_axis_angle angle (relative)", errs, 2.0);
             }
             for (band, axes, angles) in &abands {
                 let mut out = vec![[T::ZERO; 4]; axes.len()];
@@ -643,27 +627,21 @@ fn axis_angle_suite<T: Real>() {
                     norms.push(norm_err(q));
                     scalar.push(rot_angle(qs, &reference) / rel);
                 }
-                let name = band_name(path, band, order);
-                check_band("batch axis_angle_to_quat (relative)", &name, ty, errs, 2.0);
-                check_band("batch axis_angle_to_quat (absolute)", &name, ty, abs, 3.0);
-                check_band(
+                let check = band_check::<T>(path, band, order);
+                check("batch axis_angle_to_quat (relative)", errs, 2.0);
+                check("batch axis_angle_to_quat (absolute)", abs, 3.0);
+                check(
                     "scalar from_axis_angle (relative, same inputs)",
-                    &name,
-                    ty,
                     scalar,
                     2.0,
                 );
-                check_band("batch axis_angle_to_quat |norm - 1|", &name, ty, norms, 2.0);
+                check("batch axis_angle_to_quat |norm - 1|", norms, 2.0);
             }
 
-            let q = rows(&mixed_quats::<T>(), order);
-            let odd = rows(&odd_quats::<T>(), order);
+            let (q, odd) = quat_rows::<T>(order);
             check_rows(
                 "quat_to_axis_angle",
-                &q,
-                &odd,
-                [T::ONE, T::ZERO, T::ZERO, T::NAN],
-                ([T::ZERO; 3], T::ZERO),
+                (&q, &odd, [T::ONE, T::ZERO, T::ZERO, T::NAN]),
                 &|i, o| {
                     let (mut a, mut t) = (vec![[T::ZERO; 3]; i.len()], vec![T::ZERO; i.len()]);
                     let r = batch::quat_to_axis_angle(i, order, &mut a, &mut t);
@@ -674,7 +652,6 @@ fn axis_angle_suite<T: Real>() {
                 },
                 &|r| order.load(r).to_axis_angle(),
                 &|a, b| all_same(&a.0, &b.0) && close(&[a.1], &[b.1], b.1.to_f64().abs(), 4.0),
-                &|(a, t)| is_all_nan(a) && t.is_nan(),
             );
             let aa: Vec<([T; 3], T)> = q.iter().map(|r| order.load(r).to_axis_angle()).collect();
             let big = T::MAX.sqrt() * T::from_f64(4.0);
@@ -691,17 +668,13 @@ fn axis_angle_suite<T: Real>() {
             ];
             check_rows(
                 "axis_angle_to_quat",
-                &aa,
-                &odd_aa,
-                (one, T::NAN),
-                [T::ZERO; 4],
+                (&aa, &odd_aa, (one, T::NAN)),
                 &|i, o| {
                     let (a, t): (Vec<[T; 3]>, Vec<T>) = i.iter().copied().unzip();
                     batch::axis_angle_to_quat(&a, &t, o, order)
                 },
                 &|(a, t)| order.store(Quat::from_axis_angle(*a, *t)),
                 &|a, b| close(a, b, 1.0, 3.0),
-                &|q| is_all_nan(q),
             );
             let nine4 = vec![[T::ONE; 4]; 9];
             let nine3 = vec![[T::ONE; 3]; 9];
@@ -735,7 +708,6 @@ fn axis_angle_suite<T: Real>() {
 // MRP.
 
 fn mrp_suite<T: Real>() {
-    let ty = type_name::<T>();
     let qbands = quat_bands::<T>(8);
     on_paths(|path| {
         for order in ORDERS {
@@ -761,28 +733,17 @@ fn mrp_suite<T: Real>() {
                     let reference = hmrp_to_quat(&hpv);
                     from_errs.push(rot_err(g, &reference).max(norm_err(g)));
                 }
-                let name = band_name(path, band, order);
-                check_band(
-                    "batch quat_to_mrp (relative to |p|)",
-                    &name,
-                    ty,
-                    to_errs,
-                    2.0,
-                );
-                check_band("batch mrp_to_quat", &name, ty, from_errs, 2.0);
+                let check = band_check::<T>(path, band, order);
+                check("batch quat_to_mrp (relative to |p|)", to_errs, 2.0);
+                check("batch mrp_to_quat", from_errs, 2.0);
             }
-            let q = rows(&mixed_quats::<T>(), order);
-            let odd = rows(&odd_quats::<T>(), order);
+            let (q, odd) = quat_rows::<T>(order);
             check_rows(
                 "quat_to_mrp",
-                &q,
-                &odd,
-                [T::NAN, T::ZERO, T::ZERO, T::ZERO],
-                [T::ZERO; 3],
+                (&q, &odd, [T::NAN, T::ZERO, T::ZERO, T::ZERO]),
                 &|i, o| batch::quat_to_mrp(i, order, o),
                 &|r| order.load(r).to_mrp(),
                 &|a, b| all_same(a, b),
-                &|v| is_all_nan(v),
             );
             // MRP sets and their shadows (|p| >= 1), and rows for the scaled path.
             let ps: Vec<[T; 3]> = q
@@ -807,14 +768,10 @@ fn mrp_suite<T: Real>() {
             ];
             check_rows(
                 "mrp_to_quat",
-                &ps,
-                &odd_p,
-                nan3(),
-                [T::ZERO; 4],
+                (&ps, &odd_p, nan3()),
                 &|i, o| batch::mrp_to_quat(i, o, order),
                 &|p| order.store(Quat::from_mrp(*p)),
                 &|a, b| all_same(a, b),
-                &|q| is_all_nan(q),
             );
             let nine4 = vec![[T::ONE; 4]; 9];
             let nine3 = vec![[T::ONE; 3]; 9];
@@ -828,43 +785,8 @@ fn mrp_suite<T: Real>() {
     });
 }
 
-#[test]
-fn quat_to_matrix_f32() {
-    quat_to_matrix_suite::<f32>();
-}
-#[test]
-fn quat_to_matrix_f64() {
-    quat_to_matrix_suite::<f64>();
-}
-#[test]
-fn matrix_to_quat_f32() {
-    matrix_to_quat_suite::<f32>();
-}
-#[test]
-fn matrix_to_quat_f64() {
-    matrix_to_quat_suite::<f64>();
-}
-#[test]
-fn rotvec_f32() {
-    rotvec_suite::<f32>();
-}
-#[test]
-fn rotvec_f64() {
-    rotvec_suite::<f64>();
-}
-#[test]
-fn axis_angle_f32() {
-    axis_angle_suite::<f32>();
-}
-#[test]
-fn axis_angle_f64() {
-    axis_angle_suite::<f64>();
-}
-#[test]
-fn mrp_f32() {
-    mrp_suite::<f32>();
-}
-#[test]
-fn mrp_f64() {
-    mrp_suite::<f64>();
-}
+typed_tests!(quat_to_matrix_f32, quat_to_matrix_f64 => quat_to_matrix_suite);
+typed_tests!(matrix_to_quat_f32, matrix_to_quat_f64 => matrix_to_quat_suite);
+typed_tests!(rotvec_f32, rotvec_f64 => rotvec_suite);
+typed_tests!(axis_angle_f32, axis_angle_f64 => axis_angle_suite);
+typed_tests!(mrp_f32, mrp_f64 => mrp_suite);

@@ -133,15 +133,7 @@ fn slerp_accuracy<T: Real>() {
     });
 }
 
-#[test]
-fn slerp_accuracy_f32() {
-    slerp_accuracy::<f32>();
-}
-
-#[test]
-fn slerp_accuracy_f64() {
-    slerp_accuracy::<f64>();
-}
+typed_tests!(slerp_accuracy_f32, slerp_accuracy_f64 => slerp_accuracy);
 
 /// Lengths with lane remainders, NaN / zero / infinite rows and huge `t` in the middle of a group:
 /// only those rows are NaN (or extrapolated as the scalar does), the rest as the scalar.
@@ -191,15 +183,7 @@ fn slerp_edges<T: Real>() {
     });
 }
 
-#[test]
-fn slerp_edges_f32() {
-    slerp_edges::<f32>();
-}
-
-#[test]
-fn slerp_edges_f64() {
-    slerp_edges::<f64>();
-}
+typed_tests!(slerp_edges_f32, slerp_edges_f64 => slerp_edges);
 
 #[test]
 fn slerp_length_mismatch() {
@@ -353,15 +337,7 @@ fn resample_vs_naive<T: Real>() {
     });
 }
 
-#[test]
-fn resample_vs_naive_f32() {
-    resample_vs_naive::<f32>();
-}
-
-#[test]
-fn resample_vs_naive_f64() {
-    resample_vs_naive::<f64>();
-}
+typed_tests!(resample_vs_naive_f32, resample_vs_naive_f64 => resample_vs_naive);
 
 #[test]
 fn resample_duplicates_take_the_later_key() {
@@ -526,15 +502,7 @@ fn unflip_chunks<T: Real>() {
     });
 }
 
-#[test]
-fn unflip_chunked_equals_whole_f32() {
-    unflip_chunks::<f32>();
-}
-
-#[test]
-fn unflip_chunked_equals_whole_f64() {
-    unflip_chunks::<f64>();
-}
+typed_tests!(unflip_chunked_equals_whole_f32, unflip_chunked_equals_whole_f64 => unflip_chunks);
 
 #[test]
 fn unflip_state_and_errors() {
@@ -648,15 +616,7 @@ fn validity_rows<T: Real>() {
     });
 }
 
-#[test]
-fn validity_f32() {
-    validity_rows::<f32>();
-}
-
-#[test]
-fn validity_f64() {
-    validity_rows::<f64>();
-}
+typed_tests!(validity_f32, validity_f64 => validity_rows);
 
 #[test]
 fn validity_length_mismatch() {

@@ -90,15 +90,7 @@ fn checked_suite<T: Real>() {
     });
 }
 
-#[test]
-fn checked_rows_equal_the_scalar_functions_f32() {
-    checked_suite::<f32>();
-}
-
-#[test]
-fn checked_rows_equal_the_scalar_functions_f64() {
-    checked_suite::<f64>();
-}
+typed_tests!(checked_rows_equal_the_scalar_functions_f32, checked_rows_equal_the_scalar_functions_f64 => checked_suite);
 
 #[test]
 fn checked_length_mismatch_writes_nothing() {

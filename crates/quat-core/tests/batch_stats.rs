@@ -174,22 +174,6 @@ fn check_angle_between<T: Real>() {
     });
 }
 
-#[test]
-fn mean_matches_scalar_f64() {
-    check_mean::<f64>();
-}
+typed_tests!(mean_matches_scalar_f32, mean_matches_scalar_f64 => check_mean);
 
-#[test]
-fn mean_matches_scalar_f32() {
-    check_mean::<f32>();
-}
-
-#[test]
-fn angle_between_matches_scalar_f64() {
-    check_angle_between::<f64>();
-}
-
-#[test]
-fn angle_between_matches_scalar_f32() {
-    check_angle_between::<f32>();
-}
+typed_tests!(angle_between_matches_scalar_f32, angle_between_matches_scalar_f64 => check_angle_between);

@@ -10,27 +10,15 @@ fn from_rotvec_band<T: Real>() {
         let mut norms = vec![];
         for &a in &angles {
             let axis = rng.unit_vec3();
-            let r: [T; 3] = [
-                T::from_f64(axis[0] * a),
-                T::from_f64(axis[1] * a),
-                T::from_f64(axis[2] * a),
-            ];
-            let hr = hv(r);
-            let t = (&(&(&hr[0] * &hr[0]) + &(&hr[1] * &hr[1])) + &(&hr[2] * &hr[2])).sqrt();
-            let half = &t * &hp(0.5);
-            let k = if t.is_zero() {
-                hp(0.5)
-            } else {
-                &half.sin() / &t
-            };
-            let reference = [half.cos(), &hr[0] * &k, &hr[1] * &k, &hr[2] * &k];
+            let r = scaled_t::<T>(axis, a);
+            let (reference, t) = h_from_rotvec(r);
             let q = Quat::from_rotvec(r);
             // Relative to the angle, as the contract states; the angle 0 must give the identity.
-            errs.push(rot_angle(q, &reference) / t.to_f64().max(f64::MIN_POSITIVE) / eps::<T>());
+            errs.push(rot_angle(q, &reference) / t.max(f64::MIN_POSITIVE) / eps::<T>());
             norms.push(norm_err(q));
         }
-        check_band("from_rotvec (relative)", band, type_name::<T>(), errs, 2.0);
-        check_band("from_rotvec |norm - 1|", band, type_name::<T>(), norms, 2.0);
+        check_band_of::<T>("from_rotvec (relative)", band, errs, 2.0);
+        check_band_of::<T>("from_rotvec |norm - 1|", band, norms, 2.0);
     }
 }
 
@@ -62,7 +50,7 @@ fn to_rotvec_band<T: Real>() {
                 errs.push(err);
             }
         }
-        check_band("to_rotvec (relative)", band, type_name::<T>(), errs, 2.0);
+        check_band_of::<T>("to_rotvec (relative)", band, errs, 2.0);
     }
 }
 
@@ -78,14 +66,8 @@ fn compose_band<T: Real>() {
         errs.push(rot_err(r, &reference));
         norms.push((&hnorm(&hq(r)) - &hnorm(&reference)).abs().to_f64() / eps::<T>());
     }
-    check_band("compose", "uniform", type_name::<T>(), errs, 2.0);
-    check_band(
-        "compose |norm| change",
-        "uniform",
-        type_name::<T>(),
-        norms,
-        2.0,
-    );
+    check_band_of::<T>("compose", "uniform", errs, 2.0);
+    check_band_of::<T>("compose |norm| change", "uniform", norms, 2.0);
 }
 
 fn rotate_band<T: Real>() {
@@ -97,26 +79,14 @@ fn rotate_band<T: Real>() {
         let v = [T::from_f64(v0[0]), T::from_f64(v0[1]), T::from_f64(v0[2])];
         let h = hq(q);
         let n2 = &(&(&(&h[0] * &h[0]) + &(&h[1] * &h[1])) + &(&h[2] * &h[2])) + &(&h[3] * &h[3]);
-        let hvq = [
-            hp(0.0),
-            hp(v[0].to_f64()),
-            hp(v[1].to_f64()),
-            hp(v[2].to_f64()),
-        ];
         // Reference: R(q/|q|) v = q v q* / |q|^2, exact on the rounded q.
-        let r = hmul(&hmul(&h, &hvq), &hconj(&h));
+        let r = hsandwich(&h, v);
         let got = q.rotate(v);
         for i in 0..3 {
             errs.push(abs_err(got[i], &(&r[i + 1] / &n2)));
         }
     }
-    check_band(
-        "rotate vector (abs, |v| = 1)",
-        "uniform",
-        type_name::<T>(),
-        errs,
-        3.0,
-    );
+    check_band_of::<T>("rotate vector (abs, |v| = 1)", "uniform", errs, 3.0);
 }
 
 fn angle_between_band<T: Real>() {
@@ -173,25 +143,13 @@ fn rotate_by_one_band<T: Real>() {
         let mut out = vec![[T::ZERO; 3]; v.len()];
         quat_core::batch::rotate_by_one(q, &v, &mut out).unwrap();
         for (v, got) in v.iter().zip(&out) {
-            let hvq = [
-                hp(0.0),
-                hp(v[0].to_f64()),
-                hp(v[1].to_f64()),
-                hp(v[2].to_f64()),
-            ];
-            let r = hmul(&hmul(&h, &hvq), &hconj(&h));
+            let r = hsandwich(&h, *v);
             for i in 0..3 {
                 errs.push(abs_err(got[i], &(&r[i + 1] / &n2)));
             }
         }
     }
-    check_band(
-        "batch rotate_by_one (abs, |v| = 1)",
-        "uniform",
-        type_name::<T>(),
-        errs,
-        3.0,
-    );
+    check_band_of::<T>("batch rotate_by_one (abs, |v| = 1)", "uniform", errs, 3.0);
 }
 
 #[test]

@@ -148,7 +148,7 @@ impl Band {
             self.bound,
             self.worst.1
         );
-        check_band(&self.op, self.band, type_name::<T>(), self.errs, self.bound);
+        check_band_of::<T>(&self.op, self.band, self.errs, self.bound);
     }
 }
 
@@ -209,6 +209,14 @@ impl Impl {
     }
 }
 
+/// Rows per band: `EULER_N` from the environment, 60 by default.
+fn euler_n() -> usize {
+    std::env::var("EULER_N")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(60)
+}
+
 fn round3<T: Real>(a: [f64; 3]) -> [T; 3] {
     [T::from_f64(a[0]), T::from_f64(a[1]), T::from_f64(a[2])]
 }
@@ -216,10 +224,7 @@ fn round3<T: Real>(a: [f64; 3]) -> [T; 3] {
 fn from_euler_bands<T: Real>(imp: Impl) {
     let mut rng = Rng::new(31);
     let pi = std::f64::consts::PI;
-    let n: usize = std::env::var("EULER_N")
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(60);
+    let n = euler_n();
     let op = imp.label("from_euler");
     // 2.5, not the contract's 2: the f64 tail (see ACCURACY.md); f32 works in f64 (near 0.7).
     let bound = 2.5;
@@ -291,10 +296,7 @@ fn assert_ranges<T: Real>(a: [T; 3], seq: EulerSeq) {
 fn to_euler_bands<T: Real>(imp: Impl) {
     let mut rng = Rng::new(32);
     let pi = std::f64::consts::PI;
-    let n: usize = std::env::var("EULER_N")
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(60);
+    let n = euler_n();
     let names = [
         "uniform",
         "near identity",
@@ -367,19 +369,15 @@ fn to_euler_bands<T: Real>(imp: Impl) {
     }
 }
 
-#[test]
-fn euler_from_f32() {
-    Impl::all().into_iter().for_each(from_euler_bands::<f32>);
+/// [`from_euler_bands`] of every implementation.
+fn from_euler_all<T: Real>() {
+    Impl::all().into_iter().for_each(from_euler_bands::<T>);
 }
-#[test]
-fn euler_from_f64() {
-    Impl::all().into_iter().for_each(from_euler_bands::<f64>);
+
+/// [`to_euler_bands`] of every implementation.
+fn to_euler_all<T: Real>() {
+    Impl::all().into_iter().for_each(to_euler_bands::<T>);
 }
-#[test]
-fn euler_to_f32() {
-    Impl::all().into_iter().for_each(to_euler_bands::<f32>);
-}
-#[test]
-fn euler_to_f64() {
-    Impl::all().into_iter().for_each(to_euler_bands::<f64>);
-}
+
+typed_tests!(euler_from_f32, euler_from_f64 => from_euler_all);
+typed_tests!(euler_to_f32, euler_to_f64 => to_euler_all);

@@ -292,16 +292,10 @@ fn arc_bands<T: Real>() {
         let g = Quat::from_rotation_arc(a, b);
         // In high precision: R(g) a = g a g* / |g|^2 must be -a, and w exactly 0.
         let h = hq(g);
-        let ha = [
-            hp(0.0),
-            hp(a[0].to_f64()),
-            hp(a[1].to_f64()),
-            hp(a[2].to_f64()),
-        ];
-        let r = hmul(&hmul(&h, &ha), &hconj(&h));
+        let r = hsandwich(&h, a);
         let n2 = &hnorm(&h) * &hnorm(&h);
         let d = (1..4)
-            .map(|i| (&(&r[i] / &n2) + &ha[i]).abs().to_f64())
+            .map(|i| (&(&r[i] / &n2) + &hp(a[i - 1].to_f64())).abs().to_f64())
             .fold(0.0, f64::max);
         let w_err = if g.w == T::ZERO { 0.0 } else { f64::INFINITY };
         errs.push((d / eps::<T>()).max(w_err));

@@ -181,13 +181,9 @@ fn rodrigues_band<T: Real>() {
             ];
             let exact = h_rot(&hq0);
             let m = rotation_matrix_from_axis_angle(axis, angle);
-            let r: [T; 3] = [
-                T::from_f64(u[0] * a),
-                T::from_f64(u[1] * a),
-                T::from_f64(u[2] * a),
-            ];
+            let r = scaled_t::<T>(u, a);
             let hr = hv(r);
-            let t = (&(&(&hr[0] * &hr[0]) + &(&hr[1] * &hr[1])) + &(&hr[2] * &hr[2])).sqrt();
+            let t = vnorm(&hr);
             let exact_rv = if t.is_zero() {
                 h_rot(&[hp(1.0), hp(0.0), hp(0.0), hp(0.0)])
             } else {
@@ -221,30 +217,9 @@ fn rodrigues_band<T: Real>() {
     }
 }
 
-#[test]
-fn to_matrix_f32() {
-    to_matrix_band::<f32>();
-}
-#[test]
-fn to_matrix_f64() {
-    to_matrix_band::<f64>();
-}
-#[test]
-fn from_matrix_f32() {
-    from_matrix_band::<f32>();
-}
-#[test]
-fn from_matrix_f64() {
-    from_matrix_band::<f64>();
-}
-#[test]
-fn from_matrix_nearest_f32() {
-    nearest_noise_band::<f32>();
-}
-#[test]
-fn from_matrix_nearest_f64() {
-    nearest_noise_band::<f64>();
-}
+typed_tests!(to_matrix_f32, to_matrix_f64 => to_matrix_band);
+typed_tests!(from_matrix_f32, from_matrix_f64 => from_matrix_band);
+typed_tests!(from_matrix_nearest_f32, from_matrix_nearest_f64 => nearest_noise_band);
 #[test]
 fn rodrigues() {
     rodrigues_band::<f32>();

@@ -94,6 +94,16 @@ pub fn special_axes() -> Vec<[f64; 3]> {
     ]
 }
 
+/// [`check_band`] for the float type `T`.
+pub fn check_band_of<T: Real>(
+    op: &str,
+    band: &str,
+    errors: impl IntoIterator<Item = f64>,
+    bound: f64,
+) {
+    check_band(op, band, type_name::<T>(), errors, bound)
+}
+
 /// Records the maximum error of one operation in one band and asserts it against the bound.
 /// Prints a row of the accuracy table (`--nocapture` shows it).
 pub fn check_band(
@@ -146,6 +156,59 @@ pub fn hdot(a: &HQ, b: &HQ) -> Hp {
 
 pub fn hunit(a: &HQ) -> HQ {
     hscale(a, &(&hp(1.0) / &hnorm(a)))
+}
+
+/// `#[test]` functions that run a generic check at f32 and at f64:
+/// `typed_tests!(name_f32, name_f64 => check);`. A test that has no such pair leaves it and its
+/// re-export unused.
+#[allow(unused_macros)]
+macro_rules! typed_tests {
+    ($f32:ident, $f64:ident => $check:ident) => {
+        #[test]
+        fn $f32() {
+            $check::<f32>();
+        }
+
+        #[test]
+        fn $f64() {
+            $check::<f64>();
+        }
+    };
+}
+#[allow(unused_imports)]
+pub(crate) use typed_tests;
+
+/// `axis * a` rounded to `T`: a rotation vector of angle `a` (for a unit `axis`).
+pub fn scaled_t<T: Real>(axis: [f64; 3], a: f64) -> [T; 3] {
+    axis.map(|x| T::from_f64(x * a))
+}
+
+/// The Hp `exp` of a rounded rotation vector.
+pub fn h_from_rotvec<T: Real>(r: [T; 3]) -> (HQ, f64) {
+    let hr = hv(r);
+    let t = vnorm(&hr);
+    let half = &t * &hp(0.5);
+    let k = if t.is_zero() {
+        hp(0.5)
+    } else {
+        &half.sin() / &t
+    };
+    (
+        [half.cos(), &hr[0] * &k, &hr[1] * &k, &hr[2] * &k],
+        t.to_f64(),
+    )
+}
+
+/// `h v h*` in high precision, `v` as a pure quaternion: the rotation of `v` by `h` scaled by
+/// `|h|^2`.
+pub fn hsandwich<T: Real>(h: &HQ, v: [T; 3]) -> HQ {
+    let hv = [
+        hp(0.0),
+        hp(v[0].to_f64()),
+        hp(v[1].to_f64()),
+        hp(v[2].to_f64()),
+    ];
+    hmul(&hmul(h, &hv), &hconj(h))
 }
 
 /// `|v|` of a high-precision vector.
