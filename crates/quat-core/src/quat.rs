@@ -187,20 +187,18 @@ impl<T: Real> Quat<T> {
     /// correctly rounded.
     #[inline(never)]
     fn rescaled(self) -> Option<Self> {
+        self.largest_component().map(|m| self / m)
+    }
+
+    /// The largest absolute value of the components, the divisor that rescales `q` to a norm in
+    /// `[1, 2]`; `None` when `q` is zero, NaN or infinite.
+    #[inline]
+    pub(crate) fn largest_component(self) -> Option<T> {
         if !self.is_finite() {
             return None;
         }
-        let m = self
-            .w
-            .abs()
-            .max(self.x.abs())
-            .max(self.y.abs())
-            .max(self.z.abs());
-        if m == T::ZERO {
-            None
-        } else {
-            Some(self / m)
-        }
+        let m = (self.w.abs().max(self.x.abs())).max(self.y.abs().max(self.z.abs()));
+        (m != T::ZERO).then_some(m)
     }
 
     /// The multiplicative inverse `q* / |q|^2` (for a unit quaternion, equal to the conjugate).
@@ -356,10 +354,9 @@ impl<T: Real> Quat<T> {
     }
 
     /// The rotation angle, in `[0, pi]`: `2 atan2(|v|, |w|)`. Relative error within 2 eps for every
-    /// angle (no `acos`). The ratio does not depend on the norm, so nothing is normalised (a
-    /// quaternion far from unit size is scaled by a power of two, exactly), and the `atan2` is the
-    /// batch kernels' branch-free polynomial, so that `batch::angle` gives these bits. A zero or
-    /// non-finite quaternion gives NaN.
+    /// angle (no `acos`). Nothing is normalised (the ratio does not depend on the norm), and the
+    /// `atan2` is the batch kernels' polynomial: `batch::angle` gives these bits. NaN for zero or
+    /// non-finite input.
     ///
     /// ```
     /// use quat_core::Quat;
@@ -372,14 +369,7 @@ impl<T: Real> Quat<T> {
         let Some([w, x, y, z]) = self.exact_scale() else {
             return T::NAN;
         };
-        let s = x * x + y * y + z * z;
-        // Below this some squares underflow (a vector part under ~1e-150 in f64).
-        let n = if s >= T::MIN_POSITIVE / T::EPSILON || s == T::ZERO {
-            s.sqrt()
-        } else {
-            vec3::scaled_norm(&[x, y, z])
-        };
-        wedge_angle(n, w)
+        wedge_angle(vec3::norm_of_squares(x * x + y * y + z * z, &[x, y, z]), w)
     }
 
     /// The angle of the rotation that takes `self` to `other`, in `[0, pi]`, treating `q` and `-q`
@@ -406,14 +396,8 @@ impl<T: Real> Quat<T> {
             return T::NAN;
         };
         let (w, d) = wedge_dot(a, b);
-        let ww = wedge_norm2(&w);
-        // Below this some squares underflow (or all do, for angles under ~1e-150 in f64).
-        let n = if ww >= T::MIN_POSITIVE / T::EPSILON {
-            ww.sqrt()
-        } else {
-            vec3::scaled_norm(&w)
-        };
-        wedge_angle(n, d)
+        // Some squares underflow for angles under ~1e-150 in f64.
+        wedge_angle(vec3::norm_of_squares(wedge_norm2(&w), &w), d)
     }
 
     /// The components as `[w, x, y, z]`, multiplied by a power of two (exactly) when `|q|^2` is

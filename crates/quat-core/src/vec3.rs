@@ -35,6 +35,17 @@ pub fn norm<T: Real>(a: Vec3<T>) -> T {
     }
 }
 
+/// `sqrt(s)` for `s` the sum of the squares of `a`, or [`scaled_norm`] of `a` where those squares
+/// may have underflowed (`s` below `MIN_POSITIVE / EPSILON` but not zero).
+#[inline(always)]
+pub(crate) fn norm_of_squares<T: Real>(s: T, a: &[T]) -> T {
+    if s >= T::MIN_POSITIVE / T::EPSILON || s == T::ZERO {
+        s.sqrt()
+    } else {
+        scaled_norm(a)
+    }
+}
+
 /// `sqrt(sum a_i^2)` computed as `m sqrt(sum (a_i/m)^2)` with `m = max |a_i|`: the slow path for
 /// tiny, huge or non-finite components.
 #[inline(never)]

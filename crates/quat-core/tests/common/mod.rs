@@ -94,6 +94,16 @@ pub fn special_axes() -> Vec<[f64; 3]> {
     ]
 }
 
+/// [`check_band`] for the float type `T`.
+pub fn check_band_of<T: Real>(
+    op: &str,
+    band: &str,
+    errors: impl IntoIterator<Item = f64>,
+    bound: f64,
+) {
+    check_band(op, band, type_name::<T>(), errors, bound)
+}
+
 /// Records the maximum error of one operation in one band and asserts it against the bound.
 /// Prints a row of the accuracy table (`--nocapture` shows it).
 pub fn check_band(
@@ -148,8 +158,84 @@ pub fn hunit(a: &HQ) -> HQ {
     hscale(a, &(&hp(1.0) / &hnorm(a)))
 }
 
+/// `#[test]` functions that run a generic check at f32 and at f64:
+/// `typed_tests!(name_f32, name_f64 => check);`. A test that has no such pair leaves it and its
+/// re-export unused.
+#[allow(unused_macros)]
+macro_rules! typed_tests {
+    ($f32:ident, $f64:ident => $check:ident) => {
+        #[test]
+        fn $f32() {
+            $check::<f32>();
+        }
+
+        #[test]
+        fn $f64() {
+            $check::<f64>();
+        }
+    };
+}
+#[allow(unused_imports)]
+pub(crate) use typed_tests;
+
+/// `axis * a` rounded to `T`: a rotation vector of angle `a` (for a unit `axis`).
+pub fn scaled_t<T: Real>(axis: [f64; 3], a: f64) -> [T; 3] {
+    axis.map(|x| T::from_f64(x * a))
+}
+
+/// The Hp `exp` of a rounded rotation vector.
+pub fn h_from_rotvec<T: Real>(r: [T; 3]) -> (HQ, f64) {
+    let hr = hv(r);
+    let t = vnorm(&hr);
+    let half = &t * &hp(0.5);
+    let k = if t.is_zero() {
+        hp(0.5)
+    } else {
+        &half.sin() / &t
+    };
+    (
+        [half.cos(), &hr[0] * &k, &hr[1] * &k, &hr[2] * &k],
+        t.to_f64(),
+    )
+}
+
+/// `h v h*` in high precision, `v` as a pure quaternion: the rotation of `v` by `h` scaled by
+/// `|h|^2`.
+pub fn hsandwich<T: Real>(h: &HQ, v: [T; 3]) -> HQ {
+    let hv = [
+        hp(0.0),
+        hp(v[0].to_f64()),
+        hp(v[1].to_f64()),
+        hp(v[2].to_f64()),
+    ];
+    hmul(&hmul(h, &hv), &hconj(h))
+}
+
+/// `|v|` of a high-precision vector.
+pub fn vnorm(v: &[Hp; 3]) -> Hp {
+    (&(&(&v[0] * &v[0]) + &(&v[1] * &v[1])) + &(&v[2] * &v[2])).sqrt()
+}
+
+/// Reference `Quat::from_mrp`: `((1 - |p|^2), 2 p) / (1 + |p|^2)`, in high precision.
+pub fn hmrp_to_quat(p: &[Hp; 3]) -> HQ {
+    let s = &(&(&p[0] * &p[0]) + &(&p[1] * &p[1])) + &(&p[2] * &p[2]);
+    let k = &hp(1.0) / &(&hp(1.0) + &s);
+    let two_k = &hp(2.0) * &k;
+    [
+        &(&hp(1.0) - &s) * &k,
+        &p[0] * &two_k,
+        &p[1] * &two_k,
+        &p[2] * &two_k,
+    ]
+}
+
 /// Reference slerp on the normalised exact inputs, shortest path.
 pub fn hslerp(a: &HQ, b: &HQ, t: f64) -> HQ {
+    hslerp_h(a, b, &hp(t))
+}
+
+/// [`hslerp`] with a high-precision `t`.
+pub fn hslerp_h(a: &HQ, b: &HQ, t: &Hp) -> HQ {
     let a = hunit(a);
     let mut b = hunit(b);
     if hdot(&a, &b).is_neg() {
@@ -160,11 +246,20 @@ pub fn hslerp(a: &HQ, b: &HQ, t: f64) -> HQ {
         return a;
     }
     let s = alpha.sin();
-    let t = hp(t);
-    let wa = &(&(&hp(1.0) - &t) * &alpha).sin() / &s;
-    let wb = &(&t * &alpha).sin() / &s;
+    let wa = &(&(&hp(1.0) - t) * &alpha).sin() / &s;
+    let wb = &(t * &alpha).sin() / &s;
     hadd(&hscale(&a, &wa), &hscale(&b, &wb))
 }
+
+/// The slerp bands of the angle between the two rotations: (name, lowest, highest angle).
+pub const SLERP_SPANS: [(&str, f64, f64); 6] = [
+    ("theta 1e-9..1e-8", 1e-9, 1e-8),
+    ("theta 1e-8..1e-7", 1e-8, 1e-7),
+    ("theta 1e-4..1e-3", 1e-4, 1e-3),
+    ("theta 1e-2..1e-1", 1e-2, 1e-1),
+    ("theta 0.1..3", 0.1, 3.0),
+    ("theta 3..pi", 3.0, std::f64::consts::PI),
+];
 
 /// The rotation bands of the accuracy contract (ACCURACY.md) as f64 quaternions: uniform, near identity, near pi,
 /// exactly pi (random axes), axis-aligned and diagonal pi (with `w = 0` exactly and `w =
