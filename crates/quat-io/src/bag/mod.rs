@@ -20,7 +20,22 @@ use crate::chunk::Chunk;
 use crate::{Error, Result};
 use decode::{Kind, Wire};
 use std::collections::BTreeMap;
+use std::fs::File;
+use std::io::Read;
 use std::path::Path;
+
+/// The most that one record (a ROS 1 record or decompressed chunk, an MCAP record) may hold:
+/// the readers stream the file and keep one record at a time, so this bounds their memory
+/// whatever the file's size, and a corrupt length claims nothing beyond it.
+pub const MAX_RECORD: usize = 256 << 20;
+
+/// The file at `path` and its length now: the readers read that many bytes, so a bag that grows
+/// while it is read (a recording still going) reads as it was when opened.
+fn open(path: &str) -> Result<std::io::Take<File>> {
+    let f = File::open(path).map_err(|e| Error::io(path, e))?;
+    let len = f.metadata().map_err(|e| Error::io(path, e))?.len();
+    Ok(f.take(len))
+}
 
 /// A connection (ROS 1) / topic (ROS 2) / channel (MCAP).
 #[derive(Clone, Debug, PartialEq, Eq)]
