@@ -197,3 +197,253 @@ fn db3_bag_folder_reads_exactly() {
     expect(&bag::read(&p, &pose_opts()).unwrap());
     expect(&bag::read(&p, &BagOptions::default()).unwrap()); // the only topic
 }
+
+/// A ROS 1 bag of the test messages in one chunk, whose header has `chunk_fields` besides `op`.
+fn ros1_bag_with(chunk_fields: &[(&str, &[u8])], data: &[u8]) -> Vec<u8> {
+    let mut header = vec![("op", &[5u8][..])];
+    header.extend_from_slice(chunk_fields);
+    let mut b = b"#ROSBAG V2.0\n".to_vec();
+    b.extend(record(&header, data));
+    b
+}
+
+/// The plain records of [`ros1_bag`]'s chunk.
+fn ros1_chunk() -> Vec<u8> {
+    let bag = ros1_bag();
+    let h = u32::from_le_bytes(bag[13..17].try_into().unwrap()) as usize;
+    bag[13 + 8 + h..].to_vec()
+}
+
+/// The largest resident set of this process so far, in bytes (Linux).
+fn peak_rss() -> u64 {
+    let status = std::fs::read_to_string("/proc/self/status").unwrap();
+    let kb = status
+        .lines()
+        .find_map(|l| l.strip_prefix("VmHWM:"))
+        .unwrap();
+    kb.trim()
+        .trim_end_matches(" kB")
+        .trim()
+        .parse::<u64>()
+        .unwrap()
+        << 10
+}
+
+/// `bag::read` of `bytes` (as `name`): its error text, or the rows; fast and without an
+/// allocation of what a corrupt length claims.
+fn read_fast(name: &str, bytes: &[u8]) -> Result<quat_io::Chunk, String> {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join(name);
+    std::fs::write(&path, bytes).unwrap();
+    let start = std::time::Instant::now();
+    let r = bag::read(&path.to_string_lossy(), &pose_opts()).map_err(|e| e.to_string());
+    assert!(start.elapsed().as_secs_f64() < 2.0, "{:?}", start.elapsed());
+    assert!(peak_rss() < 256 << 20, "peak RSS {} bytes", peak_rss());
+    if let Err(e) = &r {
+        assert!(
+            e.starts_with(&*path.to_string_lossy()) && !e.contains('\n'),
+            "{e}"
+        );
+    }
+    r
+}
+
+fn lz4(b: &[u8]) -> Vec<u8> {
+    let mut e = lz4_flex::frame::FrameEncoder::new(Vec::new());
+    std::io::Write::write_all(&mut e, b).unwrap();
+    e.finish().unwrap()
+}
+
+#[test]
+fn ros1_chunk_sizes_past_the_limit_are_refused_fast() {
+    let plain = ros1_chunk();
+    let most = u32::MAX.to_le_bytes();
+    // A compressed chunk claiming 4 GiB (the field is a u32: 1e12 cannot be written there).
+    let e = read_fast(
+        "a.bag",
+        &ros1_bag_with(&[("compression", b"lz4"), ("size", &most)], &lz4(&plain)),
+    )
+    .unwrap_err();
+    assert!(
+        e.contains("the chunk claims 4294967295 bytes decompressed, over the 256 MiB"),
+        "{e}"
+    );
+    // A size field of 8 bytes holding 1e12.
+    let tera = 1_000_000_000_000u64.to_le_bytes();
+    let e = read_fast(
+        "a.bag",
+        &ros1_bag_with(&[("compression", b"lz4"), ("size", &tera)], &lz4(&plain)),
+    )
+    .unwrap_err();
+    assert!(e.contains("corrupt chunk size field at byte 13"), "{e}");
+    // Decompressing to more than the size field says.
+    let small = 100u32.to_le_bytes();
+    let e = read_fast(
+        "a.bag",
+        &ros1_bag_with(&[("compression", b"lz4"), ("size", &small)], &lz4(&plain)),
+    )
+    .unwrap_err();
+    assert!(
+        e.contains("decompresses to more than its size field (100 bytes)"),
+        "{e}"
+    );
+    // An uncompressed chunk's size field is not needed: its rows read.
+    let rows = read_fast(
+        "a.bag",
+        &ros1_bag_with(&[("compression", b"none"), ("size", &most)], &plain),
+    )
+    .unwrap();
+    expect(&rows);
+    // A record whose data length claims 4 GiB that the file does not have.
+    let mut b = ros1_bag();
+    let h = u32::from_le_bytes(b[13..17].try_into().unwrap()) as usize;
+    b[17 + h..21 + h].copy_from_slice(&most);
+    let e = read_fast("a.bag", &b).unwrap_err();
+    assert!(
+        e.contains("truncated record (the bag ends inside it) at byte 13"),
+        "{e}"
+    );
+}
+
+/// MCAP records, byte by byte: `op u8, len u64, body`.
+fn mcap_record(op: u8, body: &[u8]) -> Vec<u8> {
+    let mut r = vec![op];
+    r.extend((body.len() as u64).to_le_bytes());
+    r.extend(body);
+    r
+}
+
+fn mcap_string(s: &str) -> Vec<u8> {
+    let mut b = (s.len() as u32).to_le_bytes().to_vec();
+    b.extend(s.as_bytes());
+    b
+}
+
+/// Schema 1, channel 1 (`/pose`, cdr) and the test messages.
+fn mcap_records() -> Vec<u8> {
+    let mut schema = 1u16.to_le_bytes().to_vec();
+    schema.extend(mcap_string("geometry_msgs/msg/PoseStamped"));
+    schema.extend(mcap_string("ros2msg"));
+    schema.extend(0u32.to_le_bytes());
+    let mut channel = [1u16.to_le_bytes(), 1u16.to_le_bytes()].concat();
+    channel.extend(mcap_string("/pose"));
+    channel.extend(mcap_string("cdr"));
+    channel.extend(0u32.to_le_bytes()); // no metadata
+    let mut b = mcap_record(0x03, &schema);
+    b.extend(mcap_record(0x04, &channel));
+    for (k, (s, n, p, q)) in poses().into_iter().enumerate() {
+        let mut m = 1u16.to_le_bytes().to_vec();
+        m.extend((k as u32).to_le_bytes());
+        m.extend((7 + k as u64).to_le_bytes());
+        m.extend(7u64.to_le_bytes());
+        m.extend(cdr_msg(s, n, p, q));
+        b.extend(mcap_record(0x05, &m));
+    }
+    b
+}
+
+/// An MCAP file of `data` records (a header first, data end, footer and magic after).
+fn mcap_file(data: &[u8]) -> Vec<u8> {
+    const MAGIC: &[u8] = b"\x89MCAP0\r\n";
+    let mut b = MAGIC.to_vec();
+    b.extend(mcap_record(
+        0x01,
+        &[mcap_string(""), mcap_string("t")].concat(),
+    ));
+    b.extend(data);
+    b.extend(mcap_record(0x0F, &0u32.to_le_bytes()));
+    b.extend(mcap_record(0x02, &[0u8; 20]));
+    b.extend(MAGIC);
+    b
+}
+
+/// A chunk record claiming `uncompressed_size`, of `records` compressed as `compression`.
+fn mcap_chunk(uncompressed_size: u64, compression: &str, records: &[u8]) -> Vec<u8> {
+    let mut c = [0u64.to_le_bytes(), 9u64.to_le_bytes()].concat();
+    c.extend(uncompressed_size.to_le_bytes());
+    c.extend(0u32.to_le_bytes()); // no CRC
+    c.extend(mcap_string(compression));
+    c.extend((records.len() as u64).to_le_bytes());
+    c.extend(records);
+    mcap_record(0x06, &c)
+}
+
+#[test]
+fn mcap_lengths_past_the_limit_are_refused_fast() {
+    const TERA: u64 = 1_000_000_000_000;
+    let records = mcap_records();
+    expect(&read_fast("a.mcap", &mcap_file(&records)).unwrap());
+    // A chunk claiming 1e12 bytes uncompressed: plain, the size is not needed to read its
+    // records; compressed, it is refused before decompressing.
+    let plain = mcap_file(&mcap_chunk(TERA, "", &records));
+    expect(&read_fast("a.mcap", &plain).unwrap());
+    let packed = mcap_file(&mcap_chunk(TERA, "lz4", &lz4(&records)));
+    let e = read_fast("a.mcap", &packed).unwrap_err();
+    assert!(
+        e.contains("a chunk claims 1000000000000 bytes uncompressed, over the 256 MiB"),
+        "{e}"
+    );
+    // A record in a chunk claiming more than the chunk has left (found by the bags fuzz
+    // target: the mcap crate's chunk streaming subtracted it from what was left, overflowing).
+    let mut short = vec![0x05];
+    short.extend(1000u64.to_le_bytes());
+    short.extend([0u8; 64]);
+    let inner = [records.clone(), short].concat();
+    let e = read_fast("a.mcap", &mcap_file(&mcap_chunk(0, "", &inner))).unwrap_err();
+    assert!(
+        e.contains("a record in a chunk claims 1000 bytes, past the chunk's end (64 left)"),
+        "{e}"
+    );
+    // A record claiming 1e12 bytes: in the file, in a plain chunk, in an lz4 chunk.
+    let mut huge = vec![0x05];
+    huge.extend(TERA.to_le_bytes());
+    huge.extend([0u8; 64]);
+    let inner = [records.clone(), huge.clone()].concat();
+    let len = inner.len() as u64;
+    for file in [
+        mcap_file(&[records.clone(), huge.clone()].concat()),
+        mcap_file(&mcap_chunk(len, "", &inner)),
+        mcap_file(&mcap_chunk(len, "lz4", &lz4(&inner))),
+    ] {
+        let e = read_fast("a.mcap", &file).unwrap_err();
+        assert!(
+            e.contains("corrupt MCAP") && e.contains("1000000000000"),
+            "{e}"
+        );
+    }
+}
+
+/// Appends `extra` to the file at `path` when the reader visits its first message: the file
+/// grows while it is read.
+fn grow_while_read(path: &str, extra: &[u8]) -> Result<u64, String> {
+    let mut count = 0u64;
+    bag::scan(path, &mut |_, _, _| {
+        if count == 0 {
+            let mut f = std::fs::OpenOptions::new().append(true).open(path).unwrap();
+            std::io::Write::write_all(&mut f, extra).unwrap();
+        }
+        count += 1;
+        Ok(())
+    })
+    .map_err(|e| e.to_string())?;
+    Ok(count)
+}
+
+#[test]
+fn a_bag_growing_while_read_reads_as_it_was_opened() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("a.bag");
+    let p = path.to_string_lossy();
+    let more = ros1_bag()[13..].to_vec(); // another chunk of 5 messages
+    std::fs::write(&path, ros1_bag()).unwrap();
+    assert_eq!(grow_while_read(&p, &more), Ok(5));
+    assert_eq!(
+        std::fs::metadata(&path).unwrap().len() as usize,
+        13 + 2 * more.len()
+    );
+    assert_eq!(grow_while_read(&p, b""), Ok(10)); // read again: the grown file
+    let path = dir.path().join("a.mcap");
+    let p = path.to_string_lossy();
+    std::fs::write(&path, mcap_file(&mcap_records())).unwrap();
+    assert_eq!(grow_while_read(&p, &mcap_records()), Ok(5));
+}
