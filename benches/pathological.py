@@ -1,7 +1,7 @@
 """Pathological inputs, timed (writes benches/PATHOLOGICAL_RESULTS.md): memory stays bounded and
 each ends in a result or a clear error.
 
-- ROWS rows of one repeated TUM line (1e9 by default: 80 GB, streamed through a FIFO, so nothing
+- ROWS rows of one repeated TUM line (1e9 by default: 48 GB, streamed through a FIFO, so nothing
   that size is ever on disk) converted to EuRoC on stdout (sent to /dev/null);
 - a 1 GB line;
 - a line of 1e8 columns, with the default block and with a block big enough to hold it.

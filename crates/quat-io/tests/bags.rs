@@ -413,14 +413,13 @@ fn mcap_lengths_past_the_limit_are_refused_fast() {
     }
 }
 
-/// Appends `extra` to the file at `path` when the reader visits its first message: the file
-/// grows while it is read.
-fn grow_while_read(path: &str, extra: &[u8]) -> Result<u64, String> {
+/// Calls `change` on the file at `path` (opened for writing) when the reader visits its first
+/// message: the file grows or shrinks while it is read. The messages read, or the error.
+fn change_while_read(path: &str, change: impl Fn(&mut std::fs::File)) -> Result<u64, String> {
     let mut count = 0u64;
     bag::scan(path, &mut |_, _, _| {
         if count == 0 {
-            let mut f = std::fs::OpenOptions::new().append(true).open(path).unwrap();
-            std::io::Write::write_all(&mut f, extra).unwrap();
+            change(&mut std::fs::OpenOptions::new().append(true).open(path).unwrap());
         }
         count += 1;
         Ok(())
@@ -430,20 +429,38 @@ fn grow_while_read(path: &str, extra: &[u8]) -> Result<u64, String> {
 }
 
 #[test]
-fn a_bag_growing_while_read_reads_as_it_was_opened() {
+fn a_bag_changing_while_read_reads_as_it_was_opened() {
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("a.bag");
     let p = path.to_string_lossy();
     let more = ros1_bag()[13..].to_vec(); // another chunk of 5 messages
+    let append = |extra: &[u8]| {
+        let extra = extra.to_vec();
+        move |f: &mut std::fs::File| std::io::Write::write_all(f, &extra).unwrap()
+    };
     std::fs::write(&path, ros1_bag()).unwrap();
-    assert_eq!(grow_while_read(&p, &more), Ok(5));
+    assert_eq!(change_while_read(&p, append(&more)), Ok(5));
     assert_eq!(
         std::fs::metadata(&path).unwrap().len() as usize,
         13 + 2 * more.len()
     );
-    assert_eq!(grow_while_read(&p, b""), Ok(10)); // read again: the grown file
+    // Read again: the grown file.
+    assert_eq!(change_while_read(&p, append(b"")), Ok(10));
+    // Cut to its first chunk while that is read: past what the reader had buffered, the file
+    // ends early (read, not mapped: no SIGBUS).
+    let mut long = ros1_bag();
+    for _ in 0..200 {
+        long.extend(&more);
+    }
+    std::fs::write(&path, &long).unwrap();
+    let at = (13 + more.len()) as u64;
+    let e = change_while_read(&p, |f| f.set_len(at).unwrap()).unwrap_err();
+    assert!(
+        e.starts_with(&*p) && e.contains(": truncated record"),
+        "{e}"
+    );
     let path = dir.path().join("a.mcap");
     let p = path.to_string_lossy();
     std::fs::write(&path, mcap_file(&mcap_records())).unwrap();
-    assert_eq!(grow_while_read(&p, &mcap_records()), Ok(5));
+    assert_eq!(change_while_read(&p, append(&mcap_records())), Ok(5));
 }
