@@ -258,35 +258,26 @@ fn lz4(b: &[u8]) -> Vec<u8> {
 fn ros1_chunk_sizes_past_the_limit_are_refused_fast() {
     let plain = ros1_chunk();
     let most = u32::MAX.to_le_bytes();
-    // A compressed chunk claiming 4 GiB (the field is a u32: 1e12 cannot be written there).
-    let e = read_fast(
-        "a.bag",
-        &ros1_bag_with(&[("compression", b"lz4"), ("size", &most)], &lz4(&plain)),
-    )
-    .unwrap_err();
-    assert!(
-        e.contains("the chunk claims 4294967295 bytes decompressed, over the 256 MiB"),
-        "{e}"
-    );
-    // A size field of 8 bytes holding 1e12.
     let tera = 1_000_000_000_000u64.to_le_bytes();
-    let e = read_fast(
-        "a.bag",
-        &ros1_bag_with(&[("compression", b"lz4"), ("size", &tera)], &lz4(&plain)),
-    )
-    .unwrap_err();
-    assert!(e.contains("corrupt chunk size field at byte 13"), "{e}");
-    // Decompressing to more than the size field says.
     let small = 100u32.to_le_bytes();
-    let e = read_fast(
-        "a.bag",
-        &ros1_bag_with(&[("compression", b"lz4"), ("size", &small)], &lz4(&plain)),
-    )
-    .unwrap_err();
-    assert!(
-        e.contains("decompresses to more than its size field (100 bytes)"),
-        "{e}"
-    );
+    for (size, want) in [
+        // 4 GiB: the field is a u32, 1e12 cannot be written there.
+        (
+            &most[..],
+            "the chunk claims 4294967295 bytes decompressed, over the 256 MiB",
+        ),
+        // A size field of 8 bytes holding 1e12.
+        (&tera[..], "corrupt chunk size field at byte 13"),
+        // Less than the chunk decompresses to.
+        (
+            &small[..],
+            "decompresses to more than its size field (100 bytes)",
+        ),
+    ] {
+        let bag = ros1_bag_with(&[("compression", b"lz4"), ("size", size)], &lz4(&plain));
+        let e = read_fast("a.bag", &bag).unwrap_err();
+        assert!(e.contains(want), "{e}");
+    }
     // An uncompressed chunk's size field is not needed: its rows read.
     let rows = read_fast(
         "a.bag",

@@ -103,15 +103,18 @@ pub fn scan(path: &str, visit: &mut Visit) -> Result<()> {
     while at < len {
         let bad = |what: &str| Error::input(path, format!("{what} at byte {at}"));
         let truncated = || bad("truncated record (the bag ends inside it)");
+        let over = |what: &str, n: u64| {
+            bad(&format!(
+                "{what} of {n} bytes, over the {} MiB this reader holds",
+                MAX_RECORD >> 20
+            ))
+        };
         let left = len - at;
         let hlen = word(path, &mut r)?
             .filter(|&n| n + 4 <= left)
             .ok_or_else(|| bad("truncated record header"))?;
         if hlen > MAX_RECORD as u64 {
-            return Err(bad(&format!(
-                "a record header of {hlen} bytes, over the {} MiB this reader holds",
-                MAX_RECORD >> 20
-            )));
+            return Err(over("a record header", hlen));
         }
         header.resize(hlen as usize, 0);
         if !fill(path, &mut r, &mut header)? {
@@ -139,10 +142,7 @@ pub fn scan(path: &str, visit: &mut Visit) -> Result<()> {
             }
             Some(op @ (0x02 | 0x05 | 0x07)) => {
                 if dlen > MAX_RECORD as u64 {
-                    return Err(bad(&format!(
-                        "a record of {dlen} bytes, over the {} MiB this reader holds",
-                        MAX_RECORD >> 20
-                    )));
+                    return Err(over("a record", dlen));
                 }
                 body.resize(dlen as usize, 0);
                 if !fill(path, &mut r, &mut body)? {
