@@ -40,6 +40,7 @@ import scipy
 from scipy.spatial.transform import Rotation, Slerp
 
 import quatkit as qk
+import report
 from report import cpu_model, figure
 
 try:
@@ -326,8 +327,7 @@ def main():
       "or dtype work, the GIL kept) and returns its dtype; a list, mixed dtypes or a strided input "
       "takes the general path (a few µs). Axis-angle has no fast path.")
     text = "\n".join(lines) + "\n"
-    with open(args.out, "w") as f:
-        f.write(text)
+    report.write_with_section(args.out, text, report.transform_section(report.read_text(args.out)))
     print(text)
 
 

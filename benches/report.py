@@ -42,3 +42,36 @@ def figure(x: Optional[float], missing: str = "n/a") -> str:
     if x >= 10:
         return f"{x:.1f}"
     return f"{x:.2f}"
+
+
+#: PYTHON_RESULTS.md is written by two scripts: python_bench.py writes the file, and
+#: transform_bench.py its section between these lines, which python_bench.py keeps.
+TRANSFORM_BEGIN = "<!-- quatkit.transform: begin (written by benches/transform_bench.py) -->"
+TRANSFORM_END = "<!-- quatkit.transform: end -->"
+
+
+def transform_section(text: str) -> str:
+    """The quatkit.transform section of a results file's text (with its marker lines), or ""."""
+    if TRANSFORM_BEGIN in text and TRANSFORM_END in text:
+        return text[text.index(TRANSFORM_BEGIN) : text.index(TRANSFORM_END) + len(TRANSFORM_END)]
+    return ""
+
+
+def write_with_section(path: str, text: str, section: str) -> None:
+    """Write ``text`` to ``path`` with ``section`` in place of its own transform section (at the
+    end when it has none)."""
+    old = transform_section(text)
+    if old:
+        text = text.replace(old, section.rstrip("\n"))
+    elif section:
+        text = text.rstrip("\n") + "\n\n" + section
+    with open(path, "w") as f:
+        f.write(text.rstrip("\n") + "\n")
+
+
+def read_text(path: str) -> str:
+    try:
+        with open(path) as f:
+            return f.read()
+    except FileNotFoundError:
+        return ""

@@ -1,6 +1,7 @@
 """quatkit.transform.Rotation beside scipy.spatial.transform.Rotation: every method at N = 1, 1e3
 and 1e6 rotations, in one run, with the memory floor (a copy of the same bytes). Writes its
-section of benches/PYTHON_RESULTS.md (between the two marker lines; the rest is kept).
+section of benches/PYTHON_RESULTS.md (between the marker lines of ``report.py``; the rest is
+kept, and python_bench.py keeps the section).
 
     python benches/transform_bench.py [--quick] [--out benches/PYTHON_RESULTS.md]
 
@@ -24,6 +25,7 @@ import platform
 import sys
 
 import numpy as np
+import report
 import scipy
 from python_bench import med_time as med
 from scipy.spatial.transform import Rotation as SR
@@ -33,8 +35,6 @@ import quatkit as qk
 from quatkit.transform import Rotation as QR
 from quatkit.transform import Slerp as QSlerp
 
-BEGIN = "<!-- quatkit.transform: begin (written by benches/transform_bench.py) -->"
-END = "<!-- quatkit.transform: end -->"
 SIZES = (1, 1000, 1_000_000)
 
 
@@ -131,7 +131,7 @@ def run(quick: bool) -> list:
 
 
 def table(rows: list, load: tuple) -> str:
-    out = [BEGIN, "", "## quatkit.transform.Rotation beside scipy's Rotation", ""]
+    out = [report.TRANSFORM_BEGIN, "", "## quatkit.transform.Rotation beside scipy's Rotation", ""]
     out.append(
         f"`python benches/transform_bench.py`: one run on {platform.machine()} "
         f"({os.cpu_count()} logical CPUs), Python {platform.python_version()}, numpy "
@@ -172,7 +172,7 @@ def table(rows: list, load: tuple) -> str:
     out.append(
         "- single rotation 2 us or less: " + ("met" if not slow else "NOT met: " + ", ".join(slow))
     )
-    out += ["", END]
+    out += ["", report.TRANSFORM_END]
     return "\n".join(out) + "\n"
 
 
@@ -184,13 +184,7 @@ def main() -> None:
     before = os.getloadavg()[0]
     rows = run(a.quick)
     section = table(rows, (before, os.getloadavg()[0]))
-    text = open(a.out).read() if os.path.exists(a.out) else ""
-    if BEGIN in text and END in text:
-        text = text[: text.index(BEGIN)] + section + text[text.index(END) + len(END) + 1 :]
-    else:
-        text = text.rstrip("\n") + ("\n\n" if text else "") + section
-    with open(a.out, "w") as f:
-        f.write(text)
+    report.write_with_section(a.out, report.read_text(a.out), section)
 
 
 if __name__ == "__main__":
