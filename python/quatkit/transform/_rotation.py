@@ -4,7 +4,8 @@ One object holds one rotation (``single``, shape ``()``) or an array of them (an
 stores unit quaternions scalar-last, shape ``shape + (4,)``, in float64, or float32 when every
 input was float32 (scipy makes everything float64). The conversions are quat-core's batch kernels
 (each within its stated error bound; see ACCURACY.md), so the results agree with scipy's to a few
-ulps, and are more accurate where scipy loses digits (tiny angles, gimbal lock, near 180 degrees).
+ulps, and are more accurate where scipy loses digits (relative angles of nearby rotations, Euler
+angles near gimbal lock).
 """
 
 from __future__ import annotations
