@@ -1,6 +1,6 @@
-"""Array helpers of ``quatkit.transform``: its inputs as float arrays of the right trailing shape,
-and the few quaternion operations the classes share. Quaternions here are scalar-last
-(``x, y, z, w``), scipy's order, so that ``as_quat`` is a copy.
+"""Array helpers of ``quatkit.transform``: its inputs as float arrays, and the quaternion
+operations the classes share, each over the compiled kernels with their single-row path.
+Quaternions here are scalar-last (``x, y, z, w``), scipy's order, so that ``as_quat`` is a copy.
 """
 
 from __future__ import annotations
@@ -42,8 +42,8 @@ def identity(lead: tuple, dtype: np.dtype = F64) -> np.ndarray:
 
 
 def normalized(q: np.ndarray) -> np.ndarray:
-    """Unit quaternions (a new array; quat-core's normalise, correctly rounded to 1 ulp); a zero
-    row is scipy's ``ValueError``. Non-finite rows become NaN, as in scipy."""
+    """Unit quaternions (a new array, quat-core's normalise); a zero row is scipy's
+    ``ValueError``. Non-finite rows become NaN, as in scipy."""
     out = _rs.one_normalize(q, ORDER)
     if out is not None:
         if out[3] != out[3] and not q.any():
