@@ -41,9 +41,11 @@ def feed(path, chunk: bytes, count: int, tail: bytes = b""):
 
 def quatkit(args):
     """(seconds, peak RSS MB, exit status, last stderr line) of one CLI run."""
+    # The child's own peak (VmHWM): ru_maxrss survives exec and would include the parent's size.
     code = (
-        "import resource, sys\nfrom quatkit.cli import main\nrc = main(sys.argv[1:])\n"
-        "print(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss, file=sys.stderr)\nsys.exit(rc)"
+        "import sys\nfrom quatkit.cli import main\nrc = main(sys.argv[1:])\n"
+        "hwm = next(x for x in open('/proc/self/status') if x.startswith('VmHWM:')).split()[1]\n"
+        "print(hwm, file=sys.stderr)\nsys.exit(rc)"
     )
     t0 = time.perf_counter()
     with open(os.devnull, "wb") as null:

@@ -193,11 +193,14 @@ def test_a_one_gigabyte_line_is_refused_in_bounded_memory(tmp_path):
     # 1 GB of digits with no line end, streamed: nothing this big is ever on disk
     feeder = feed_fifo(fifo, (b"9" * (1 << 20) for _ in range(1024)))
     t0 = time.perf_counter()
+    # The child's own peak (VmHWM): ru_maxrss survives exec, so it would report the size of the
+    # forking pytest process, which grows over the suite.
     cmd = [
         sys.executable,
         "-c",
-        "import resource, sys\nfrom quatkit.cli import main\nrc = main(sys.argv[1:])\n"
-        "print(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss, file=sys.stderr)\nsys.exit(rc)",
+        "import sys\nfrom quatkit.cli import main\nrc = main(sys.argv[1:])\n"
+        "hwm = next(x for x in open('/proc/self/status') if x.startswith('VmHWM:')).split()[1]\n"
+        "print(hwm, file=sys.stderr)\nsys.exit(rc)",
         "convert",
         str(fifo),
         "--from",
