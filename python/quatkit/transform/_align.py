@@ -82,11 +82,6 @@ def _kabsch(a: np.ndarray, b: np.ndarray, w: np.ndarray) -> Tuple[np.ndarray, fl
     return _matrix_quat(u @ vh), rssd, sens
 
 
-def _about(axis: np.ndarray, angle: float) -> np.ndarray:
-    """The rotation by ``angle`` about the unit ``axis`` (scalar-last)."""
-    return np.append(axis * np.sin(angle / 2.0), np.cos(angle / 2.0))
-
-
 def _shortest_arc(b: np.ndarray, a: np.ndarray) -> np.ndarray:
     """The smallest rotation taking the unit ``b`` to the unit ``a``. ``[b x a, 1 + b.a]``
     normalised is well conditioned while ``b.a >= 0``; otherwise ``b`` is first turned by pi
@@ -96,7 +91,7 @@ def _shortest_arc(b: np.ndarray, a: np.ndarray) -> np.ndarray:
         return q / np.linalg.norm(q)
     k = int(np.argmin(np.abs(b)))
     perp = np.cross(b, np.eye(3)[k])
-    flip = _about(perp / np.linalg.norm(perp), np.pi)
+    flip = qu.about(perp, np.pi)
     return qu.compose(_shortest_arc(-b, a), flip)
 
 
@@ -113,7 +108,7 @@ def _primary(a: np.ndarray, b: np.ndarray, w: np.ndarray, k: int) -> Tuple[np.nd
         sin_t = np.cross(c, a_sec) @ a_pri
         cos_t = np.sum(c * a_sec, axis=-1) - (c @ a_pri) * (a_sec @ a_pri)
         phi = np.arctan2(np.sum(w_sec * sin_t), np.sum(w_sec * cos_t))
-        q = qu.compose(_about(a_pri, phi), q)
+        q = qu.compose(qu.about(a_pri, phi), q)
     # The exactly aligned pair has no residual; a single finite pair keeps its weight.
     w_res = w.copy()
     if len(a) > 1 or np.isinf(w[k]):

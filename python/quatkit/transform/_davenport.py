@@ -53,12 +53,6 @@ def _frame(ax: np.ndarray) -> Tuple[np.ndarray, np.ndarray]:
     return m, lam
 
 
-def _about_y(angle: np.ndarray) -> np.ndarray:
-    q = np.zeros(np.shape(angle) + (4,))
-    q[..., 1], q[..., 3] = np.sin(angle / 2.0), np.cos(angle / 2.0)
-    return q
-
-
 def _prepared(ax: np.ndarray, strict: bool, reverse: bool) -> tuple:
     """For axes ``(..., 3, 3)`` (normalised here, then reversed for intrinsic angles): the unit
     axes, ``lam``, ``R_y(-lam) M^T`` and ``M`` (reading angles), and ``M R_y(lam)`` and ``M^T``
@@ -74,7 +68,8 @@ def _prepare(ax: np.ndarray, strict: bool, reverse: bool) -> tuple:
         ax = ax[..., ::-1, :]
     m, lam = _frame(ax)
     m_t = qu.inverse(m)
-    return ax, lam, qu.compose(_about_y(-lam), m_t), m, qu.compose(m, _about_y(lam)), m_t
+    y = np.array([0.0, 1.0, 0.0])
+    return ax, lam, qu.compose(qu.about(y, -lam), m_t), m, qu.compose(m, qu.about(y, lam)), m_t
 
 
 @lru_cache(maxsize=256)

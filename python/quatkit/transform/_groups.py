@@ -22,30 +22,24 @@ from . import _quat as qu
 _AXES = ["x", "y", "z", "X", "Y", "Z"]
 
 
-def _about(axis: np.ndarray, angle: np.ndarray) -> np.ndarray:
-    axis = np.asarray(axis, float) / np.linalg.norm(axis, axis=-1, keepdims=True)
-    angle = np.asarray(angle, float)[..., None]
-    return np.concatenate([axis * np.sin(angle / 2), np.cos(angle / 2)], axis=-1)
-
-
 def _cyclic(n: int, axis: int) -> np.ndarray:
-    return _about(np.eye(3)[axis], 2 * np.pi * np.arange(n) / n)
+    return qu.about(np.eye(3)[axis], 2 * np.pi * np.arange(n) / n)
 
 
 def _dihedral(n: int, axis: int) -> np.ndarray:
     theta = np.pi * np.arange(n) / n
     u, v = np.eye(3)[(axis + 1) % 3], np.eye(3)[(axis + 2) % 3]
     perp = np.cos(theta)[:, None] * u + np.sin(theta)[:, None] * v
-    return np.concatenate([_cyclic(n, axis), _about(perp, np.full(n, np.pi))])
+    return np.concatenate([_cyclic(n, axis), qu.about(perp, np.full(n, np.pi))])
 
 
 @lru_cache(maxsize=None)
 def _closure(name: str) -> np.ndarray:
     phi = (1 + np.sqrt(5)) / 2
     gens = {
-        "T": [_about([1, 1, 1], 2 * np.pi / 3), _about([1, 0, 0], np.pi)],
-        "O": [_about([1, 1, 1], 2 * np.pi / 3), _about([1, 0, 0], np.pi / 2)],
-        "I": [_about([1, 1, 1], 2 * np.pi / 3), _about([0, 1, phi], 2 * np.pi / 5)],
+        "T": [qu.about([1, 1, 1], 2 * np.pi / 3), qu.about([1, 0, 0], np.pi)],
+        "O": [qu.about([1, 1, 1], 2 * np.pi / 3), qu.about([1, 0, 0], np.pi / 2)],
+        "I": [qu.about([1, 1, 1], 2 * np.pi / 3), qu.about([0, 1, phi], 2 * np.pi / 5)],
     }[name]
     found = [qu.identity(())]
     seen = {_key(found[0])}

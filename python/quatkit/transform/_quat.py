@@ -155,6 +155,14 @@ def from_rotvec(v: np.ndarray) -> np.ndarray:
     return row_map(v, _rs.one_from_rotvec, _rs.rotvec_to_quat, 1, (4,))
 
 
+def about(axis: Any, angle: Any) -> np.ndarray:
+    """The rotations by ``angle`` about ``axis`` (any length; the two broadcast), float64,
+    through the rotation-vector kernel."""
+    axis = np.asarray(axis, F64)
+    axis = axis / np.linalg.norm(axis, axis=-1, keepdims=True)
+    return from_rotvec(c_of(axis * np.asarray(angle, F64)[..., None], F64))
+
+
 def to_mrp(q: np.ndarray) -> np.ndarray:
     return row_map(q, _rs.one_as_mrp, _rs.quat_to_mrp, 1, (3,))
 
