@@ -13,11 +13,27 @@ fn splitter<T: Real>() -> T {
     })
 }
 
-/// `(p, e)` with `p = fl(x y)` and `p + e = x y` exactly (Dekker 1971, "A floating-point technique
-/// for extending the available precision", Numer. Math. 18), without FMA. Exact while `x y` and the
-/// split halves neither overflow nor underflow (here: `|x|, |y|` within `eps^-3` of 1).
+/// True when the whole crate is compiled for FMA (`-C target-feature=+fma` or a `target-cpu` that
+/// has it): then the scalar functions use it too. The batch kernels choose per instruction set.
+pub(crate) const HW_FMA: bool = cfg!(all(target_arch = "x86_64", target_feature = "fma"));
+
+/// `(p, e)` with `p = fl(x y)` and `p + e = x y` exactly: with `FMA`, `e = fma(x, y, -p)`; without,
+/// by Dekker's splitting (Dekker 1971, "A floating-point technique for extending the available
+/// precision", Numer. Math. 18). Both are exact, so they give the same bits; FMA takes 2
+/// operations instead of 17. Exact while `x y` and the split halves neither overflow nor underflow
+/// (here: `|x|, |y|` within `eps^-3` of 1).
+///
+/// `FMA = true` only in code compiled for the `fma` target feature: the AVX2 and AVX-512 copies of
+/// a batch kernel, or [`HW_FMA`].
 #[inline(always)]
-pub(crate) fn two_product<T: Real>(x: T, y: T) -> (T, T) {
+pub(crate) fn two_product<T: Real, const FMA: bool>(x: T, y: T) -> (T, T) {
+    #[cfg(target_arch = "x86_64")]
+    if FMA {
+        let p = x * y;
+        // SAFETY: FMA is true only where the fma feature is enabled (see above).
+        #[allow(unsafe_code)]
+        return (p, unsafe { x.fused(y, -p) });
+    }
     let split = |v: T| {
         let c = splitter::<T>() * v;
         let hi = c - (c - v);
@@ -34,8 +50,8 @@ pub(crate) fn two_product<T: Real>(x: T, y: T) -> (T, T) {
 /// the baseline instruction set gets the same result). Same range as [`two_product`].
 #[inline(always)]
 pub(crate) fn diff_of_products<T: Real>(a: T, b: T, c: T, d: T) -> T {
-    let (ph, pl) = two_product(a, b);
-    let (rh, rl) = two_product(c, d);
+    let (ph, pl) = two_product::<T, HW_FMA>(a, b);
+    let (rh, rl) = two_product::<T, HW_FMA>(c, d);
     (ph - rh) + (pl - rl)
 }
 
@@ -50,12 +66,12 @@ pub(crate) fn two_sum<T: Real>(a: T, b: T) -> (T, T) {
 /// `sqrt(a^2 + b^2)` within about 0.5 ulp, branch-free: the plain square root corrected by one
 /// Newton step on the exactly computed residual `a^2 + b^2 - h^2`. Same range as [`two_product`].
 #[inline(always)]
-pub(crate) fn hypot_accurate<T: Real>(a: T, b: T) -> T {
-    let (a2, ea) = two_product(a, a);
-    let (b2, eb) = two_product(b, b);
+pub(crate) fn hypot_accurate<T: Real, const FMA: bool>(a: T, b: T) -> T {
+    let (a2, ea) = two_product::<T, FMA>(a, a);
+    let (b2, eb) = two_product::<T, FMA>(b, b);
     let (s, es) = two_sum(a2, b2);
     let h = s.sqrt();
-    let (h2, eh) = two_product(h, h);
+    let (h2, eh) = two_product::<T, FMA>(h, h);
     // s - h2 is exact (Sterbenz: h^2 is within an ulp of s).
     let r = (s - h2) + (((es + ea) + eb) - eh);
     let h_fixed = h + r / (T::TWO * h);

@@ -27,7 +27,7 @@ const fn slot(a: Axis) -> usize {
 /// convention's, so the caller redoes a group with a locked row by the scalar function (the
 /// locked rows' own atan2 would cost every row a fourth polynomial).
 #[inline(always)]
-fn group<T: Real, const PROPER: bool>(
+fn group<T: Real, const PROPER: bool, const FMA: bool>(
     e: T,
     abcd: &[[T; LANES]; 4],
     out: &mut [[T; LANES]; 3],
@@ -37,16 +37,16 @@ fn group<T: Real, const PROPER: bool>(
     for l in 0..LANES {
         let (a, b, c, d) = (abcd[0][l], abcd[1][l], abcd[2][l], abcd[3][l]);
         // The middle angle needs both lengths to about 1/2 ulp, as libm's hypot gives them.
-        let n_ab = hypot_accurate(a, b);
-        let n_cd = hypot_accurate(c, d);
+        let n_ab = hypot_accurate::<T, FMA>(a, b);
+        let n_cd = hypot_accurate::<T, FMA>(c, d);
         let middle = if PROPER {
-            T::TWO * n_cd.v_atan2(n_ab)
+            T::TWO * n_cd.v_atan2::<FMA>(n_ab)
         } else {
-            T::TWO * (n_cd - n_ab).v_atan2(n_cd + n_ab)
+            T::TWO * (n_cd - n_ab).v_atan2::<FMA>(n_cd + n_ab)
         };
         let lock = (n_cd <= tol * n_ab) | (n_ab <= tol * n_cd);
-        let first = (b * c - a * d).v_atan2(a * c + b * d);
-        let third = (b * c + a * d).v_atan2(a * c - b * d);
+        let first = (b * c - a * d).v_atan2::<FMA>(a * c + b * d);
+        let third = (b * c + a * d).v_atan2::<FMA>(a * c - b * d);
         let third = if PROPER { third } else { e * third };
         out[0][l] = wrap(first);
         out[1][l] = middle;
@@ -79,7 +79,7 @@ fn load_group<T: Real>(p: &EulerPlan, order: Order, rows: &[[T; 4]]) -> [[T; LAN
 
 /// The fast path over one full lane group, for the plan's kind of sequence.
 #[inline(always)]
-fn fast_group<T: Real>(
+fn fast_group<T: Real, const FMA: bool>(
     p: &EulerPlan,
     order: Order,
     rows: &[[T; 4]],
@@ -90,9 +90,9 @@ fn fast_group<T: Real>(
     let abcd = load_group(p, order, rows);
     let mut ang = [[T::ZERO; LANES]; 3];
     if p.proper {
-        group::<T, true>(e, &abcd, &mut ang, locked);
+        group::<T, true, FMA>(e, &abcd, &mut ang, locked);
     } else {
-        group::<T, false>(e, &abcd, &mut ang, locked);
+        group::<T, false, FMA>(e, &abcd, &mut ang, locked);
     }
     for (l, o) in out.iter_mut().enumerate().take(LANES) {
         *o = if p.intrinsic {
@@ -136,7 +136,7 @@ kernel! {
         for (n, (qc, oc)) in q.chunks(LANES).zip(out.chunks_mut(LANES)).enumerate() {
             let fast = qc.len() == LANES && qc.iter().fold(true, |ok, r| ok & in_fast_range(r));
             if fast {
-                fast_group(&plan, order, qc, oc, &mut flags);
+                fast_group::<T, FMA>(&plan, order, qc, oc, &mut flags);
             }
             if !fast || flags.iter().any(|&f| f) {
                 for ((o, f), r) in oc.iter_mut().zip(flags.iter_mut()).zip(qc) {
@@ -159,12 +159,15 @@ const E2Q_LANES: usize = 8;
 
 /// `(s, c)` of half the angles of one lane group (in intrinsic order), in f64, component arrays.
 #[inline(always)]
-fn half_sin_cos<T: Real>(angles: &[[T; 3]], reversed: bool) -> [[[f64; E2Q_LANES]; 2]; 3] {
+fn half_sin_cos<T: Real, const FMA: bool>(
+    angles: &[[T; 3]],
+    reversed: bool,
+) -> [[[f64; E2Q_LANES]; 2]; 3] {
     let mut sc = [[[0.0; E2Q_LANES]; 2]; 3];
     for (l, a) in angles.iter().enumerate().take(E2Q_LANES) {
         let a = if reversed { [a[2], a[1], a[0]] } else { *a };
         for k in 0..3 {
-            let (s, c) = (a[k].to_f64() * 0.5).v_sin_cos();
+            let (s, c) = (a[k].to_f64() * 0.5).v_sin_cos::<FMA>();
             sc[k][0][l] = s;
             sc[k][1][l] = c;
         }
@@ -240,7 +243,7 @@ kernel! {
                         & (a[2].to_f64().abs() <= limit)
                 });
             if fast {
-                let sc = half_sin_cos(ac, reversed);
+                let sc = half_sin_cos::<T, FMA>(ac, reversed);
                 let q = if proper {
                     product::<true>(e, &sc)
                 } else {

@@ -26,7 +26,7 @@ pub(super) fn fast_ok<T: Real>(a: [T; 4], b: [T; 4], t: T) -> bool {
 /// The branch-free slerp of one row (components in any one order shared by `a`, `b` and the
 /// result): the formula of [`crate::Quat::slerp`] with the polynomial `atan2` and `sin`.
 #[inline(always)]
-pub(super) fn slerp_lane<T: Real>(a: [T; 4], b: [T; 4], t: T) -> [T; 4] {
+pub(super) fn slerp_lane<T: Real, const FMA: bool>(a: [T; 4], b: [T; 4], t: T) -> [T; 4] {
     let d = a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3];
     let b = if d < T::ZERO {
         [-b[0], -b[1], -b[2], -b[3]]
@@ -37,10 +37,10 @@ pub(super) fn slerp_lane<T: Real>(a: [T; 4], b: [T; 4], t: T) -> [T; 4] {
     let p = [b[0] + a[0], b[1] + a[1], b[2] + a[2], b[3] + a[3]];
     let nm = (m[0] * m[0] + m[1] * m[1] + m[2] * m[2] + m[3] * m[3]).sqrt();
     let np = (p[0] * p[0] + p[1] * p[1] + p[2] * p[2] + p[3] * p[3]).sqrt();
-    let alpha = T::TWO * nm.v_atan2(np);
-    let s = alpha.v_sin_cos().0;
-    let wa = ((T::ONE - t) * alpha).v_sin_cos().0 / s;
-    let wb = (t * alpha).v_sin_cos().0 / s;
+    let alpha = T::TWO * nm.v_atan2::<FMA>(np);
+    let s = alpha.v_sin_cos::<FMA>().0;
+    let wa = ((T::ONE - t) * alpha).v_sin_cos::<FMA>().0 / s;
+    let wb = (t * alpha).v_sin_cos::<FMA>().0 / s;
     let r = [
         a[0] * wa + b[0] * wb,
         a[1] * wa + b[1] * wb,
@@ -91,7 +91,7 @@ impl<T: Real> SlerpT<T> for T {
 /// The shared loop of [`slerp`] and [`slerp_scalar_t`]: the two inputs and the output, each with
 /// its order.
 #[inline(always)]
-fn slerp_rows<T: Real>(
+fn slerp_rows<T: Real, const FMA: bool>(
     (a, a_order): (&[[T; 4]], Order),
     (b, b_order): (&[[T; 4]], Order),
     ts: impl SlerpT<T>,
@@ -119,7 +119,8 @@ fn slerp_rows<T: Real>(
                 .fold(true, |ok, ((p, q), &tl)| ok & fast_ok(*p, *q, tl));
             if ok {
                 for (((o, p), q), &tl) in oc.iter_mut().zip(ac).zip(bc).zip(&t) {
-                    let r = slerp_lane(a_order.row_to_wxyz(p), b_order.row_to_wxyz(q), tl);
+                    let r =
+                        slerp_lane::<T, FMA>(a_order.row_to_wxyz(p), b_order.row_to_wxyz(q), tl);
                     *o = out_order.row_from_wxyz(r);
                 }
                 continue;
@@ -147,7 +148,7 @@ macro_rules! slerp_kernels {
                 out: &mut [[T; 4]],
                 out_order: Order,
             ) -> Result<(), BatchError> {
-                slerp_rows((a, a_order), (b, b_order), t, (out, out_order))
+                slerp_rows::<T, FMA>((a, a_order), (b, b_order), t, (out, out_order))
             }
         }
     )+};

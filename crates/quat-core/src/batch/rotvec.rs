@@ -8,6 +8,7 @@
 
 use super::rows::{normal_norm2, order_kernel, rows_kernel, RowKernel};
 use super::Order;
+use crate::exact::HW_FMA;
 use crate::vec3::{self, Vec3};
 use crate::{Quat, Real};
 
@@ -29,7 +30,7 @@ fn to_rotvec<T: Real>(q: Quat<T>) -> (Vec3<T>, bool) {
     let k = if n == T::ZERO {
         T::TWO / q.w
     } else {
-        T::TWO * n.v_atan2(q.w) / n
+        T::TWO * n.v_atan2::<HW_FMA>(q.w) / n
     };
     (vec3::scale(v, k), normal_norm2(s) & plain_norm(v, vv))
 }
@@ -40,7 +41,7 @@ fn from_rotvec<T: Real>(r: Vec3<T>) -> (Quat<T>, bool) {
     let rr = vec3::dot(r, r);
     let t = rr.sqrt();
     let h = t * T::HALF;
-    let (s, c) = h.v_sin_cos();
+    let (s, c) = h.v_sin_cos::<HW_FMA>();
     let k = if t == T::ZERO { T::HALF } else { s / t };
     let ok = plain_norm(r, rr) & (h <= T::TRIG_LIMIT);
     (Quat::from_parts(c, vec3::scale(r, k)), ok)
@@ -55,7 +56,7 @@ fn to_axis_angle<T: Real>(q: Quat<T>) -> ((Vec3<T>, T), bool) {
     let vv = vec3::dot(v, v);
     let n = vv.sqrt();
     let axis = vec3::scale(v, T::ONE / n);
-    let angle = T::TWO * n.v_atan2(q.w);
+    let angle = T::TWO * n.v_atan2::<HW_FMA>(q.w);
     let zero = vv == T::ZERO;
     let axis = if zero {
         [T::ONE, T::ZERO, T::ZERO]
@@ -72,7 +73,7 @@ fn from_axis_angle<T: Real>(axis: Vec3<T>, angle: T) -> (Quat<T>, bool) {
     let aa = vec3::dot(axis, axis);
     let n = aa.sqrt();
     let h = angle * T::HALF;
-    let (s, c) = h.v_sin_cos();
+    let (s, c) = h.v_sin_cos::<HW_FMA>();
     let ok = normal_norm2(aa) & (h.abs() <= T::TRIG_LIMIT);
     (Quat::from_parts(c, vec3::scale(axis, s / n)), ok)
 }

@@ -107,7 +107,7 @@ fn nlerp_lane<T: Real>(a: [T; 4], b: [T; 4], t: T) -> [T; 4] {
 /// The walk and interpolation of [`resample`] and [`resample_f64_times`], for either time type:
 /// the keys, the query times, and the output.
 #[inline(always)]
-fn resample_rows<T: Real, S: Time>(
+fn resample_rows<T: Real, S: Time, const FMA: bool>(
     (times, q, order): (&[S], &[[T; 4]], Order),
     new_times: &[S],
     (out, out_order): (&mut [[T; 4]], Order),
@@ -170,7 +170,7 @@ fn resample_rows<T: Real, S: Time>(
             if ok {
                 if method == ResampleMethod::Slerp {
                     for (((o, a), b), &ul) in oc.iter_mut().zip(&ra).zip(&rb).zip(&u) {
-                        *o = out_order.row_from_wxyz(slerp_lane(*a, *b, ul));
+                        *o = out_order.row_from_wxyz(slerp_lane::<T, FMA>(*a, *b, ul));
                     }
                 } else {
                     for (((o, a), b), &ul) in oc.iter_mut().zip(&ra).zip(&rb).zip(&u) {
@@ -220,7 +220,7 @@ macro_rules! resample_kernels {
                 out_order: Order,
                 method: ResampleMethod,
             ) -> Result<usize, BatchError> {
-                resample_rows((times, q, order), new_times, (out, out_order), method)
+                resample_rows::<T, _, FMA>((times, q, order), new_times, (out, out_order), method)
             }
         }
     )+};

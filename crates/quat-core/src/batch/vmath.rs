@@ -11,35 +11,81 @@
 
 use crate::exact::{two_product, two_sum};
 use crate::Real;
+#[cfg(target_arch = "x86_64")]
+use core::arch::x86_64 as arch;
 
 /// Polynomial elementary functions for one type: a supertrait of [`Real`], sealed (this module is
 /// private), used by the batch kernels only.
 pub trait VMath: Sized {
-    /// `atan2(self, x)` in `[-pi, pi]`, within 1.5 ulp; NaN for NaN or two infinite inputs.
-    fn v_atan2(self, x: Self) -> Self;
-    /// `(sin self, cos self)` within 1 ulp for `|self| <= TRIG_LIMIT`.
-    fn v_sin_cos(self) -> (Self, Self);
+    /// `atan2(self, x)` in `[-pi, pi]`, within 1.5 ulp; NaN for NaN or two infinite inputs. `FMA`
+    /// as in [`two_product`] (same bits either way).
+    fn v_atan2<const FMA: bool>(self, x: Self) -> Self;
+    /// `self * b + c` rounded once, by the FMA instruction.
+    ///
+    /// # Safety
+    ///
+    /// The code must be compiled for the `fma` target feature and run on a CPU that has it.
+    #[cfg(target_arch = "x86_64")]
+    #[allow(unsafe_code)]
+    unsafe fn fused(self, b: Self, c: Self) -> Self;
+    /// `(sin self, cos self)` within 1 ulp for `|self| <= TRIG_LIMIT`. `FMA`: the polynomials by
+    /// fused multiply-adds (the last bit may differ from the plain evaluation, within the bound).
+    fn v_sin_cos<const FMA: bool>(self) -> (Self, Self);
     /// The largest argument for which the 3-part Cody-Waite reduction in `v_sin_cos` is exact.
     const TRIG_LIMIT: Self;
 }
 
 #[inline(always)]
-fn horner<T: Real>(s: T, c: &[T]) -> T {
-    let mut p = T::ZERO;
-    for &k in c {
-        p = p * s + k;
+fn madd<T: Real, const FMA: bool>(a: T, x: T, b: T) -> T {
+    #[cfg(target_arch = "x86_64")]
+    if FMA {
+        #[allow(unsafe_code)]
+        return unsafe { a.fused(x, b) };
     }
-    p
+    a * x + b
+}
+
+#[inline(always)]
+fn estrin<T: Real, const FMA: bool>(s: T, c: &[T]) -> T {
+    let n = c.len();
+    let mut a = [T::ZERO; 16];
+    for i in 0..n {
+        a[i] = c[n - 1 - i];
+    }
+    let mut len = n;
+    let mut x = s;
+    while len > 1 {
+        let half = len.div_ceil(2);
+        for i in 0..half {
+            a[i] = if 2 * i + 1 < len {
+                madd::<T, FMA>(a[2 * i + 1], x, a[2 * i])
+            } else {
+                a[2 * i]
+            };
+        }
+        len = half;
+        x = x * x;
+    }
+    a[0]
 }
 
 macro_rules! vmath {
     ($t:ident, $magic:expr, $limit:expr, $atan:expr, $sin:expr, $cos:expr,
-     $pio2:expr, $pi_4:expr) => {
+     $pio2:expr, $pi_4:expr, $fma:ident, $set:ident, $get:ident) => {
         impl VMath for $t {
             const TRIG_LIMIT: Self = $limit;
 
+            #[cfg(target_arch = "x86_64")]
             #[inline(always)]
-            fn v_atan2(self, x: Self) -> Self {
+            #[allow(unsafe_code)]
+            unsafe fn fused(self, b: Self, c: Self) -> Self {
+                // One scalar lane; LLVM vectorises the loops around it into packed FMAs.
+                // SAFETY: the caller guarantees the fma feature.
+                unsafe { arch::$get(arch::$fma(arch::$set(self), arch::$set(b), arch::$set(c))) }
+            }
+
+            #[inline(always)]
+            fn v_atan2<const FMA: bool>(self, x: Self) -> Self {
                 let y = self;
                 let (ax, ay) = (x.abs(), y.abs());
                 // Selects, not min/max, so that a NaN on either side reaches the result.
@@ -53,12 +99,12 @@ macro_rules! vmath {
                 let u = n / dh;
                 // The division's rounding error, recovered exactly and carried as a correction
                 // d/(1 + u^2) (to first order), so that the one final rounding dominates.
-                let (ph, pl) = two_product(u, dh);
+                let (ph, pl) = two_product::<$t, FMA>(u, dh);
                 let d = (((n - ph) - pl) - u * dl) / dh;
                 let u = if den == 0.0 { 0.0 } else { u };
                 let d = if den == 0.0 { 0.0 } else { d };
                 let s = u * u;
-                let p = u * s * horner(s, &$atan) + d * (1.0 - s);
+                let p = u * s * estrin::<$t, FMA>(s, &$atan) + d * (1.0 - s);
                 // All quadrants at once: result = k pi/4 + sign (u + p), k in 0..=4, one rounding
                 // at the end (k * PI_4_HI is exact).
                 let negx = x.is_sign_negative();
@@ -74,7 +120,7 @@ macro_rules! vmath {
             }
 
             #[inline(always)]
-            fn v_sin_cos(self) -> (Self, Self) {
+            fn v_sin_cos<const FMA: bool>(self) -> (Self, Self) {
                 let x = self;
                 // Round x * 2/pi to an integer by the add-and-subtract trick (no SSE4.1 `round`).
                 let m = x * core::$t::consts::FRAC_2_PI + $magic;
@@ -89,8 +135,8 @@ macro_rules! vmath {
                 let hz = 0.5 * s;
                 let w = 1.0 - hz;
                 // 1 - s/2 with its rounding error recovered (Sterbenz, s <= 1).
-                let sin_tail = r * s * horner(s, &$sin);
-                let cos_tail = ((1.0 - w) - hz) + s * s * horner(s, &$cos);
+                let sin_tail = r * s * estrin::<$t, FMA>(s, &$sin);
+                let cos_tail = ((1.0 - w) - hz) + s * s * estrin::<$t, FMA>(s, &$cos);
                 // sin(rh + rl) = sin rh + rl cos rh, cos(rh + rl) = cos rh - rl sin rh: rl can
                 // reach a few ulp of 1 for large k, so the corrections use full values, and they
                 // join the small terms so that each result is rounded once.
@@ -152,7 +198,10 @@ vmath!(
         2.0222662487959506e-21
     ),
     // pi/4 = hi + lo; hi has three trailing zero bits, so k * hi is exact for k <= 4.
-    (core::f64::consts::FRAC_PI_4, 3.061616997868383e-17)
+    (core::f64::consts::FRAC_PI_4, 3.061616997868383e-17),
+    _mm_fmadd_sd,
+    _mm_set_sd,
+    _mm_cvtsd_f64
 );
 
 vmath!(
@@ -186,7 +235,10 @@ vmath!(
         -8.705515752716053e-10
     ),
     // pi/4 = hi + lo with a 21-bit hi, so k * hi is exact for k <= 4.
-    (0.785398006439209, 1.5695823663008923e-07)
+    (0.785398006439209, 1.5695823663008923e-07),
+    _mm_fmadd_ss,
+    _mm_set_ss,
+    _mm_cvtss_f32
 );
 
 #[cfg(all(test, feature = "std"))]
@@ -214,16 +266,38 @@ mod tests {
         (got - want).abs() / (f64::from_bits(w.to_bits() + 1) - w)
     }
 
-    #[test]
-    fn atan2_f64_within_1_5_ulp_of_libm() {
+    /// True where the FMA evaluations can run (the `fused` instruction is present).
+    fn has_fma() -> bool {
+        #[cfg(target_arch = "x86_64")]
+        return std::is_x86_feature_detected!("fma");
+        #[cfg(not(target_arch = "x86_64"))]
+        false
+    }
+
+    /// A test of `check::<false>()` and, where this CPU has FMA, of `check::<true>()`: each
+    /// bound holds for both evaluations.
+    macro_rules! both_ways {
+        ($name:ident, $check:ident) => {
+            #[test]
+            fn $name() {
+                $check::<false>();
+                if has_fma() {
+                    $check::<true>();
+                }
+            }
+        };
+    }
+
+    fn atan2_f64<const FMA: bool>() {
         let u: Vec<f64> = points(200_000, 1).collect();
         let mut worst = 0.0f64;
         for w in u.chunks(2) {
             let (y, x) = ((w[0] - 0.5) * 10f64.powf(w[1] * 8.0 - 4.0), w[1] - 0.5);
-            worst = worst.max(ulps64(y.v_atan2(x), y.atan2(x)));
+            worst = worst.max(ulps64(y.v_atan2::<FMA>(x), y.atan2(x)));
         }
-        assert!(worst <= 1.5, "atan2 f64: {worst} ulp");
+        assert!(worst <= 1.5, "atan2 f64 (FMA {FMA}): {worst} ulp");
     }
+    both_ways!(atan2_f64_within_1_5_ulp_of_libm, atan2_f64);
 
     #[test]
     fn atan_ranges_report() {
@@ -231,27 +305,26 @@ mod tests {
             let mut worst = 0.0f64;
             for u in points(100_000, 9) {
                 let y = lo + (hi - lo) * u;
-                worst = worst.max(ulps64(y.v_atan2(1.0), y.atan2(1.0)));
+                worst = worst.max(ulps64(y.v_atan2::<false>(1.0), y.atan2(1.0)));
             }
             println!("atan on [{lo}, {hi}]: {worst:.3} ulp vs libm");
         }
     }
 
-    #[test]
-    fn atan2_f32_within_1_5_ulp_of_f64() {
+    fn atan2_f32<const FMA: bool>() {
         let u: Vec<f64> = points(200_000, 2).collect();
         let mut worst = 0.0f64;
         for w in u.chunks(2) {
             let (y, x) = ((w[0] - 0.5) as f32, (w[1] - 0.5) as f32 * 3.0);
             let want = (y as f64).atan2(x as f64);
-            let got = y.v_atan2(x) as f64;
+            let got = y.v_atan2::<FMA>(x) as f64;
             worst = worst.max((got - want).abs() / (f32::EPSILON as f64 * want.abs()));
         }
-        assert!(worst <= 1.5, "atan2 f32: {worst} ulp");
+        assert!(worst <= 1.5, "atan2 f32 (FMA {FMA}): {worst} ulp");
     }
+    both_ways!(atan2_f32_within_1_5_ulp_of_f64, atan2_f32);
 
-    #[test]
-    fn atan2_special_values() {
+    fn atan2_special<const FMA: bool>() {
         for (y, x) in [
             (0.0f64, 1.0),
             (0.0, -1.0),
@@ -265,30 +338,59 @@ mod tests {
             (1e-300, 1.0),
             (1.0, 1e-300),
         ] {
-            assert_eq!(y.v_atan2(x), y.atan2(x), "atan2({y}, {x})");
+            assert_eq!(y.v_atan2::<FMA>(x), y.atan2(x), "atan2({y}, {x})");
         }
-        assert!(f64::NAN.v_atan2(1.0).is_nan() && 1.0f64.v_atan2(f64::NAN).is_nan());
+        assert!(f64::NAN.v_atan2::<FMA>(1.0).is_nan() && 1.0f64.v_atan2::<FMA>(f64::NAN).is_nan());
     }
+    both_ways!(atan2_special_values, atan2_special);
 
-    #[test]
-    fn sin_cos_within_1_ulp() {
+    fn sin_cos<const FMA: bool>() {
         let mut worst = 0.0f64;
         for u in points(100_000, 3) {
             let x = (u - 0.5) * 2.0 * f64::TRIG_LIMIT * if u < 0.5 { 1e-5 } else { 1.0 };
-            let (s, c) = x.v_sin_cos();
+            let (s, c) = x.v_sin_cos::<FMA>();
             // Absolute error relative to 1 (the functions' scale), as the contract measures.
             worst = worst.max((s - x.sin()).abs().max((c - x.cos()).abs()) / f64::EPSILON);
         }
-        assert!(worst <= 1.0, "sin_cos f64: {worst} eps");
+        assert!(worst <= 1.0, "sin_cos f64 (FMA {FMA}): {worst} eps");
         let mut worst = 0.0f64;
         for u in points(100_000, 4) {
             let x = ((u - 0.5) * 2.0 * f32::TRIG_LIMIT as f64) as f32;
-            let (s, c) = x.v_sin_cos();
+            let (s, c) = x.v_sin_cos::<FMA>();
             let (ws, wc) = (x as f64).sin_cos();
             let e = (s as f64 - ws).abs().max((c as f64 - wc).abs()) / f32::EPSILON as f64;
             worst = worst.max(e);
         }
-        assert!(worst <= 1.0, "sin_cos f32: {worst} eps");
-        assert!(f64::NAN.v_sin_cos().0.is_nan() && f64::INFINITY.v_sin_cos().1.is_nan());
+        assert!(worst <= 1.0, "sin_cos f32 (FMA {FMA}): {worst} eps");
+        assert!(
+            f64::NAN.v_sin_cos::<FMA>().0.is_nan() && f64::INFINITY.v_sin_cos::<FMA>().1.is_nan()
+        );
+    }
+    both_ways!(sin_cos_within_1_ulp, sin_cos);
+
+    /// The two exact products agree bit for bit, so the FMA copies of the kernels that use only
+    /// them (not the polynomials) give the baseline's results.
+    #[test]
+    fn two_product_fma_is_dekker() {
+        if !has_fma() {
+            return;
+        }
+        let u: Vec<f64> = points(100_000, 5).collect();
+        for w in u.chunks(2) {
+            let (x, y) = ((w[0] - 0.5) * 1e3, (w[1] - 0.5) * 1e-3);
+            let a = crate::exact::two_product::<f64, false>(x, y);
+            let b = crate::exact::two_product::<f64, true>(x, y);
+            assert_eq!(
+                (a.0.to_bits(), a.1.to_bits()),
+                (b.0.to_bits(), b.1.to_bits())
+            );
+            let (x, y) = (x as f32, y as f32);
+            let a = crate::exact::two_product::<f32, false>(x, y);
+            let b = crate::exact::two_product::<f32, true>(x, y);
+            assert_eq!(
+                (a.0.to_bits(), a.1.to_bits()),
+                (b.0.to_bits(), b.1.to_bits())
+            );
+        }
     }
 }
