@@ -48,7 +48,7 @@ def slerp(
     array([[0.        , 0.        , 0.78539816],
            [0.        , 0.        , 1.57079633]])
     """
-    if out is None and errors == "propagate" and type(t) is float:
+    if out is None and errors == "propagate" and isinstance(t, float):
         r = _rs.one_slerp(q0, q1, t, order)
         if r is not None:
             return r

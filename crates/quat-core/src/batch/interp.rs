@@ -8,6 +8,7 @@
 //! huge/tiny input, `|t|` so large that `t alpha` leaves the range of `v_sin_cos`) falls back to
 //! the scalar [`crate::Quat::slerp`] for that group.
 
+use super::vmath::madd;
 use super::{kernel, same_len, BatchError, Order, LANES};
 use crate::Real;
 
@@ -23,35 +24,104 @@ pub(super) fn fast_ok<T: Real>(a: [T; 4], b: [T; 4], t: T) -> bool {
     (na > lo) & (na < hi) & (nb > lo) & (nb < hi) & (t.abs() <= T::TRIG_LIMIT * T::HALF - T::ONE)
 }
 
-/// The branch-free slerp of one row (components in any one order shared by `a`, `b` and the
-/// result): the formula of [`crate::Quat::slerp`] with the polynomial `atan2` and `sin`.
+/// Component arrays of a group of [`GROUP`] rows: `s[k][l]` is component `k` (`w, x, y, z`) of
+/// row `l`, so that the lane loops over them are plain vector operations.
+pub(super) type Soa<T> = [[T; GROUP]; 4];
+
+/// The rows `r` of a full group, stored in `order`, as component arrays.
 #[inline(always)]
-pub(super) fn slerp_lane<T: Real, const FMA: bool>(a: [T; 4], b: [T; 4], t: T) -> [T; 4] {
-    let d = a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3];
-    let b = if d < T::ZERO {
-        [-b[0], -b[1], -b[2], -b[3]]
-    } else {
-        b
-    };
-    let m = [b[0] - a[0], b[1] - a[1], b[2] - a[2], b[3] - a[3]];
-    let p = [b[0] + a[0], b[1] + a[1], b[2] + a[2], b[3] + a[3]];
-    let nm = (m[0] * m[0] + m[1] * m[1] + m[2] * m[2] + m[3] * m[3]).sqrt();
-    let np = (p[0] * p[0] + p[1] * p[1] + p[2] * p[2] + p[3] * p[3]).sqrt();
-    let alpha = T::TWO * nm.v_atan2::<FMA>(np);
-    let s = alpha.v_sin_cos::<FMA>().0;
-    let wa = ((T::ONE - t) * alpha).v_sin_cos::<FMA>().0 / s;
-    let wb = (t * alpha).v_sin_cos::<FMA>().0 / s;
-    let r = [
-        a[0] * wa + b[0] * wb,
-        a[1] * wa + b[1] * wb,
-        a[2] * wa + b[2] * wb,
-        a[3] * wa + b[3] * wb,
-    ];
-    if alpha == T::ZERO {
-        a
-    } else {
-        r
+pub(super) fn to_soa<T: Real>(r: &[[T; 4]], order: Order) -> Soa<T> {
+    // The order's permutation is a constant of each copy of the loop, so the loop vectorises.
+    #[inline(always)]
+    fn load<T: Real, const W: usize, const X: usize, const Y: usize, const Z: usize>(
+        r: &[[T; 4]],
+    ) -> Soa<T> {
+        let mut s = [[T::ZERO; GROUP]; 4];
+        for (l, r) in r.iter().enumerate().take(GROUP) {
+            (s[0][l], s[1][l], s[2][l], s[3][l]) = (r[W], r[X], r[Y], r[Z]);
+        }
+        s
     }
+    match order {
+        Order::Wxyz => load::<T, 0, 1, 2, 3>(r),
+        Order::Xyzw => load::<T, 3, 0, 1, 2>(r),
+    }
+}
+
+/// Component arrays `s` of a full group into the rows `out`, stored in `order`.
+#[inline(always)]
+pub(super) fn from_soa<T: Real>(s: &Soa<T>, out: &mut [[T; 4]], order: Order) {
+    #[inline(always)]
+    fn store<T: Real, const W: usize, const X: usize, const Y: usize, const Z: usize>(
+        s: &Soa<T>,
+        out: &mut [[T; 4]],
+    ) {
+        for (l, o) in out.iter_mut().enumerate().take(GROUP) {
+            (o[W], o[X], o[Y], o[Z]) = (s[0][l], s[1][l], s[2][l], s[3][l]);
+        }
+    }
+    match order {
+        Order::Wxyz => store::<T, 0, 1, 2, 3>(s, out),
+        Order::Xyzw => store::<T, 3, 0, 1, 2>(s, out),
+    }
+}
+
+/// The branch-free slerp of one group of [`GROUP`] rows in component arrays: the formula of
+/// [`crate::Quat::slerp`] with the polynomial `atan2` and `sin`, in stages, each a short loop of
+/// independent iterations, so that the out-of-order core overlaps the rows' long dependency
+/// chains (square root, division, polynomials). One loop body per row, on the rows as stored,
+/// ran at about half the speed (f32).
+#[inline(always)]
+pub(super) fn slerp_group<T: Real, const FMA: bool>(
+    a: &Soa<T>,
+    b: &Soa<T>,
+    t: &[T; GROUP],
+) -> Soa<T> {
+    let mut bf = *b;
+    let mut alpha = [T::ZERO; GROUP];
+    for l in 0..GROUP {
+        let d = a[0][l] * b[0][l] + a[1][l] * b[1][l] + a[2][l] * b[2][l] + a[3][l] * b[3][l];
+        let (mut nm, mut np) = (T::ZERO, T::ZERO);
+        for c in 0..4 {
+            let bc = if d < T::ZERO { -b[c][l] } else { b[c][l] };
+            bf[c][l] = bc;
+            nm += (bc - a[c][l]) * (bc - a[c][l]);
+            np += (bc + a[c][l]) * (bc + a[c][l]);
+        }
+        alpha[l] = T::TWO * nm.sqrt().v_atan2::<FMA>(np.sqrt());
+    }
+    let (mut sa, mut ca) = ([T::ZERO; GROUP], [T::ZERO; GROUP]);
+    let (mut wa, mut wb) = ([T::ZERO; GROUP], [T::ZERO; GROUP]);
+    for l in 0..GROUP {
+        (sa[l], ca[l]) = alpha[l].v_sin_cos::<FMA>();
+    }
+    if T::EPSILON.to_f64() < 1e-10 {
+        // f64: two sines, not three, by sin((1 - t) alpha) = sin alpha cos t alpha - cos alpha
+        // sin t alpha, so wa = cos t alpha - cos alpha wb; still exactly 1 and 0 at t = 0 and 1
+        // (t alpha is then 0 or alpha itself). Measured worst rotation error 1.74 eps (theta in
+        // [3, pi]) and 1.43 elsewhere; in f32 the same formula reached 2.40 eps near pi, so f32
+        // keeps the three sines (1.59).
+        for l in 0..GROUP {
+            let (st, ct) = (t[l] * alpha[l]).v_sin_cos::<FMA>();
+            wb[l] = st / sa[l];
+            wa[l] = madd::<T, FMA>(-ca[l], wb[l], ct);
+        }
+    } else {
+        for l in 0..GROUP {
+            wa[l] = ((T::ONE - t[l]) * alpha[l]).v_sin_cos::<FMA>().0 / sa[l];
+        }
+        for l in 0..GROUP {
+            wb[l] = (t[l] * alpha[l]).v_sin_cos::<FMA>().0 / sa[l];
+        }
+    }
+    let mut out = [[T::ZERO; GROUP]; 4];
+    for c in 0..4 {
+        for l in 0..GROUP {
+            let r = a[c][l] * wa[l] + bf[c][l] * wb[l];
+            out[c][l] = if alpha[l] == T::ZERO { a[c][l] } else { r };
+        }
+    }
+    out
 }
 
 /// Rows per fallback group of the slerp loops: several vectors' worth, so that the long
@@ -118,11 +188,8 @@ fn slerp_rows<T: Real, const FMA: bool>(
                 .zip(&t)
                 .fold(true, |ok, ((p, q), &tl)| ok & fast_ok(*p, *q, tl));
             if ok {
-                for (((o, p), q), &tl) in oc.iter_mut().zip(ac).zip(bc).zip(&t) {
-                    let r =
-                        slerp_lane::<T, FMA>(a_order.row_to_wxyz(p), b_order.row_to_wxyz(q), tl);
-                    *o = out_order.row_from_wxyz(r);
-                }
+                let (ra, rb) = (to_soa(ac, a_order), to_soa(bc, b_order));
+                from_soa(&slerp_group::<T, FMA>(&ra, &rb, &t), oc, out_order);
                 continue;
             }
         }

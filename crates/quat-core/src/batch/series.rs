@@ -5,7 +5,7 @@
 //! differences and order matter), or `f64` in any unit ([`resample_f64_times`], for float
 //! seconds, hours or microseconds, interpolated in f64 without rounding to a grid).
 
-use super::interp::{fast_ok, slerp_lane, GROUP};
+use super::interp::{fast_ok, from_soa, slerp_group, to_soa, GROUP};
 use super::{kernel, same_len, BatchError, Order, LANES};
 use crate::{Quat, Real};
 
@@ -169,9 +169,8 @@ fn resample_rows<T: Real, S: Time, const FMA: bool>(
             }
             if ok {
                 if method == ResampleMethod::Slerp {
-                    for (((o, a), b), &ul) in oc.iter_mut().zip(&ra).zip(&rb).zip(&u) {
-                        *o = out_order.row_from_wxyz(slerp_lane::<T, FMA>(*a, *b, ul));
-                    }
+                    let (sa, sb) = (to_soa(&ra, Order::Wxyz), to_soa(&rb, Order::Wxyz));
+                    from_soa(&slerp_group::<T, FMA>(&sa, &sb, &u), oc, out_order);
                 } else {
                     for (((o, a), b), &ul) in oc.iter_mut().zip(&ra).zip(&rb).zip(&u) {
                         *o = out_order.row_from_wxyz(nlerp_lane(*a, *b, ul));

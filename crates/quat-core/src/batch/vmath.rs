@@ -36,7 +36,7 @@ pub trait VMath: Sized {
 }
 
 #[inline(always)]
-fn madd<T: Real, const FMA: bool>(a: T, x: T, b: T) -> T {
+pub(super) fn madd<T: Real, const FMA: bool>(a: T, x: T, b: T) -> T {
     #[cfg(target_arch = "x86_64")]
     if FMA {
         #[allow(unsafe_code)]

@@ -13,7 +13,10 @@ pub mod series;
 pub mod stats;
 pub mod threads;
 
-use numpy::{PyArray1, PyArrayDyn, PyArrayMethods, PyUntypedArrayMethods};
+use numpy::{
+    PyArray1, PyArrayDescrMethods, PyArrayDyn, PyArrayMethods, PyUntypedArray,
+    PyUntypedArrayMethods,
+};
 use pyo3::prelude::*;
 use quat_core::batch::BatchError;
 
@@ -63,10 +66,13 @@ pub fn map2<T: Float, const A: usize, const B: usize, const C: usize>(
 /// rotation, a C-contiguous array of `T` of exactly the row shape of `N` (`(4,)`, `(3,)`,
 /// `(3, 3)`), else `None`. Called through [`one_row!`], which tries float64, then float32.
 pub fn row<T: Float, const N: usize>(x: &Arr) -> Option<[T; N]> {
-    let a = x.cast::<PyArrayDyn<T>>().ok()?;
-    if a.shape() != row_shape(N) {
+    // Shape and dtype number first: integer compares. The typed cast compares whole dtypes through
+    // numpy's cast machinery, which made a float32 call (after its float64 attempt) 0.4 us slower.
+    let u = x.cast::<PyUntypedArray>().ok()?;
+    if u.shape() != row_shape(N) || u.dtype().num() != T::get_dtype(x.py()).num() {
         return None;
     }
+    let a = x.cast::<PyArrayDyn<T>>().ok()?;
     let r = a.try_readonly().ok()?;
     <[T; N]>::try_from(r.as_slice().ok()?).ok()
 }
