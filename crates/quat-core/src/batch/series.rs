@@ -5,7 +5,7 @@
 //! differences and order matter), or `f64` in any unit ([`resample_f64_times`], for float
 //! seconds, hours or microseconds, interpolated in f64 without rounding to a grid).
 
-use super::interp::{fast_ok, from_soa, slerp_group, to_soa, GROUP};
+use super::interp::{fast_ok, from_soa, slerp_group, Soa, GROUP};
 use super::{kernel, same_len, BatchError, Order, LANES};
 use crate::{Quat, Real};
 
@@ -131,13 +131,15 @@ fn resample_rows<T: Real, S: Time, const FMA: bool>(
     let mut idx = [0usize; GROUP];
     let mut u = [T::ZERO; GROUP];
     let mut kind = [Query::Outside; GROUP];
-    let mut ra = [[T::ZERO; 4]; GROUP];
-    let mut rb = [[T::ZERO; 4]; GROUP];
+    let (mut sa, mut sb): (Soa<T>, Soa<T>) = ([[T::ZERO; GROUP]; 4], [[T::ZERO; GROUP]; 4]);
     for (sc, oc) in new_times.chunks(GROUP).zip(out.chunks_mut(GROUP)) {
+        // Every query of the group strictly between two keys: the interpolation writes them all.
+        let mut all_between = true;
         // The walk: j only moves forward, by at most n - 1 steps over the whole call.
         for (l, &s) in sc.iter().enumerate() {
             if s < first || s > last {
                 (kind[l], idx[l], u[l]) = (Query::Outside, 0, T::ZERO);
+                all_between = false;
                 continue;
             }
             while j + 1 < n && times[j + 1] <= s {
@@ -145,6 +147,7 @@ fn resample_rows<T: Real, S: Time, const FMA: bool>(
             }
             if times[j] == s {
                 (kind[l], idx[l], u[l]) = (Query::AtKey, j, T::ZERO);
+                all_between = false;
             } else {
                 let f = S::fraction(s, times[j], times[j + 1]);
                 (kind[l], idx[l], u[l]) = (Query::Between, j, T::from_f64(f));
@@ -161,22 +164,28 @@ fn resample_rows<T: Real, S: Time, const FMA: bool>(
         };
         let mut done = false;
         if len == GROUP && method != ResampleMethod::Nearest {
+            // The keys of each query, gathered straight into component arrays.
             let mut ok = true;
             for l in 0..GROUP {
-                ra[l] = key(l).to_wxyz();
-                rb[l] = next(l).to_wxyz();
-                ok &= fast_ok(ra[l], rb[l], u[l]);
+                let (a, b) = (key(l).to_wxyz(), next(l).to_wxyz());
+                for c in 0..4 {
+                    (sa[c][l], sb[c][l]) = (a[c], b[c]);
+                }
+                ok &= fast_ok(a, b, u[l]);
             }
             if ok {
                 if method == ResampleMethod::Slerp {
-                    let (sa, sb) = (to_soa(&ra, Order::Wxyz), to_soa(&rb, Order::Wxyz));
                     from_soa(&slerp_group::<T, FMA>(&sa, &sb, &u), oc, out_order);
                 } else {
-                    for (((o, a), b), &ul) in oc.iter_mut().zip(&ra).zip(&rb).zip(&u) {
-                        *o = out_order.row_from_wxyz(nlerp_lane(*a, *b, ul));
+                    for (l, o) in oc.iter_mut().enumerate() {
+                        let row = |s: &Soa<T>| [s[0][l], s[1][l], s[2][l], s[3][l]];
+                        *o = out_order.row_from_wxyz(nlerp_lane(row(&sa), row(&sb), u[l]));
                     }
                 }
                 done = true;
+                if all_between {
+                    continue;
+                }
             }
         }
         for (l, o) in oc.iter_mut().enumerate() {
