@@ -61,6 +61,8 @@ def main() -> int:
         cell[ty] = float(err) if prev is None else max(prev, float(err))
         cell["n"] += int(n)
         cell["bound"] = bound
+    # The batch rows name the SIMD path they ran on; the CPU decides which paths exist.
+    paths = sorted({m for op, _ in table for m in re.findall(r"\[([^\]]+)\]", op)})
     lines = [
         "# quat-core accuracy",
         "",
@@ -70,7 +72,8 @@ def main() -> int:
         "named in the operation column. Every row is also an assertion: the tests fail above the bound.",
         "",
         f"Produced by `python3 scripts/accuracy_table.py`, which runs `{' '.join(CMD)}`",
-        f"({datetime.date.today().isoformat()}, {platform.machine()}).",
+        f"({datetime.date.today().isoformat()}, {platform.machine()}; batch paths this CPU ran: "
+        f"{', '.join(paths) or 'none'}).",
         "",
         "| operation | band | samples (f32 + f64) | f32 max | f64 max | bound |",
         "|---|---|---|---|---|---|",

@@ -64,7 +64,8 @@ pub(crate) fn two_sum<T: Real>(a: T, b: T) -> (T, T) {
 }
 
 /// `sqrt(a^2 + b^2)` within about 0.5 ulp, branch-free: the plain square root corrected by one
-/// Newton step on the exactly computed residual `a^2 + b^2 - h^2`. Same range as [`two_product`].
+/// Newton step on the exactly computed residual `a^2 + b^2 - h^2`. Same range as [`two_product`];
+/// `FMA` as there (the same bits either way).
 #[inline(always)]
 pub(crate) fn hypot_accurate<T: Real, const FMA: bool>(a: T, b: T) -> T {
     let (a2, ea) = two_product::<T, FMA>(a, a);

@@ -1,12 +1,13 @@
 //! Batch slerp: `Quat::slerp` over rows, with a `t` per row or one `t` for all.
 //!
-//! The rows of a group of `GROUP` rows go through a branch-free body that LLVM vectorises across
-//! rows (interleaved loads of the `[T; 4]` rows): shortest-path flip by a select, the half
-//! angle `alpha = 2 atan2(|b - a|, |b + a|)` with the polynomial `v_atan2`, three sines with
-//! `v_sin_cos`, two divisions (not a reciprocal: the weights must be exactly 1 and 0 at `t = 0`
-//! and `t = 1`). A group that holds a row the fast body cannot take (non-finite or zero or
-//! huge/tiny input, `|t|` so large that `t alpha` leaves the range of `v_sin_cos`) falls back to
-//! the scalar [`crate::Quat::slerp`] for that group.
+//! The rows of a group of `GROUP` rows are turned into component arrays and go through a
+//! branch-free body that LLVM vectorises across rows: shortest-path flip by a select, the half
+//! angle `alpha = 2 atan2(|b - a|, |b + a|)` with the polynomial `v_atan2`, the sines with
+//! `v_sin_cos` (three in f32; two in f64, see [`slerp_group`]) and divisions by `sin alpha` (not a
+//! reciprocal: the weights must be exactly 1 and 0 at `t = 0` and `t = 1`). A group that holds a
+//! row the fast body cannot take (non-finite or zero or huge/tiny input, `|t|` so large that
+//! `t alpha` leaves the range of `v_sin_cos`) falls back to the scalar [`crate::Quat::slerp`] for
+//! that group.
 
 use super::vmath::madd;
 use super::{kernel, same_len, BatchError, Order, LANES};

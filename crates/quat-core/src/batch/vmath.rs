@@ -3,8 +3,10 @@
 //! Written with selects instead of branches so that LLVM vectorises the loops that call them (a call
 //! to libm stops vectorisation). Coefficients are our own Chebyshev fits (mpmath `chebyfit`) of
 //! `(atan(t) - t)/t^3` on `t^2 in [0, 1/4]` and of `(sin r - r)/r^3`, `(cos r - 1 + r^2/2)/r^4`
-//! on `r^2 in [0, (pi/4)^2]`; their truncation error is below 0.05 ulp. Measured error: within 1.5
-//! ulp for `atan2` and 1 ulp for `sin_cos` (the unit tests below).
+//! on `r^2 in [0, (pi/4)^2]`; their truncation error is below 0.05 ulp. They are evaluated by
+//! Estrin's scheme (depth log2 n instead of Horner's n, so that the long chains of the lanes
+//! overlap), with fused multiply-adds in the kernels' FMA copies. Measured error, both ways: within
+//! 1.5 ulp for `atan2` and 1 ulp for `sin_cos` (the unit tests below).
 
 // The coefficients keep the digits of the fit; rounding them to the type is the compiler's job.
 #![allow(clippy::excessive_precision)]
@@ -35,16 +37,21 @@ pub trait VMath: Sized {
     const TRIG_LIMIT: Self;
 }
 
+/// `a x + b`: one fused multiply-add with `FMA` (one rounding), else a product and a sum.
 #[inline(always)]
 pub(super) fn madd<T: Real, const FMA: bool>(a: T, x: T, b: T) -> T {
     #[cfg(target_arch = "x86_64")]
     if FMA {
+        // SAFETY: FMA is true only in code compiled for the fma feature (see `two_product`).
         #[allow(unsafe_code)]
         return unsafe { a.fused(x, b) };
     }
     a * x + b
 }
 
+/// The polynomial with coefficients `c` (highest degree first, at most 16) at `s`, by Estrin's
+/// scheme: neighbouring coefficients paired as `c_{2i+1} s + c_{2i}`, then the pairs in `s^2`, and
+/// so on. The loops have constant bounds once inlined, so they unroll into straight-line code.
 #[inline(always)]
 fn estrin<T: Real, const FMA: bool>(s: T, c: &[T]) -> T {
     let n = c.len();
