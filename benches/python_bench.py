@@ -3,6 +3,7 @@ ns per element at
 N = 1, 1e3 and 1e6, float64 and float32, quatkit on 1 thread and on all threads; medians over
 repeats, all in one run. Writes benches/PYTHON_RESULTS.md.
 
+    pip install ".[test,bench]"    # scipy, numpy-quaternion, quaternionic
     python benches/python_bench.py [--quick] [--out benches/PYTHON_RESULTS.md]
 
 Conventions of the measurement:

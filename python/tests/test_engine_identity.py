@@ -46,7 +46,7 @@ def first_difference(a: bytes, b: bytes) -> int:
 def same_numbers(got: bytes, want: bytes, how: dict):
     """Where the maths changed since 0.1.0 (``how["why"]``): the same header, the first
     ``how["exact"]`` columns byte for byte (times, positions), and the rest within a few eps:
-    quaternion columns ``how["rotation"]`` as rotations (8 eps, norm 1 within 2 eps), or value
+    quaternion columns ``how["rotation"]`` as rotations (8 eps, the norm within 2 eps), or value
     columns ``how["values"]`` relative to their size (8 eps)."""
     eps = np.finfo(float).eps
     g, w = (f.decode().splitlines() for f in (got, want))
@@ -61,7 +61,10 @@ def same_numbers(got: bytes, want: bytes, how: dict):
         qw = qw * np.where(np.sum(qg * qw, axis=1) < 0, -1.0, 1.0)[:, None]
         angle = 4 * np.arctan2(np.linalg.norm(qg - qw, axis=1), np.linalg.norm(qg + qw, axis=1))
         assert angle.max() <= 8 * eps
-        assert np.abs(np.linalg.norm(qg, axis=1) - 1).max() <= 2 * eps
+        # The norm of the expected row (1 for normalised output; interpolated rounded input is
+        # not unit, and its norm must be kept too).
+        ng, nw = np.linalg.norm(qg, axis=1), np.linalg.norm(qw, axis=1)
+        assert np.abs(ng - nw).max() <= 2 * eps * nw.max()
     else:
         a, b = how["values"]
         vg, vw = g[:, a:b].astype(float), w[:, a:b].astype(float)
