@@ -9,6 +9,7 @@
 //! `t alpha` leaves the range of `v_sin_cos`) falls back to the scalar [`crate::Quat::slerp`] for
 //! that group.
 
+use super::soa::{from_soa, to_soa, Soa};
 use super::vmath::madd;
 use super::{kernel, same_len, BatchError, Order, LANES};
 use crate::Real;
@@ -23,48 +24,6 @@ pub(super) fn fast_ok<T: Real>(a: [T; 4], b: [T; 4], t: T) -> bool {
     let na = a[0] * a[0] + a[1] * a[1] + a[2] * a[2] + a[3] * a[3];
     let nb = b[0] * b[0] + b[1] * b[1] + b[2] * b[2] + b[3] * b[3];
     (na > lo) & (na < hi) & (nb > lo) & (nb < hi) & (t.abs() <= T::TRIG_LIMIT * T::HALF - T::ONE)
-}
-
-/// Component arrays of a group of [`GROUP`] rows: `s[k][l]` is component `k` (`w, x, y, z`) of
-/// row `l`, so that the lane loops over them are plain vector operations.
-pub(super) type Soa<T> = [[T; GROUP]; 4];
-
-/// The rows `r` of a full group, stored in `order`, as component arrays.
-#[inline(always)]
-pub(super) fn to_soa<T: Real>(r: &[[T; 4]], order: Order) -> Soa<T> {
-    // The order's permutation is a constant of each copy of the loop, so the loop vectorises.
-    #[inline(always)]
-    fn load<T: Real, const W: usize, const X: usize, const Y: usize, const Z: usize>(
-        r: &[[T; 4]],
-    ) -> Soa<T> {
-        let mut s = [[T::ZERO; GROUP]; 4];
-        for (l, r) in r.iter().enumerate().take(GROUP) {
-            (s[0][l], s[1][l], s[2][l], s[3][l]) = (r[W], r[X], r[Y], r[Z]);
-        }
-        s
-    }
-    match order {
-        Order::Wxyz => load::<T, 0, 1, 2, 3>(r),
-        Order::Xyzw => load::<T, 3, 0, 1, 2>(r),
-    }
-}
-
-/// Component arrays `s` of a full group into the rows `out`, stored in `order`.
-#[inline(always)]
-pub(super) fn from_soa<T: Real>(s: &Soa<T>, out: &mut [[T; 4]], order: Order) {
-    #[inline(always)]
-    fn store<T: Real, const W: usize, const X: usize, const Y: usize, const Z: usize>(
-        s: &Soa<T>,
-        out: &mut [[T; 4]],
-    ) {
-        for (l, o) in out.iter_mut().enumerate().take(GROUP) {
-            (o[W], o[X], o[Y], o[Z]) = (s[0][l], s[1][l], s[2][l], s[3][l]);
-        }
-    }
-    match order {
-        Order::Wxyz => store::<T, 0, 1, 2, 3>(s, out),
-        Order::Xyzw => store::<T, 3, 0, 1, 2>(s, out),
-    }
 }
 
 /// The branch-free slerp of one group of [`GROUP`] rows in component arrays: the formula of

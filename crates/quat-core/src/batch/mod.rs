@@ -23,6 +23,7 @@ mod mrp;
 mod rotvec;
 mod rows;
 mod series;
+mod soa;
 mod stats;
 mod valid;
 pub(crate) mod vmath;

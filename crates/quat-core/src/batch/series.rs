@@ -5,7 +5,8 @@
 //! differences and order matter), or `f64` in any unit ([`resample_f64_times`], for float
 //! seconds, hours or microseconds, interpolated in f64 without rounding to a grid).
 
-use super::interp::{fast_ok, from_soa, slerp_group, Soa, GROUP};
+use super::interp::{fast_ok, slerp_group, GROUP};
+use super::soa::{from_soa, Soa};
 use super::{kernel, same_len, BatchError, Order, LANES};
 use crate::{Quat, Real};
 

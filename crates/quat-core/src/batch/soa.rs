@@ -1,0 +1,49 @@
+//! Component arrays ("structure of arrays") of a group of rows: the layout in which the lane loops
+//! of the batch kernels are plain vector operations, with one transposition on the way in and one
+//! on the way out instead of shuffles at every step.
+
+use super::interp::GROUP;
+use super::Order;
+use crate::Real;
+
+/// Component arrays of a group of `GROUP` rows: `s[k][l]` is component `k` (`w, x, y, z`) of
+/// row `l`, so that the lane loops over them are plain vector operations.
+pub(crate) type Soa<T> = [[T; GROUP]; 4];
+
+/// The rows `r` of a full group, stored in `order`, as component arrays.
+#[inline(always)]
+pub(crate) fn to_soa<T: Real>(r: &[[T; 4]], order: Order) -> Soa<T> {
+    // The order's permutation is a constant of each copy of the loop, so the loop vectorises.
+    #[inline(always)]
+    fn load<T: Real, const W: usize, const X: usize, const Y: usize, const Z: usize>(
+        r: &[[T; 4]],
+    ) -> Soa<T> {
+        let mut s = [[T::ZERO; GROUP]; 4];
+        for (l, r) in r.iter().enumerate().take(GROUP) {
+            (s[0][l], s[1][l], s[2][l], s[3][l]) = (r[W], r[X], r[Y], r[Z]);
+        }
+        s
+    }
+    match order {
+        Order::Wxyz => load::<T, 0, 1, 2, 3>(r),
+        Order::Xyzw => load::<T, 3, 0, 1, 2>(r),
+    }
+}
+
+/// Component arrays `s` of a full group into the rows `out`, stored in `order`.
+#[inline(always)]
+pub(crate) fn from_soa<T: Real>(s: &Soa<T>, out: &mut [[T; 4]], order: Order) {
+    #[inline(always)]
+    fn store<T: Real, const W: usize, const X: usize, const Y: usize, const Z: usize>(
+        s: &Soa<T>,
+        out: &mut [[T; 4]],
+    ) {
+        for (l, o) in out.iter_mut().enumerate().take(GROUP) {
+            (o[W], o[X], o[Y], o[Z]) = (s[0][l], s[1][l], s[2][l], s[3][l]);
+        }
+    }
+    match order {
+        Order::Wxyz => store::<T, 0, 1, 2, 3>(s, out),
+        Order::Xyzw => store::<T, 3, 0, 1, 2>(s, out),
+    }
+}
