@@ -30,7 +30,7 @@ pub(super) fn fast_ok<T: Real>(a: [T; 4], b: [T; 4], t: T) -> bool {
 /// [`crate::Quat::slerp`] with the polynomial `atan2` and `sin`, in stages, each a short loop of
 /// independent iterations, so that the out-of-order core overlaps the rows' long dependency
 /// chains (square root, division, polynomials). One loop body per row, on the rows as stored,
-/// ran at about half the speed (f32).
+/// was 1.4x slower (f32, AVX2).
 #[inline(always)]
 pub(super) fn slerp_group<T: Real, const FMA: bool>(
     a: &Soa<T>,

@@ -49,17 +49,16 @@ pub(super) fn madd<T: Real, const FMA: bool>(a: T, x: T, b: T) -> T {
     a * x + b
 }
 
-/// The polynomial with coefficients `c` (highest degree first, at most 16) at `s`, by Estrin's
-/// scheme: neighbouring coefficients paired as `c_{2i+1} s + c_{2i}`, then the pairs in `s^2`, and
-/// so on. The loops have constant bounds once inlined, so they unroll into straight-line code.
+/// The polynomial with coefficients `c` (highest degree first) at `s`, by Estrin's scheme:
+/// neighbouring coefficients paired as `c_{2i+1} s + c_{2i}`, then the pairs in `s^2`, and so on.
+/// The loops have constant bounds, so they unroll into straight-line code.
 #[inline(always)]
-fn estrin<T: Real, const FMA: bool>(s: T, c: &[T]) -> T {
-    let n = c.len();
-    let mut a = [T::ZERO; 16];
-    for i in 0..n {
-        a[i] = c[n - 1 - i];
+fn estrin<T: Real, const FMA: bool, const N: usize>(s: T, c: &[T; N]) -> T {
+    let mut a = [T::ZERO; N];
+    for i in 0..N {
+        a[i] = c[N - 1 - i];
     }
-    let mut len = n;
+    let mut len = N;
     let mut x = s;
     while len > 1 {
         let half = len.div_ceil(2);
@@ -111,7 +110,7 @@ macro_rules! vmath {
                 let u = if den == 0.0 { 0.0 } else { u };
                 let d = if den == 0.0 { 0.0 } else { d };
                 let s = u * u;
-                let p = u * s * estrin::<$t, FMA>(s, &$atan) + d * (1.0 - s);
+                let p = u * s * estrin::<$t, FMA, _>(s, &$atan) + d * (1.0 - s);
                 // All quadrants at once: result = k pi/4 + sign (u + p), k in 0..=4, one rounding
                 // at the end (k * PI_4_HI is exact).
                 let negx = x.is_sign_negative();
@@ -142,8 +141,8 @@ macro_rules! vmath {
                 let hz = 0.5 * s;
                 let w = 1.0 - hz;
                 // 1 - s/2 with its rounding error recovered (Sterbenz, s <= 1).
-                let sin_tail = r * s * estrin::<$t, FMA>(s, &$sin);
-                let cos_tail = ((1.0 - w) - hz) + s * s * estrin::<$t, FMA>(s, &$cos);
+                let sin_tail = r * s * estrin::<$t, FMA, _>(s, &$sin);
+                let cos_tail = ((1.0 - w) - hz) + s * s * estrin::<$t, FMA, _>(s, &$cos);
                 // sin(rh + rl) = sin rh + rl cos rh, cos(rh + rl) = cos rh - rl sin rh: rl can
                 // reach a few ulp of 1 for large k, so the corrections use full values, and they
                 // join the small terms so that each result is rounded once.
