@@ -5,6 +5,10 @@
 //! `sin_cos` of `vmath` instead of libm calls. A lane group of `LANES` rows in which a row is not
 //! finite, has a norm whose square is not a normal float (the scalar path rescales those), or a
 //! half angle beyond `TRIG_LIMIT`, is redone by the scalar function.
+//!
+//! These row kernels take no per-path `FMA` parameter: their polynomials use the crate's
+//! compile-time choice, `HW_FMA` (memory-bound at large N, they gained nothing measurable from the
+//! per-path FMA that the Euler and slerp kernels use).
 
 use super::rows::{normal_norm2, order_kernel, rows_kernel, RowKernel};
 use super::Order;
