@@ -6,9 +6,9 @@
 //! finite, has a norm whose square is not a normal float (the scalar path rescales those), or a
 //! half angle beyond `TRIG_LIMIT`, is redone by the scalar function.
 //!
-//! These row kernels take no per-path `FMA` parameter: their polynomials use the crate's
-//! compile-time choice, `HW_FMA` (memory-bound at large N, they gained nothing measurable from the
-//! per-path FMA that the Euler and slerp kernels use).
+//! These row kernels take no per-path `FMA` parameter (the row-kernel trait does not carry one):
+//! their polynomials use the crate's compile-time choice, `HW_FMA`. At a million rows they already
+//! run near the memory floor (a copy of the bytes they read and write).
 
 use super::rows::{normal_norm2, order_kernel, rows_kernel, RowKernel};
 use super::Order;
