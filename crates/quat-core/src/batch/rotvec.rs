@@ -7,8 +7,8 @@
 //! half angle beyond `TRIG_LIMIT`, is redone by the scalar function.
 //!
 //! These row kernels take no per-path `FMA` parameter (the row-kernel trait does not carry one):
-//! their polynomials use the crate's compile-time choice, `HW_FMA`. At a million rows they already
-//! run near the memory floor (a copy of the bytes they read and write).
+//! their polynomials use the crate's compile-time choice, `HW_FMA`. On two threads at a million
+//! rows they already run at the memory floor (about 0.9x a copy of the bytes they read and write).
 
 use super::rows::{normal_norm2, order_kernel, rows_kernel, RowKernel};
 use super::Order;
