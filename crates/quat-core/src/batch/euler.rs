@@ -5,6 +5,7 @@
 //! holds a non-finite row, a norm outside the safe range or a row at gimbal lock falls back to the
 //! scalar function for that group, so every row meets the scalar bounds.
 
+use super::soa::{to_soa, Soa};
 use super::vmath::VMath;
 use super::{kernel, same_len, BatchError, Order, LANES};
 use crate::convert::euler::{cyclic, third_axis, wrap, Axis, EulerPlan};
@@ -55,29 +56,27 @@ fn group<T: Real, const PROPER: bool, const FMA: bool>(
     }
 }
 
-/// Loads a lane group into the permuted components `(a, b, c, d)` of the plan.
+/// The permuted components `(a, b, c, d)` of the plan, from a lane group in component arrays:
+/// the plan's axes pick whole arrays, so the loop is plain vector arithmetic.
 #[inline(always)]
-fn load_group<T: Real>(p: &EulerPlan, order: Order, rows: &[[T; 4]]) -> [[T; LANES]; 4] {
+fn permuted<T: Real>(p: &EulerPlan, s: &Soa<T, LANES>) -> [[T; LANES]; 4] {
     let e = if p.positive { T::ONE } else { -T::ONE };
-    let (si, sj, sk) = (slot(p.i), slot(p.j), slot(p.k));
+    let (w, qi, qj, qk) = (&s[0], &s[slot(p.i)], &s[slot(p.j)], &s[slot(p.k)]);
     let mut abcd = [[T::ZERO; LANES]; 4];
-    for (l, r) in rows.iter().enumerate().take(LANES) {
-        let q = order.row_to_wxyz(r);
-        let (w, qi, qj, qk) = (q[0], q[si], q[sj], e * q[sk]);
+    for l in 0..LANES {
+        let k = e * qk[l];
         let (a, b, c, d) = if p.proper {
-            (w, qi, qj, qk)
+            (w[l], qi[l], qj[l], k)
         } else {
-            (w - qj, qi + qk, qj + w, qk - qi)
+            (w[l] - qj[l], qi[l] + k, qj[l] + w[l], k - qi[l])
         };
-        abcd[0][l] = a;
-        abcd[1][l] = b;
-        abcd[2][l] = c;
-        abcd[3][l] = d;
+        (abcd[0][l], abcd[1][l], abcd[2][l], abcd[3][l]) = (a, b, c, d);
     }
     abcd
 }
 
-/// The fast path over one full lane group, for the plan's kind of sequence.
+/// The fast path over one full lane group, for the plan's kind of sequence. False, with nothing
+/// written, when a row is outside the fast range ([`in_fast_range`]).
 #[inline(always)]
 fn fast_group<T: Real, const FMA: bool>(
     p: &EulerPlan,
@@ -85,9 +84,16 @@ fn fast_group<T: Real, const FMA: bool>(
     rows: &[[T; 4]],
     out: &mut [[T; 3]],
     locked: &mut [bool; LANES],
-) {
+) -> bool {
+    let s = to_soa::<T, LANES>(rows, order);
+    let ok = (0..LANES).fold(true, |ok, l| {
+        ok & in_fast_range(&[s[0][l], s[1][l], s[2][l], s[3][l]])
+    });
+    if !ok {
+        return false;
+    }
     let e = if p.positive { T::ONE } else { -T::ONE };
-    let abcd = load_group(p, order, rows);
+    let abcd = permuted(p, &s);
     let mut ang = [[T::ZERO; LANES]; 3];
     if p.proper {
         group::<T, true, FMA>(e, &abcd, &mut ang, locked);
@@ -101,6 +107,7 @@ fn fast_group<T: Real, const FMA: bool>(
             [ang[0][l], ang[1][l], ang[2][l]]
         };
     }
+    true
 }
 
 /// True when the branch-free path applies to this row: finite, and `|q|^2` within `eps^3` of
@@ -134,10 +141,7 @@ kernel! {
         let mut locked = 0usize;
         let mut gimbal = gimbal;
         for (n, (qc, oc)) in q.chunks(LANES).zip(out.chunks_mut(LANES)).enumerate() {
-            let fast = qc.len() == LANES && qc.iter().fold(true, |ok, r| ok & in_fast_range(r));
-            if fast {
-                fast_group::<T, FMA>(&plan, order, qc, oc, &mut flags);
-            }
+            let fast = qc.len() == LANES && fast_group::<T, FMA>(&plan, order, qc, oc, &mut flags);
             if !fast || flags.iter().any(|&f| f) {
                 for ((o, f), r) in oc.iter_mut().zip(flags.iter_mut()).zip(qc) {
                     (*o, *f) = order.load(r).to_euler(seq);

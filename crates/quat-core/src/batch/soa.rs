@@ -6,27 +6,35 @@ use super::interp::GROUP;
 use super::Order;
 use crate::Real;
 
-/// Component arrays of a group of `GROUP` rows: `s[k][l]` is component `k` (`w, x, y, z`) of
-/// row `l`, so that the lane loops over them are plain vector operations.
-pub(crate) type Soa<T> = [[T; GROUP]; 4];
+/// Component arrays of a group of `N` rows (by default the slerp kernels' `GROUP`): `s[k][l]` is
+/// component `k` (`w, x, y, z`) of row `l`, so that the lane loops over them are plain vector
+/// operations.
+pub(crate) type Soa<T, const N: usize = GROUP> = [[T; N]; 4];
 
-/// The rows `r` of a full group, stored in `order`, as component arrays.
+/// The rows `r` of a full group of `N` rows, stored in `order`, as component arrays.
 #[inline(always)]
-pub(crate) fn to_soa<T: Real>(r: &[[T; 4]], order: Order) -> Soa<T> {
+pub(crate) fn to_soa<T: Real, const N: usize>(r: &[[T; 4]], order: Order) -> Soa<T, N> {
     // The order's permutation is a constant of each copy of the loop, so the loop vectorises.
     #[inline(always)]
-    fn load<T: Real, const W: usize, const X: usize, const Y: usize, const Z: usize>(
+    fn load<
+        T: Real,
+        const N: usize,
+        const W: usize,
+        const X: usize,
+        const Y: usize,
+        const Z: usize,
+    >(
         r: &[[T; 4]],
-    ) -> Soa<T> {
-        let mut s = [[T::ZERO; GROUP]; 4];
-        for (l, r) in r.iter().enumerate().take(GROUP) {
+    ) -> Soa<T, N> {
+        let mut s = [[T::ZERO; N]; 4];
+        for (l, r) in r.iter().enumerate().take(N) {
             (s[0][l], s[1][l], s[2][l], s[3][l]) = (r[W], r[X], r[Y], r[Z]);
         }
         s
     }
     match order {
-        Order::Wxyz => load::<T, 0, 1, 2, 3>(r),
-        Order::Xyzw => load::<T, 3, 0, 1, 2>(r),
+        Order::Wxyz => load::<T, N, 0, 1, 2, 3>(r),
+        Order::Xyzw => load::<T, N, 3, 0, 1, 2>(r),
     }
 }
 
