@@ -142,13 +142,11 @@ fn slerp_rows<T: Real, const FMA: bool>(
             *tl = ts.at(base + l);
         }
         if ac.len() == GROUP {
-            let ok = ac
-                .iter()
-                .zip(bc)
-                .zip(&t)
-                .fold(true, |ok, ((p, q), &tl)| ok & fast_ok(*p, *q, tl));
+            // The range test on the component arrays too: the rows are transposed once.
+            let (ra, rb): (Soa<T>, Soa<T>) = (to_soa(ac, a_order), to_soa(bc, b_order));
+            let row = |s: &Soa<T>, l: usize| [s[0][l], s[1][l], s[2][l], s[3][l]];
+            let ok = (0..GROUP).fold(true, |ok, l| ok & fast_ok(row(&ra, l), row(&rb, l), t[l]));
             if ok {
-                let (ra, rb) = (to_soa(ac, a_order), to_soa(bc, b_order));
                 from_soa(&slerp_group::<T, FMA>(&ra, &rb, &t), oc, out_order);
                 continue;
             }
