@@ -5,7 +5,7 @@
 //! holds a non-finite row, a norm outside the safe range or a row at gimbal lock falls back to the
 //! scalar function for that group, so every row meets the scalar bounds.
 
-use super::soa::{to_soa, Soa};
+use super::soa::{row, to_soa, Soa};
 use super::vmath::VMath;
 use super::{kernel, same_len, BatchError, Order, LANES};
 use crate::convert::euler::{cyclic, third_axis, wrap, Axis, EulerPlan};
@@ -86,9 +86,7 @@ fn fast_group<T: Real, const FMA: bool>(
     locked: &mut [bool; LANES],
 ) -> bool {
     let s = to_soa::<T, LANES>(rows, order);
-    let ok = (0..LANES).fold(true, |ok, l| {
-        ok & in_fast_range(&[s[0][l], s[1][l], s[2][l], s[3][l]])
-    });
+    let ok = (0..LANES).fold(true, |ok, l| ok & in_fast_range(&row(&s, l)));
     if !ok {
         return false;
     }

@@ -9,7 +9,7 @@
 //! `t alpha` leaves the range of `v_sin_cos`) falls back to the scalar [`crate::Quat::slerp`] for
 //! that group.
 
-use super::soa::{from_soa, to_soa, Soa};
+use super::soa::{from_soa, row, to_soa, Soa};
 use super::vmath::madd;
 use super::{kernel, same_len, BatchError, Order, LANES};
 use crate::Real;
@@ -144,7 +144,6 @@ fn slerp_rows<T: Real, const FMA: bool>(
         if ac.len() == GROUP {
             // The range test on the component arrays too: the rows are transposed once.
             let (ra, rb): (Soa<T>, Soa<T>) = (to_soa(ac, a_order), to_soa(bc, b_order));
-            let row = |s: &Soa<T>, l: usize| [s[0][l], s[1][l], s[2][l], s[3][l]];
             let ok = (0..GROUP).fold(true, |ok, l| ok & fast_ok(row(&ra, l), row(&rb, l), t[l]));
             if ok {
                 from_soa(&slerp_group::<T, FMA>(&ra, &rb, &t), oc, out_order);

@@ -6,7 +6,7 @@
 //! seconds, hours or microseconds, interpolated in f64 without rounding to a grid).
 
 use super::interp::{fast_ok, slerp_group, GROUP};
-use super::soa::{from_soa, Soa};
+use super::soa::{from_soa, row, Soa};
 use super::{kernel, same_len, BatchError, Order, LANES};
 use crate::{Quat, Real};
 
@@ -179,8 +179,7 @@ fn resample_rows<T: Real, S: Time, const FMA: bool>(
                     from_soa(&slerp_group::<T, FMA>(&sa, &sb, &u), oc, out_order);
                 } else {
                     for (l, o) in oc.iter_mut().enumerate() {
-                        let row = |s: &Soa<T>| [s[0][l], s[1][l], s[2][l], s[3][l]];
-                        *o = out_order.row_from_wxyz(nlerp_lane(row(&sa), row(&sb), u[l]));
+                        *o = out_order.row_from_wxyz(nlerp_lane(row(&sa, l), row(&sb, l), u[l]));
                     }
                 }
                 done = true;

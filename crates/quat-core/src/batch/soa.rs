@@ -38,6 +38,12 @@ pub(crate) fn to_soa<T: Real, const N: usize>(r: &[[T; 4]], order: Order) -> Soa
     }
 }
 
+/// Row `l` of the component arrays `s`, as `[w, x, y, z]`.
+#[inline(always)]
+pub(crate) fn row<T: Real, const N: usize>(s: &Soa<T, N>, l: usize) -> [T; 4] {
+    [s[0][l], s[1][l], s[2][l], s[3][l]]
+}
+
 /// Component arrays `s` of a full group into the rows `out`, stored in `order`.
 #[inline(always)]
 pub(crate) fn from_soa<T: Real>(s: &Soa<T>, out: &mut [[T; 4]], order: Order) {
