@@ -10,15 +10,13 @@ fn read(path: &str) -> Option<Vec<Chunk>> {
     Reader::open(path, &ReadOptions::new(Format::Tum)).ok()?.collect::<Result<_, _>>().ok()
 }
 
+/// The times, then every quaternion, then every position, of all the rows in order: the rows, not
+/// how the reader cut them into chunks (a file with comment lines may come back in other chunks).
 fn bits(c: &[Chunk]) -> (Vec<i64>, Vec<u64>) {
     let t = c.iter().flat_map(|c| c.t.iter().copied()).collect();
-    let v = c
-        .iter()
-        .flat_map(|c| {
-            let p = c.p.clone().unwrap_or_default();
-            c.q().iter().flatten().chain(p.iter().flatten()).map(|x| if x.is_nan() { 1 } else { x.to_bits() }).collect::<Vec<_>>()
-        })
-        .collect();
+    let q = c.iter().flat_map(|c| c.q().iter().flatten().copied().collect::<Vec<_>>());
+    let p = c.iter().flat_map(|c| c.p.clone().unwrap_or_default().into_iter().flatten());
+    let v = q.chain(p).map(|x| if x.is_nan() { 1 } else { x.to_bits() }).collect();
     (t, v)
 }
 
