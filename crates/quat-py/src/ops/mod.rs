@@ -72,9 +72,10 @@ pub fn row<T: Float, const N: usize>(x: &Arr) -> Option<[T; N]> {
     if u.shape() != row_shape(N) || u.dtype().num() != T::get_dtype(x.py()).num() {
         return None;
     }
-    let a = x.cast::<PyArrayDyn<T>>().ok()?;
-    let r = a.try_readonly().ok()?;
-    <[T; N]>::try_from(r.as_slice().ok()?).ok()
+    // A copy under the GIL needs no borrow flag: `to_vec` skips the borrow tracking that
+    // `try_readonly` takes and releases (about 0.1 us per array).
+    let v = x.cast::<PyArrayDyn<T>>().ok()?.to_vec().ok()?;
+    <[T; N]>::try_from(v.as_slice()).ok()
 }
 
 /// The body of every single-row function: `one_row!((x: A, y: B), |T| body)` evaluates `body`
