@@ -580,7 +580,7 @@ pub(crate) fn wedge_norm2<T: Real>(w: &[T; 6]) -> T {
 /// branch-free), so that the scalar and batch paths give the same bits.
 #[inline(always)]
 pub(crate) fn wedge_angle<T: Real>(wedge: T, dot: T) -> T {
-    T::TWO * wedge.v_atan2::<{ crate::exact::HW_FMA }>(dot.abs())
+    T::TWO * wedge.v_atan2::<{ crate::exact::HW_FMA }, true>(dot.abs())
 }
 
 /// The six terms `a_i b_j - a_j b_i` (`i < j`) of the wedge product of two 4-vectors, each a

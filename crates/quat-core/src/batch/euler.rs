@@ -37,17 +37,20 @@ fn group<T: Real, const PROPER: bool, const FMA: bool>(
     let tol = T::EPSILON * T::HALF;
     for l in 0..LANES {
         let (a, b, c, d) = (abcd[0][l], abcd[1][l], abcd[2][l], abcd[3][l]);
-        // The middle angle needs both lengths to about 1/2 ulp, as libm's hypot gives them.
+        // The middle angle needs both lengths to about 1/2 ulp, as libm's hypot gives them, and
+        // the corrected quotient in its atan2: its bound (2 eps) is the tightest, and doubling
+        // the atan2 doubles its error. The outer angles skip that correction (f32 11% faster):
+        // they enter only the round trip (5 eps; worst 3.6 measured either way).
         let n_ab = hypot_accurate::<T, FMA>(a, b);
         let n_cd = hypot_accurate::<T, FMA>(c, d);
         let middle = if PROPER {
-            T::TWO * n_cd.v_atan2::<FMA>(n_ab)
+            T::TWO * n_cd.v_atan2::<FMA, true>(n_ab)
         } else {
-            T::TWO * (n_cd - n_ab).v_atan2::<FMA>(n_cd + n_ab)
+            T::TWO * (n_cd - n_ab).v_atan2::<FMA, true>(n_cd + n_ab)
         };
         let lock = (n_cd <= tol * n_ab) | (n_ab <= tol * n_cd);
-        let first = (b * c - a * d).v_atan2::<FMA>(a * c + b * d);
-        let third = (b * c + a * d).v_atan2::<FMA>(a * c - b * d);
+        let first = (b * c - a * d).v_atan2::<FMA, false>(a * c + b * d);
+        let third = (b * c + a * d).v_atan2::<FMA, false>(a * c - b * d);
         let third = if PROPER { third } else { e * third };
         out[0][l] = wrap(first);
         out[1][l] = middle;

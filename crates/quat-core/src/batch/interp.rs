@@ -48,7 +48,7 @@ pub(super) fn slerp_group<T: Real, const FMA: bool>(
             nm += (bc - a[c][l]) * (bc - a[c][l]);
             np += (bc + a[c][l]) * (bc + a[c][l]);
         }
-        alpha[l] = T::TWO * nm.sqrt().v_atan2::<FMA>(np.sqrt());
+        alpha[l] = T::TWO * nm.sqrt().v_atan2::<FMA, true>(np.sqrt());
     }
     let (mut sa, mut ca) = ([T::ZERO; GROUP], [T::ZERO; GROUP]);
     let (mut wa, mut wb) = ([T::ZERO; GROUP], [T::ZERO; GROUP]);

@@ -34,7 +34,7 @@ fn to_rotvec<T: Real>(q: Quat<T>) -> (Vec3<T>, bool) {
     let k = if n == T::ZERO {
         T::TWO / q.w
     } else {
-        T::TWO * n.v_atan2::<HW_FMA>(q.w) / n
+        T::TWO * n.v_atan2::<HW_FMA, true>(q.w) / n
     };
     (vec3::scale(v, k), normal_norm2(s) & plain_norm(v, vv))
 }
@@ -60,7 +60,7 @@ fn to_axis_angle<T: Real>(q: Quat<T>) -> ((Vec3<T>, T), bool) {
     let vv = vec3::dot(v, v);
     let n = vv.sqrt();
     let axis = vec3::scale(v, T::ONE / n);
-    let angle = T::TWO * n.v_atan2::<HW_FMA>(q.w);
+    let angle = T::TWO * n.v_atan2::<HW_FMA, true>(q.w);
     let zero = vv == T::ZERO;
     let axis = if zero {
         [T::ONE, T::ZERO, T::ZERO]

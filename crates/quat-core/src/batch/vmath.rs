@@ -20,8 +20,12 @@ use core::arch::x86_64 as arch;
 /// private), used by the batch kernels only.
 pub trait VMath: Sized {
     /// `atan2(self, x)` in `[-pi, pi]`, within 1.5 ulp; NaN for NaN or two infinite inputs. `FMA`
-    /// as in [`two_product`] (same bits either way).
-    fn v_atan2<const FMA: bool>(self, x: Self) -> Self;
+    /// as in [`two_product`] (same bits either way). `CORRECT`: carry the rounding error of the
+    /// reduced quotient as a correction term (one more division and exact product), which keeps
+    /// that error out of the result. Without it the quotient's half ulp adds to the polynomial's:
+    /// still within 1 ulp of libm, but more often one off (1.6% of the test's results against
+    /// 1.5%), which shows in the tails of sums of errors such as doubled angles.
+    fn v_atan2<const FMA: bool, const CORRECT: bool>(self, x: Self) -> Self;
     /// `self * b + c` rounded once, by the FMA instruction.
     ///
     /// # Safety
@@ -91,7 +95,7 @@ macro_rules! vmath {
             }
 
             #[inline(always)]
-            fn v_atan2<const FMA: bool>(self, x: Self) -> Self {
+            fn v_atan2<const FMA: bool, const CORRECT: bool>(self, x: Self) -> Self {
                 let y = self;
                 let (ax, ay) = (x.abs(), y.abs());
                 // Selects, not min/max, so that a NaN on either side reaches the result.
@@ -105,8 +109,12 @@ macro_rules! vmath {
                 let u = n / dh;
                 // The division's rounding error, recovered exactly and carried as a correction
                 // d/(1 + u^2) (to first order), so that the one final rounding dominates.
-                let (ph, pl) = two_product::<$t, FMA>(u, dh);
-                let d = (((n - ph) - pl) - u * dl) / dh;
+                let d = if CORRECT {
+                    let (ph, pl) = two_product::<$t, FMA>(u, dh);
+                    (((n - ph) - pl) - u * dl) / dh
+                } else {
+                    0.0
+                };
                 let u = if den == 0.0 { 0.0 } else { u };
                 let d = if den == 0.0 { 0.0 } else { d };
                 let s = u * u;
@@ -294,43 +302,55 @@ mod tests {
         };
     }
 
-    fn atan2_f64<const FMA: bool>() {
+    /// The atan2 checks for both evaluations, each with and without the quotient's correction.
+    macro_rules! four_ways {
+        ($name:ident, $check:ident) => {
+            #[test]
+            fn $name() {
+                $check::<false, true>();
+                $check::<false, false>();
+                if has_fma() {
+                    $check::<true, true>();
+                    $check::<true, false>();
+                }
+            }
+        };
+    }
+
+    fn atan2_f64<const FMA: bool, const C: bool>() {
         let u: Vec<f64> = points(200_000, 1).collect();
-        let mut worst = 0.0f64;
+        let (mut worst, mut off) = (0.0f64, 0usize);
         for w in u.chunks(2) {
             let (y, x) = ((w[0] - 0.5) * 10f64.powf(w[1] * 8.0 - 4.0), w[1] - 0.5);
-            worst = worst.max(ulps64(y.v_atan2::<FMA>(x), y.atan2(x)));
+            let e = ulps64(y.v_atan2::<FMA, C>(x), y.atan2(x));
+            worst = worst.max(e);
+            off += usize::from(e > 0.0);
         }
-        assert!(worst <= 1.5, "atan2 f64 (FMA {FMA}): {worst} ulp");
+        println!("atan2 f64 (FMA {FMA}, correct {C}): {off} of 100000 differ from libm");
+        assert!(
+            worst <= 1.5,
+            "atan2 f64 (FMA {FMA}, correct {C}): {worst} ulp"
+        );
     }
-    both_ways!(atan2_f64_within_1_5_ulp_of_libm, atan2_f64);
+    four_ways!(atan2_f64_within_1_5_ulp_of_libm, atan2_f64);
 
-    #[test]
-    fn atan_ranges_report() {
-        for (lo, hi) in [(0.0, 0.5), (0.5, 1.0), (1.0, 2.0), (2.0, 100.0)] {
-            let mut worst = 0.0f64;
-            for u in points(100_000, 9) {
-                let y = lo + (hi - lo) * u;
-                worst = worst.max(ulps64(y.v_atan2::<false>(1.0), y.atan2(1.0)));
-            }
-            println!("atan on [{lo}, {hi}]: {worst:.3} ulp vs libm");
-        }
-    }
-
-    fn atan2_f32<const FMA: bool>() {
+    fn atan2_f32<const FMA: bool, const C: bool>() {
         let u: Vec<f64> = points(200_000, 2).collect();
         let mut worst = 0.0f64;
         for w in u.chunks(2) {
             let (y, x) = ((w[0] - 0.5) as f32, (w[1] - 0.5) as f32 * 3.0);
             let want = (y as f64).atan2(x as f64);
-            let got = y.v_atan2::<FMA>(x) as f64;
+            let got = y.v_atan2::<FMA, C>(x) as f64;
             worst = worst.max((got - want).abs() / (f32::EPSILON as f64 * want.abs()));
         }
-        assert!(worst <= 1.5, "atan2 f32 (FMA {FMA}): {worst} ulp");
+        assert!(
+            worst <= 1.5,
+            "atan2 f32 (FMA {FMA}, correct {C}): {worst} ulp"
+        );
     }
-    both_ways!(atan2_f32_within_1_5_ulp_of_f64, atan2_f32);
+    four_ways!(atan2_f32_within_1_5_ulp_of_f64, atan2_f32);
 
-    fn atan2_special<const FMA: bool>() {
+    fn atan2_special<const FMA: bool, const C: bool>() {
         for (y, x) in [
             (0.0f64, 1.0),
             (0.0, -1.0),
@@ -344,11 +364,13 @@ mod tests {
             (1e-300, 1.0),
             (1.0, 1e-300),
         ] {
-            assert_eq!(y.v_atan2::<FMA>(x), y.atan2(x), "atan2({y}, {x})");
+            assert_eq!(y.v_atan2::<FMA, C>(x), y.atan2(x), "atan2({y}, {x})");
         }
-        assert!(f64::NAN.v_atan2::<FMA>(1.0).is_nan() && 1.0f64.v_atan2::<FMA>(f64::NAN).is_nan());
+        assert!(
+            f64::NAN.v_atan2::<FMA, C>(1.0).is_nan() && 1.0f64.v_atan2::<FMA, C>(f64::NAN).is_nan()
+        );
     }
-    both_ways!(atan2_special_values, atan2_special);
+    four_ways!(atan2_special_values, atan2_special);
 
     fn sin_cos<const FMA: bool>() {
         let mut worst = 0.0f64;
