@@ -102,6 +102,16 @@ def _worker_executing(client, key, seconds=30):
     raise AssertionError(f"no worker runs {key}")
 
 
+def _deregistered(client, worker, seconds=30):
+    """Returns once the scheduler has dropped ``worker`` (a broadcast such as ``client.run``
+    before that would wait for the dead worker's connect timeout, 30 s)."""
+    deadline = time.monotonic() + seconds
+    while worker in client.scheduler_info()["workers"]:
+        if time.monotonic() > deadline:
+            raise AssertionError(f"the scheduler still lists {worker}")
+        time.sleep(0.02)
+
+
 def test_worker_killed_mid_file(cluster, logs, tmp_path):
     """A worker dies while reading a file (a pipe the test feeds); Dask runs it again elsewhere."""
     d, refs = logs
@@ -128,6 +138,7 @@ def test_worker_killed_mid_file(cluster, logs, tmp_path):
             f.flush()
             worker = _worker_executing(client, key)  # it waits for the second half
             os.kill(client.run(os.getpid, workers=[worker])[worker], signal.SIGKILL)
+            _deregistered(client, worker)
         _worker_executing(client, key)  # the retry, on the other (or the restarted) worker
         with _open_pipe(slow) as f:
             f.write(data)
