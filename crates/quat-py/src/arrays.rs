@@ -5,6 +5,7 @@
 //! broadcast, converted and shape-checked them, so they fail only on a direct call of
 //! `_quatkit`, and then as an exception, never as undefined behaviour.
 
+use numpy::npyffi::NPY_TYPES;
 use numpy::{
     Element, PyArrayDyn, PyArrayMethods, PyReadonlyArrayDyn, PyReadwriteArrayDyn,
     PyUntypedArrayMethods,
@@ -17,9 +18,16 @@ use quat_core::Real;
 pub type Arr<'py> = Bound<'py, PyAny>;
 
 /// The float types the kernels run on: numpy's float32 and float64.
-pub trait Float: Real + Element {}
-impl Float for f32 {}
-impl Float for f64 {}
+pub trait Float: Real + Element {
+    /// numpy's type number of the type (a dtype's `num`, whatever its byte order).
+    const TYPE_NUM: NPY_TYPES;
+}
+impl Float for f32 {
+    const TYPE_NUM: NPY_TYPES = NPY_TYPES::NPY_FLOAT;
+}
+impl Float for f64 {
+    const TYPE_NUM: NPY_TYPES = NPY_TYPES::NPY_DOUBLE;
+}
 
 /// The float dtype of the arrays of one call, read from its first array.
 pub enum Dtype {

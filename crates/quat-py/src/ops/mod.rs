@@ -20,9 +20,10 @@ use numpy::{
 use pyo3::prelude::*;
 use quat_core::batch::BatchError;
 
-use crate::arrays::{read, row_shape, rows, rows_mut, write, Arr, Float};
+use crate::arrays::{read, row_shape, rows, rows_mut, write, Arr, Dtype, Float};
 use crate::error::batch_err;
 use crate::par;
+use std::ffi::c_int;
 
 /// `f` on the rows of an input array (rows of `A` values) and of an output array (rows of `B`),
 /// both borrowed and checked for as long as `f` runs.
@@ -69,7 +70,7 @@ pub fn row<T: Float, const N: usize>(x: &Arr) -> Option<[T; N]> {
     // Shape and dtype number first: integer compares. The typed cast compares whole dtypes through
     // numpy's cast machinery, which made a float32 call (after its float64 attempt) 0.4 us slower.
     let u = x.cast::<PyUntypedArray>().ok()?;
-    if u.shape() != row_shape(N) || u.dtype().num() != T::get_dtype(x.py()).num() {
+    if u.shape() != row_shape(N) || u.dtype().num() != T::TYPE_NUM as c_int {
         return None;
     }
     // A copy under the GIL needs no borrow flag: `to_vec` skips the borrow tracking that
@@ -78,21 +79,38 @@ pub fn row<T: Float, const N: usize>(x: &Arr) -> Option<[T; N]> {
     <[T; N]>::try_from(v.as_slice()).ok()
 }
 
+/// The float type of a single-row call, from the type number of its first argument: `None` when
+/// that is not a float32 or float64 array (the general path then handles it).
+pub fn row_dtype(x: &Arr) -> Option<Dtype> {
+    let num = x.cast::<PyUntypedArray>().ok()?.dtype().num();
+    if num == f64::TYPE_NUM as c_int {
+        Some(Dtype::F64)
+    } else if num == f32::TYPE_NUM as c_int {
+        Some(Dtype::F32)
+    } else {
+        None
+    }
+}
+
 /// The body of every single-row function: `one_row!((x: A, y: B), |T| body)` evaluates `body`
 /// (a `PyResult`) with `T` = `f64` when every argument is one float64 rotation (see [`row`]),
 /// with `T` = `f32` when every one is a float32 rotation, each `x` rebound to its `[T; A]`, and
 /// gives `Ok(Some(result))`; else `Ok(None)`: Python then takes the general path, which handles or
 /// reports everything else (mixed dtypes included). float32 in, float32 out, as in a batch call.
 macro_rules! one_row {
-    (($($x:ident: $n:literal),+), |$t:ident| $body:expr) => {
-        if let ($(Some($x),)+) = ($($crate::ops::row::<f64, $n>($x),)+) {
-            type $t = f64;
-            $body.map(Some)
-        } else if let ($(Some($x),)+) = ($($crate::ops::row::<f32, $n>($x),)+) {
-            type $t = f32;
-            $body.map(Some)
-        } else {
-            Ok(None)
+    (($first:ident: $n0:literal $(, $x:ident: $n:literal)*), |$t:ident| $body:expr) => {
+        // The first argument's dtype picks the type, so a float32 call makes no float64 attempt.
+        match $crate::ops::row_dtype($first) {
+            Some(d) => $crate::arrays::by_dtype!(d, $t => {
+                if let (Some($first), $(Some($x),)*) =
+                    ($crate::ops::row::<$t, $n0>($first), $($crate::ops::row::<$t, $n>($x),)*)
+                {
+                    $body.map(Some)
+                } else {
+                    Ok(None)
+                }
+            }),
+            None => Ok(None),
         }
     };
 }
