@@ -5,6 +5,7 @@
 //! sizes the short ones run at the memory bandwidth.
 
 use super::rows::{normal_norm2, order_kernel, rows_kernel, RowKernel};
+use super::soa::{row, to_soa};
 use super::{kernel, same_len, BatchError, Order};
 use crate::quat::{wedge_angle, wedge_dot, wedge_norm2};
 use crate::{Quat, Real};
@@ -69,6 +70,43 @@ order_kernel! {
 }
 
 kernel! {
+    /// `out[i] = a[i] * b[i]` (Hamilton product; rotation `b[i]` first, then `a[i]`), each slice in
+    /// its own [`Order`]. Bound as [`Quat`]'s `*`: 2 eps; the same bits on every path.
+    pub fn compose<T: Real>(
+        a: &[[T; 4]],
+        a_order: Order,
+        b: &[[T; 4]],
+        b_order: Order,
+        out: &mut [[T; 4]],
+        out_order: Order,
+    ) -> Result<(), BatchError> {
+        same_len("b", a.len(), b.len())?;
+        same_len("out", a.len(), out.len())?;
+        // f32 on AVX2: LLVM's own loop runs 8 rows wide and de-interleaves the 16-byte rows with
+        // lane-crossing shuffles, slower than the baseline path (3.5 against 2.6 ns per row);
+        // groups of 4 rows, transposed in 128-bit lanes, take 2.5. f64 rows fill a 256-bit
+        // register and AVX-512 permutes across lanes cheaply: their own loops are the faster.
+        let groups = if FMA && !AVX512 && size_of::<T>() == 4 {
+            a.len() / 4
+        } else {
+            0
+        };
+        let n = groups * 4;
+        let chunks = a[..n].chunks_exact(4).zip(b[..n].chunks_exact(4));
+        for ((pa, pb), po) in chunks.zip(out[..n].chunks_exact_mut(4)) {
+            let (p, q) = (to_soa::<T, 4>(pa, a_order), to_soa::<T, 4>(pb, b_order));
+            for (l, o) in po.iter_mut().enumerate() {
+                *o = out_order.store(Quat::from_wxyz(row(&p, l)) * Quat::from_wxyz(row(&q, l)));
+            }
+        }
+        for ((p, q), o) in a[n..].iter().zip(&b[n..]).zip(&mut out[n..]) {
+            *o = out_order.store(a_order.load(p) * b_order.load(q));
+        }
+        Ok(())
+    }
+}
+
+kernel! {
     /// `out[i] = p * b[i]` for one rotation `p` (`p_first = false`) or `out[i] = b[i] * p`
     /// (`p_first = true`: `p` applied first). 2 eps.
     pub fn compose_one<T: Real>(
@@ -111,18 +149,6 @@ kernel! {
 }
 
 rows_kernel! {
-    /// `out[i] = a[i] * b[i]` (Hamilton product; rotation `b[i]` first, then `a[i]`), each slice in
-    /// its own [`Order`]. Bound as [`Quat`]'s `*`: 2 eps.
-    pub fn compose(
-        a: &[[T; 4]],
-        a_order: Order,
-        b: &[[T; 4]],
-        b_order: Order,
-        out: &mut [[T; 4]],
-        out_order: Order,
-    );
-    each (a, b) -> (out) { |(p, q)| out_order.store(a_order.load(&p) * b_order.load(&q)) }
-
     /// `out[i] = q[i] v[i] q[i]*` for unit quaternions ([`Quat::rotate`]; 3 eps of `|v|`).
     pub fn rotate(q: &[[T; 4]], order: Order, v: &[[T; 3]], out: &mut [[T; 3]]);
     each (q, v) -> (out) { |(q, v)| order.load(&q).rotate(v) }

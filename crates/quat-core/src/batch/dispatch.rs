@@ -172,7 +172,9 @@ pub fn force_path(path: Option<SimdPath>) -> Result<(), UnsupportedPath> {
 
 /// Defines a batch kernel: the body is compiled once per instruction-set path and the public
 /// function dispatches on [`active_path`]. The body sees a `const FMA: bool`, true in the copies
-/// compiled for FMA (AVX2, AVX-512), to pass to the helpers that use it for exact products.
+/// compiled for FMA (AVX2, AVX-512), to pass to the helpers that use it for exact products, and
+/// a `const AVX512: bool`, true in the AVX-512 copy only, for a loop whose best shape depends on
+/// the vector width.
 macro_rules! kernel {
     (
         $(#[$meta:meta])*
@@ -182,18 +184,18 @@ macro_rules! kernel {
         #[allow(unsafe_code)]
         pub fn $name<T: Real>($($arg: $ty),*) -> $ret {
             #[inline(always)]
-            fn body<T: Real, const FMA: bool>($($arg: $ty),*) -> $ret $body
+            fn body<T: Real, const FMA: bool, const AVX512: bool>($($arg: $ty),*) -> $ret $body
 
             #[cfg(target_arch = "x86_64")]
             #[target_feature(enable = "avx2,fma")]
             fn avx2<T: Real>($($arg: $ty),*) -> $ret {
-                body::<T, true>($($arg),*)
+                body::<T, true, false>($($arg),*)
             }
 
             #[cfg(target_arch = "x86_64")]
             #[target_feature(enable = "avx512f,avx512vl,avx512dq,avx512bw,avx2,fma")]
             fn avx512<T: Real>($($arg: $ty),*) -> $ret {
-                body::<T, true>($($arg),*)
+                body::<T, true, true>($($arg),*)
             }
 
             match $crate::batch::active_path() {
@@ -203,7 +205,7 @@ macro_rules! kernel {
                 #[cfg(target_arch = "x86_64")]
                 // SAFETY: as above.
                 $crate::batch::SimdPath::Avx512 => unsafe { avx512($($arg),*) },
-                _ => body::<T, { $crate::exact::HW_FMA }>($($arg),*),
+                _ => body::<T, { $crate::exact::HW_FMA }, false>($($arg),*),
             }
         }
     };
