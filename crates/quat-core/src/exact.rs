@@ -63,26 +63,6 @@ pub(crate) fn two_sum<T: Real>(a: T, b: T) -> (T, T) {
     (s, (a - (s - bb)) + (b - bb))
 }
 
-/// `sqrt(a^2 + b^2)` within about 0.5 ulp, branch-free: the plain square root corrected by one
-/// Newton step on the exactly computed residual `a^2 + b^2 - h^2`. Same range as [`two_product`];
-/// `FMA` as there (the same bits either way).
-#[inline(always)]
-pub(crate) fn hypot_accurate<T: Real, const FMA: bool>(a: T, b: T) -> T {
-    let (a2, ea) = two_product::<T, FMA>(a, a);
-    let (b2, eb) = two_product::<T, FMA>(b, b);
-    let (s, es) = two_sum(a2, b2);
-    let h = s.sqrt();
-    let (h2, eh) = two_product::<T, FMA>(h, h);
-    // s - h2 is exact (Sterbenz: h^2 is within an ulp of s).
-    let r = (s - h2) + (((es + ea) + eb) - eh);
-    let h_fixed = h + r / (T::TWO * h);
-    if h == T::ZERO {
-        h
-    } else {
-        h_fixed
-    }
-}
-
 /// `v 2^-e` with `2^e <= n < 2^(e+1)`, exact (a power-of-two scaling): for `n` the norm or the
 /// largest `|component|` of `v`, the result has that size in `[1, 2)` (below 1 only for a
 /// subnormal `f64` `n`), so that products of its components neither overflow nor lose bits to

@@ -7,9 +7,9 @@
 
 use super::soa::{row, to_soa, Soa};
 use super::vmath::VMath;
-use super::{kernel, same_len, BatchError, Order, LANES};
+use super::{kernel, same_len, BatchError, Order, LANES, MAX_GROUP_ROWS};
 use crate::convert::euler::{cyclic, third_axis, wrap, Axis, EulerPlan};
-use crate::exact::hypot_accurate;
+use crate::exact::{two_product, two_sum};
 use crate::{EulerSeq, Frame, Quat, Real};
 
 /// Index of an axis in a `[w, x, y, z]` row.
@@ -21,34 +21,53 @@ const fn slot(a: Axis) -> usize {
     }
 }
 
+/// Rows per lane group of `quat_to_euler`: twice [`LANES`]. Measured on AVX2 at N = 4096 against
+/// 16 rows: f64 19.4 -> 17.7 ns per row, f32 8.5 -> 7.6 (8 and 4 rows slower, 64 no faster).
+const GROUP: usize = 2 * LANES;
+const _: () = assert!(MAX_GROUP_ROWS.is_multiple_of(GROUP));
+
 /// One lane group in component arrays (structure of arrays, so that the lane loop vectorises):
 /// the Bernardes & Viollet decomposition of `Quat::try_to_euler`, branch-free, from the permuted
 /// components `(a, b, c, d)`, for rows away from gimbal lock. Outputs the extrinsic
 /// `(first, middle, third)` and the lock flags; a locked row's angles are not the locked
 /// convention's, so the caller redoes a group with a locked row by the scalar function (the
 /// locked rows' own atan2 would cost every row a fourth polynomial).
+///
+/// The middle angle comes from the squared lengths `A = a^2 + b^2`, `C = c^2 + d^2` (exact
+/// products): with `phi = atan2(sqrt C, sqrt A)`, `cos 2 phi = (A - C)/(A + C)` and
+/// `sin 2 phi = 2 sqrt(AC)/(A + C)`, so the middle angle `2 phi` (proper) is
+/// `atan2(2 sqrt(AC), A - C)` and `2 phi - pi/2` (Tait-Bryan) is `atan2(C - A, 2 sqrt(AC))`. `A - C`
+/// is nearly exact however much it cancels; `sqrt(AC)` is within about 1.25 ulp, which moves the
+/// angle by at most half of that. One square root and no division, where two accurate lengths
+/// cost two of each; and more accurate: 1.43 eps worst in the long bands against 1.70 for
+/// `2 atan2(|(c, d)|, |(a, b)|)`.
 #[inline(always)]
 fn group<T: Real, const PROPER: bool, const FMA: bool>(
     e: T,
-    abcd: &[[T; LANES]; 4],
-    out: &mut [[T; LANES]; 3],
-    locked: &mut [bool; LANES],
+    abcd: &[[T; GROUP]; 4],
+    out: &mut [[T; GROUP]; 3],
+    locked: &mut [bool; GROUP],
 ) {
-    let tol = T::EPSILON * T::HALF;
-    for l in 0..LANES {
+    // The lock test on squares: (eps/2)^2, doubled so that a row near the threshold is flagged
+    // and redone by the scalar function, which decides it.
+    let tol2 = T::EPSILON * T::EPSILON * T::HALF;
+    for l in 0..GROUP {
         let (a, b, c, d) = (abcd[0][l], abcd[1][l], abcd[2][l], abcd[3][l]);
-        // The middle angle needs both lengths to about 1/2 ulp, as libm's hypot gives them, and
-        // the corrected quotient in its atan2: its bound (2 eps) is the tightest, and doubling
-        // the atan2 doubles its error. The outer angles skip that correction (f32 11% faster):
-        // they enter only the round trip (5 eps; worst 3.6 measured either way).
-        let n_ab = hypot_accurate::<T, FMA>(a, b);
-        let n_cd = hypot_accurate::<T, FMA>(c, d);
+        let (sa, la) = squares::<T, FMA>(a, b);
+        let (sc, lc) = squares::<T, FMA>(c, d);
+        let (x, tx) = two_sum(sa, -sc);
+        let diff = x + (tx + (la - lc));
+        let (na, nc) = (sa + la, sc + lc);
+        let y = T::TWO * (na * nc).sqrt();
         let middle = if PROPER {
-            T::TWO * n_cd.v_atan2::<FMA, true>(n_ab)
+            y.v_atan2::<FMA, true>(diff)
         } else {
-            T::TWO * (n_cd - n_ab).v_atan2::<FMA, true>(n_cd + n_ab)
+            (-diff).v_atan2::<FMA, true>(y)
         };
-        let lock = (n_cd <= tol * n_ab) | (n_ab <= tol * n_cd);
+        let lock = (nc <= tol2 * na) | (na <= tol2 * nc);
+        // The middle angle's atan2 keeps the quotient's correction: its bound (2 eps) is the
+        // tightest. The outer angles skip it (f32 11% faster): they enter only the round trip
+        // (5 eps; worst 3.6 measured either way).
         let first = (b * c - a * d).v_atan2::<FMA, false>(a * c + b * d);
         let third = (b * c + a * d).v_atan2::<FMA, false>(a * c - b * d);
         let third = if PROPER { third } else { e * third };
@@ -59,14 +78,23 @@ fn group<T: Real, const PROPER: bool, const FMA: bool>(
     }
 }
 
+/// `a^2 + b^2` as an unevaluated sum `(s, l)`, `|l| <= ulp(s)`: exact products, TwoSum.
+#[inline(always)]
+fn squares<T: Real, const FMA: bool>(a: T, b: T) -> (T, T) {
+    let (a2, ea) = two_product::<T, FMA>(a, a);
+    let (b2, eb) = two_product::<T, FMA>(b, b);
+    let (s, e) = two_sum(a2, b2);
+    (s, e + (ea + eb))
+}
+
 /// The permuted components `(a, b, c, d)` of the plan, from a lane group in component arrays:
 /// the plan's axes pick whole arrays, so the loop is plain vector arithmetic.
 #[inline(always)]
-fn permuted<T: Real>(p: &EulerPlan, s: &Soa<T, LANES>) -> [[T; LANES]; 4] {
+fn permuted<T: Real>(p: &EulerPlan, s: &Soa<T, GROUP>) -> [[T; GROUP]; 4] {
     let e = if p.positive { T::ONE } else { -T::ONE };
     let (w, qi, qj, qk) = (&s[0], &s[slot(p.i)], &s[slot(p.j)], &s[slot(p.k)]);
-    let mut abcd = [[T::ZERO; LANES]; 4];
-    for l in 0..LANES {
+    let mut abcd = [[T::ZERO; GROUP]; 4];
+    for l in 0..GROUP {
         let k = e * qk[l];
         let (a, b, c, d) = if p.proper {
             (w[l], qi[l], qj[l], k)
@@ -86,22 +114,26 @@ fn fast_group<T: Real, const FMA: bool>(
     order: Order,
     rows: &[[T; 4]],
     out: &mut [[T; 3]],
-    locked: &mut [bool; LANES],
+    locked: &mut [bool; GROUP],
 ) -> bool {
-    let s = to_soa::<T, LANES>(rows, order);
-    let ok = (0..LANES).fold(true, |ok, l| ok & in_fast_range(&row(&s, l)));
+    let s = to_soa::<T, GROUP>(rows, order);
+    // A plain loop: `Iterator::fold` here stayed a call, compiled without the kernel's features.
+    let mut ok = true;
+    for l in 0..GROUP {
+        ok &= in_fast_range(&row(&s, l));
+    }
     if !ok {
         return false;
     }
     let e = if p.positive { T::ONE } else { -T::ONE };
     let abcd = permuted(p, &s);
-    let mut ang = [[T::ZERO; LANES]; 3];
+    let mut ang = [[T::ZERO; GROUP]; 3];
     if p.proper {
         group::<T, true, FMA>(e, &abcd, &mut ang, locked);
     } else {
         group::<T, false, FMA>(e, &abcd, &mut ang, locked);
     }
-    for (l, o) in out.iter_mut().enumerate().take(LANES) {
+    for (l, o) in out.iter_mut().enumerate().take(GROUP) {
         *o = if p.intrinsic {
             [ang[2][l], ang[1][l], ang[0][l]]
         } else {
@@ -111,14 +143,15 @@ fn fast_group<T: Real, const FMA: bool>(
     true
 }
 
-/// True when the branch-free path applies to this row: finite, and `|q|^2` within `eps^3` of
-/// overflow and underflow, where the exact products of `hypot_accurate` stay exact (the scalar
-/// path rescales outside).
+/// True when the branch-free path applies to this row: finite, and `|q|^2` below
+/// `sqrt(MAX) eps` and above `sqrt(MIN_POSITIVE) / eps^2`, where the product `AC` of the middle
+/// angle neither overflows nor, away from gimbal lock, loses bits to underflow (f64: about 3e-123
+/// to 3e138; f32: 8e-6 to 2e12). The scalar path takes the other rows.
 #[inline(always)]
 fn in_fast_range<T: Real>(q: &[T; 4]) -> bool {
     let n2 = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3];
-    let e3 = T::EPSILON * T::EPSILON * T::EPSILON;
-    n2 < T::MAX * e3 && n2 > T::MIN_POSITIVE / e3
+    let e2 = T::EPSILON * T::EPSILON;
+    n2 < T::MAX.sqrt() * T::EPSILON && n2 > T::MIN_POSITIVE.sqrt() / e2
 }
 
 kernel! {
@@ -138,11 +171,11 @@ kernel! {
             same_len("gimbal", q.len(), g.len())?;
         }
         let plan = EulerPlan::new(seq);
-        let mut flags = [false; LANES];
+        let mut flags = [false; GROUP];
         let mut locked = 0usize;
         let mut gimbal = gimbal;
-        for (n, (qc, oc)) in q.chunks(LANES).zip(out.chunks_mut(LANES)).enumerate() {
-            let fast = qc.len() == LANES && fast_group::<T, FMA>(&plan, order, qc, oc, &mut flags);
+        for (n, (qc, oc)) in q.chunks(GROUP).zip(out.chunks_mut(GROUP)).enumerate() {
+            let fast = qc.len() == GROUP && fast_group::<T, FMA>(&plan, order, qc, oc, &mut flags);
             if !fast || flags.iter().any(|&f| f) {
                 for ((o, f), r) in oc.iter_mut().zip(flags.iter_mut()).zip(qc) {
                     (*o, *f) = order.load(r).to_euler(seq);
@@ -151,7 +184,9 @@ kernel! {
             let flags = &flags[..qc.len()];
             locked += flags.iter().filter(|&&f| f).count();
             if let Some(g) = gimbal.as_deref_mut() {
-                g[n * LANES..n * LANES + qc.len()].copy_from_slice(flags);
+                for (g, &f) in g[n * GROUP..].iter_mut().zip(flags) {
+                    *g = f;
+                }
             }
         }
         Ok(locked)
