@@ -47,7 +47,8 @@ def same_numbers(got: bytes, want: bytes, how: dict):
     """Where the maths changed since 0.1.0 (``how["why"]``): the same header, the first
     ``how["exact"]`` columns byte for byte (times, positions), and the rest within a few eps:
     quaternion columns ``how["rotation"]`` as rotations (8 eps, the norm within 2 eps), or value
-    columns ``how["values"]`` relative to their size (8 eps)."""
+    columns ``how["values"]`` within 8 eps of ``max(how["scale"], |value|)``: the angles' bounds
+    are absolute in radians, so an angle in degrees is compared at the scale of one radian."""
     eps = np.finfo(float).eps
     g, w = (f.decode().splitlines() for f in (got, want))
     assert g[0] == w[0] and len(g) == len(w)
@@ -68,4 +69,5 @@ def same_numbers(got: bytes, want: bytes, how: dict):
     else:
         a, b = how["values"]
         vg, vw = g[:, a:b].astype(float), w[:, a:b].astype(float)
-        assert (np.abs(vg - vw) <= 8 * eps * np.maximum(1.0, np.abs(vw))).all()
+        scale = how.get("scale", 1.0)
+        assert (np.abs(vg - vw) <= 8 * eps * np.maximum(scale, np.abs(vw))).all()
