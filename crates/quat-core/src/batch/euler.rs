@@ -21,8 +21,10 @@ const fn slot(a: Axis) -> usize {
     }
 }
 
-/// Rows per lane group of `quat_to_euler`: twice [`LANES`]. Measured on AVX2 at N = 4096 against
-/// 16 rows: f64 19.4 -> 17.7 ns per row, f32 8.5 -> 7.6 (8 and 4 rows slower, 64 no faster).
+/// Rows per lane group of `quat_to_euler`: twice [`LANES`]. Measured on AVX2 at N = 4096 with
+/// this body: 16 rows 19.2 ns per row in f64 and 8.5 in f32, 32 rows 17.7 and 7.5; 8 and 4 rows
+/// slower, 64 no faster. (The earlier middle angle, with two accurate lengths, gained nothing
+/// from 32 rows.)
 const GROUP: usize = 2 * LANES;
 const _: () = assert!(MAX_GROUP_ROWS.is_multiple_of(GROUP));
 
@@ -53,18 +55,18 @@ fn group<T: Real, const PROPER: bool, const FMA: bool>(
     let tol2 = T::EPSILON * T::EPSILON * T::HALF;
     for l in 0..GROUP {
         let (a, b, c, d) = (abcd[0][l], abcd[1][l], abcd[2][l], abcd[3][l]);
-        let (sa, la) = squares::<T, FMA>(a, b);
-        let (sc, lc) = squares::<T, FMA>(c, d);
-        let (x, tx) = two_sum(sa, -sc);
-        let diff = x + (tx + (la - lc));
-        let (na, nc) = (sa + la, sc + lc);
-        let y = T::TWO * (na * nc).sqrt();
+        let (ab2, ab2_lo) = squares::<T, FMA>(a, b);
+        let (cd2, cd2_lo) = squares::<T, FMA>(c, d);
+        let (x, x_lo) = two_sum(ab2, -cd2);
+        let diff = x + (x_lo + (ab2_lo - cd2_lo));
+        let (ab2, cd2) = (ab2 + ab2_lo, cd2 + cd2_lo);
+        let y = T::TWO * (ab2 * cd2).sqrt();
         let middle = if PROPER {
             y.v_atan2::<FMA, true>(diff)
         } else {
             (-diff).v_atan2::<FMA, true>(y)
         };
-        let lock = (nc <= tol2 * na) | (na <= tol2 * nc);
+        let lock = (cd2 <= tol2 * ab2) | (ab2 <= tol2 * cd2);
         // The middle angle's atan2 keeps the quotient's correction: its bound (2 eps) is the
         // tightest. The outer angles skip it (f32 11% faster): they enter only the round trip
         // (5 eps; worst 3.6 measured either way).
