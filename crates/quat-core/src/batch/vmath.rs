@@ -24,7 +24,7 @@ pub trait VMath: Sized {
     /// reduced quotient as a correction term (one more division and exact product), which keeps
     /// that error out of the result. Without it the quotient's half ulp adds to the polynomial's:
     /// still within 1 ulp of libm, but more often one off (1.6% of the test's results against
-    /// 1.5%), which shows in the tails of sums of errors such as doubled angles.
+    /// 1.5%), which shows in the tails of sums of errors (the Euler middle angle keeps it).
     fn v_atan2<const FMA: bool, const CORRECT: bool>(self, x: Self) -> Self;
     /// `self * b + c` rounded once, by the FMA instruction.
     ///
