@@ -55,6 +55,17 @@ pub(crate) fn diff_of_products<T: Real>(a: T, b: T, c: T, d: T) -> T {
     (ph - rh) + (pl - rl)
 }
 
+/// `a^2 + b^2` as an unevaluated sum `(s, l)` with `|l| <= ulp(s)`: the exact squares of
+/// [`two_product`] (same range and `FMA` as there) joined by [`two_sum`]; `s + l` is within about
+/// `eps ulp(s)` of the exact value.
+#[inline(always)]
+pub(crate) fn sum_of_squares<T: Real, const FMA: bool>(a: T, b: T) -> (T, T) {
+    let (a2, ea) = two_product::<T, FMA>(a, a);
+    let (b2, eb) = two_product::<T, FMA>(b, b);
+    let (s, e) = two_sum(a2, b2);
+    (s, e + (ea + eb))
+}
+
 /// `(s, e)` with `s = fl(a + b)` and `s + e = a + b` exactly (Knuth's TwoSum, no ordering needed).
 #[inline(always)]
 pub(crate) fn two_sum<T: Real>(a: T, b: T) -> (T, T) {

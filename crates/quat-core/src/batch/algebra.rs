@@ -86,12 +86,11 @@ kernel! {
         // lane-crossing shuffles, slower than the baseline path (3.5 against 2.6 ns per row);
         // groups of 4 rows, transposed in 128-bit lanes, take 2.5. f64 rows fill a 256-bit
         // register and AVX-512 permutes across lanes cheaply: their own loops are the faster.
-        let groups = if FMA && !AVX512 && size_of::<T>() == 4 {
-            a.len() / 4
+        let n = if FMA && !AVX512 && size_of::<T>() == 4 {
+            a.len() / 4 * 4
         } else {
             0
         };
-        let n = groups * 4;
         let chunks = a[..n].chunks_exact(4).zip(b[..n].chunks_exact(4));
         for ((pa, pb), po) in chunks.zip(out[..n].chunks_exact_mut(4)) {
             let (p, q) = (to_soa::<T, 4>(pa, a_order), to_soa::<T, 4>(pb, b_order));

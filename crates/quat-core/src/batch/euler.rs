@@ -9,7 +9,7 @@ use super::soa::{row, to_soa, Soa};
 use super::vmath::VMath;
 use super::{kernel, same_len, BatchError, Order, LANES, MAX_GROUP_ROWS};
 use crate::convert::euler::{cyclic, third_axis, wrap, Axis, EulerPlan};
-use crate::exact::{two_product, two_sum};
+use crate::exact::{sum_of_squares, two_sum};
 use crate::{EulerSeq, Frame, Quat, Real};
 
 /// Index of an axis in a `[w, x, y, z]` row.
@@ -55,8 +55,8 @@ fn group<T: Real, const PROPER: bool, const FMA: bool>(
     let tol2 = T::EPSILON * T::EPSILON * T::HALF;
     for l in 0..GROUP {
         let (a, b, c, d) = (abcd[0][l], abcd[1][l], abcd[2][l], abcd[3][l]);
-        let (ab2, ab2_lo) = squares::<T, FMA>(a, b);
-        let (cd2, cd2_lo) = squares::<T, FMA>(c, d);
+        let (ab2, ab2_lo) = sum_of_squares::<T, FMA>(a, b);
+        let (cd2, cd2_lo) = sum_of_squares::<T, FMA>(c, d);
         let (x, x_lo) = two_sum(ab2, -cd2);
         let diff = x + (x_lo + (ab2_lo - cd2_lo));
         let (ab2, cd2) = (ab2 + ab2_lo, cd2 + cd2_lo);
@@ -78,15 +78,6 @@ fn group<T: Real, const PROPER: bool, const FMA: bool>(
         out[2][l] = wrap(third);
         locked[l] = lock;
     }
-}
-
-/// `a^2 + b^2` as an unevaluated sum `(s, l)`, `|l| <= ulp(s)`: exact products, TwoSum.
-#[inline(always)]
-fn squares<T: Real, const FMA: bool>(a: T, b: T) -> (T, T) {
-    let (a2, ea) = two_product::<T, FMA>(a, a);
-    let (b2, eb) = two_product::<T, FMA>(b, b);
-    let (s, e) = two_sum(a2, b2);
-    (s, e + (ea + eb))
 }
 
 /// The permuted components `(a, b, c, d)` of the plan, from a lane group in component arrays:
@@ -186,9 +177,7 @@ kernel! {
             let flags = &flags[..qc.len()];
             locked += flags.iter().filter(|&&f| f).count();
             if let Some(g) = gimbal.as_deref_mut() {
-                for (g, &f) in g[n * GROUP..].iter_mut().zip(flags) {
-                    *g = f;
-                }
+                g[n * GROUP..n * GROUP + qc.len()].copy_from_slice(flags);
             }
         }
         Ok(locked)
