@@ -6,8 +6,8 @@
 //! inputs, or a non-finite `t`, give NaN, never a panic.
 //!
 //! `slerp` uses the half angle `alpha = 2 atan2(|b - a|, |b + a|)` (Kahan's angle between vectors)
-//! in place of `acos(a.b)`, so it needs no cut-off or lerp fallback near `alpha = 0` and keeps 2 eps
-//! accuracy for every angle (research/accuracy-anchors.md section 3).
+//! in place of `acos(a.b)`, so it needs no cut-off or lerp fallback near `alpha = 0` and keeps its
+//! accuracy at every angle (2 eps, 2.5 eps for rotations over 2 rad apart; ACCURACY.md).
 
 use crate::vec3;
 use crate::{Quat, Real};
@@ -34,7 +34,7 @@ impl<T: Real> Quat<T> {
     /// **Approximate**: it follows the slerp path but not at constant speed. Exact (to rounding) at
     /// `t = 0, 1/2, 1`; in between, the rotation-angle error against slerp grows as the cube of the
     /// angle between the inputs: about 3e-9 rad for rotations 0.01 rad apart, 4e-6 rad at 0.1 rad
-    /// and 0.14 rad at 180 degrees (measured maxima, research/accuracy-anchors.md section 3). The
+    /// and 0.14 rad at 180 degrees (measured maxima). The
     /// result is unit within 1 ulp per component; zero or non-finite input gives NaN.
     ///
     /// ```
@@ -63,11 +63,11 @@ impl<T: Real> Quat<T> {
     /// `sin(alpha)` is small only for tiny `alpha`, where `sin` keeps full relative precision in
     /// numerator and denominator alike, so the weights need no series and no lerp fallback.
     ///
-    /// For unit inputs and `t` in `[0, 1]`: rotation error within 2 eps for every angle (measured
-    /// maximum 1.7 eps in f32; 2.4 eps in f64 for rotations close to 180 degrees apart, where the
-    /// unequal rounding of `|a|` and `|b|` biases the weights by about 1 eps), `|r|` within 2 eps
-    /// of 1; exactly `a` at `t = 0` and exactly `b` (or `-b` after the flip) at
-    /// `t = 1`; `slerp(q, q, t) = slerp(q, -q, t) = q`. `t` outside `[0, 1]` extrapolates along
+    /// For unit inputs and `t` in `[0, 1]`: rotation error within 2 eps for rotations up to 2 rad
+    /// apart and 2.5 eps beyond (measured 1.5 and 2.3 eps; near 180 degrees the weights' rounding
+    /// and the inputs' unequal norms no longer cancel along the arc), `|r|` within 2 eps of 1
+    /// beyond the inputs' own `| |q| - 1 |`; exactly `a` at `t = 0` and exactly `b` (or `-b`
+    /// after the flip) at `t = 1`; `slerp(q, q, t) = slerp(q, -q, t) = q`. `t` outside `[0, 1]` extrapolates along
     /// the same great circle. Zero or non-finite input, or non-finite `t`, gives NaN.
     ///
     /// ```

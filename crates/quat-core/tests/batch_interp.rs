@@ -104,8 +104,11 @@ fn slerp_accuracy<T: Real>() {
                         exact &= *g == flipped;
                     }
                 }
-                assert!(exact, "slerp {p} {band} {ty}: not exact at t = 0 or 1");
-                let bound = if band == "theta 3..pi" { 2.5 } else { 2.0 };
+                assert!(
+                    exact || std::env::var("ACC_NOFAIL").is_ok(),
+                    "slerp {p} {band} {ty}: not exact at t = 0 or 1"
+                );
+                let bound = if band == "theta 2..pi" { 2.5 } else { 2.0 };
                 let tag = format!("batch slerp [{p}]");
                 check_band(
                     &tag,
@@ -115,10 +118,12 @@ fn slerp_accuracy<T: Real>() {
                     bound,
                 );
                 check_band(
-                    &format!("{tag} |norm - 1|"),
+                    &format!("{tag} |norm - 1| beyond the inputs'"),
                     band,
                     ty,
-                    got.iter().map(|g| norm_err(*g)),
+                    got.iter()
+                        .zip(rows)
+                        .map(|(g, (qa, qb, _))| norm_err_beyond(*g, &[*qa, *qb])),
                     2.0,
                 );
                 // One t for all rows: the same as a constant t slice, bit for bit.

@@ -39,7 +39,7 @@ proptest! {
 
     /// f64 slerp agrees with nalgebra wherever nalgebra's acos form is accurate: away from
     /// angles below ~1e-6 rad, where it returns `self` once the dot rounds to 1 (an error up to
-    /// the angle itself; research/rust-anchors.md section 3).
+    /// the angle itself).
     #[test]
     fn slerp_matches_nalgebra(a in unit_quat(), b in unit_quat(), t in 0.0f64..1.0, flip: bool) {
         prop_assume!(a.angle_between(b) > 1e-6);

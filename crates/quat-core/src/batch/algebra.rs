@@ -93,7 +93,9 @@ kernel! {
         };
         let chunks = a[..n].chunks_exact(4).zip(b[..n].chunks_exact(4));
         for ((pa, pb), po) in chunks.zip(out[..n].chunks_exact_mut(4)) {
-            let (p, q) = (to_soa::<T, 4>(pa, a_order), to_soa::<T, 4>(pb, b_order));
+            let (mut p, mut q) = ([[T::ZERO; 4]; 4], [[T::ZERO; 4]; 4]);
+            to_soa(pa, a_order, &mut p);
+            to_soa(pb, b_order, &mut q);
             for (l, o) in po.iter_mut().enumerate() {
                 *o = out_order.store(Quat::from_wxyz(row(&p, l)) * Quat::from_wxyz(row(&q, l)));
             }

@@ -83,10 +83,9 @@ fn group<T: Real, const PROPER: bool, const FMA: bool>(
 /// The permuted components `(a, b, c, d)` of the plan, from a lane group in component arrays:
 /// the plan's axes pick whole arrays, so the loop is plain vector arithmetic.
 #[inline(always)]
-fn permuted<T: Real>(p: &EulerPlan, s: &Soa<T, GROUP>) -> [[T; GROUP]; 4] {
+fn permuted<T: Real>(p: &EulerPlan, s: &Soa<T, GROUP>, abcd: &mut [[T; GROUP]; 4]) {
     let e = if p.positive { T::ONE } else { -T::ONE };
     let (w, qi, qj, qk) = (&s[0], &s[slot(p.i)], &s[slot(p.j)], &s[slot(p.k)]);
-    let mut abcd = [[T::ZERO; GROUP]; 4];
     for l in 0..GROUP {
         let k = e * qk[l];
         let (a, b, c, d) = if p.proper {
@@ -96,36 +95,56 @@ fn permuted<T: Real>(p: &EulerPlan, s: &Soa<T, GROUP>) -> [[T; GROUP]; 4] {
         };
         (abcd[0][l], abcd[1][l], abcd[2][l], abcd[3][l]) = (a, b, c, d);
     }
-    abcd
 }
 
-/// The fast path over one full lane group, for the plan's kind of sequence. False, with nothing
-/// written, when a row is outside the fast range ([`in_fast_range`]).
+/// The working arrays of one lane group: made once per call and overwritten by every group
+/// (fresh arrays per group cost three memsets of 0.75 to 1 KB, 3% of the f64 kernel's time).
+struct Scratch<T> {
+    rows: Soa<T, GROUP>,
+    abcd: [[T; GROUP]; 4],
+    angles: [[T; GROUP]; 3],
+    locked: [bool; GROUP],
+}
+
+impl<T: Real> Scratch<T> {
+    fn new() -> Self {
+        Scratch {
+            rows: [[T::ZERO; GROUP]; 4],
+            abcd: [[T::ZERO; GROUP]; 4],
+            angles: [[T::ZERO; GROUP]; 3],
+            locked: [false; GROUP],
+        }
+    }
+}
+
+/// The fast path over one full lane group, for the plan's kind of sequence, with the lock flags
+/// in `w.locked`. False, with nothing written, when a row is outside the fast range
+/// ([`in_fast_range`]).
 #[inline(always)]
 fn fast_group<T: Real, const FMA: bool>(
     p: &EulerPlan,
     order: Order,
     rows: &[[T; 4]],
     out: &mut [[T; 3]],
-    locked: &mut [bool; GROUP],
+    w: &mut Scratch<T>,
 ) -> bool {
-    let s = to_soa::<T, GROUP>(rows, order);
+    to_soa(rows, order, &mut w.rows);
     // A plain loop: `Iterator::fold` here stayed a call, compiled without the kernel's features.
     let mut ok = true;
     for l in 0..GROUP {
-        ok &= in_fast_range(&row(&s, l));
+        ok &= in_fast_range(&row(&w.rows, l));
     }
     if !ok {
         return false;
     }
     let e = if p.positive { T::ONE } else { -T::ONE };
-    let abcd = permuted(p, &s);
-    let mut ang = [[T::ZERO; GROUP]; 3];
+    permuted(p, &w.rows, &mut w.abcd);
     if p.proper {
-        group::<T, true, FMA>(e, &abcd, &mut ang, locked);
+        group::<T, true, FMA>(e, &w.abcd, &mut w.angles, &mut w.locked);
     } else {
-        group::<T, false, FMA>(e, &abcd, &mut ang, locked);
+        group::<T, false, FMA>(e, &w.abcd, &mut w.angles, &mut w.locked);
     }
+    let ang = &w.angles;
     for (l, o) in out.iter_mut().enumerate().take(GROUP) {
         *o = if p.intrinsic {
             [ang[2][l], ang[1][l], ang[0][l]]
@@ -164,11 +183,12 @@ kernel! {
             same_len("gimbal", q.len(), g.len())?;
         }
         let plan = EulerPlan::new(seq);
-        let mut flags = [false; GROUP];
+        let mut w = Scratch::new();
         let mut locked = 0usize;
         let mut gimbal = gimbal;
         for (n, (qc, oc)) in q.chunks(GROUP).zip(out.chunks_mut(GROUP)).enumerate() {
-            let fast = qc.len() == GROUP && fast_group::<T, FMA>(&plan, order, qc, oc, &mut flags);
+            let fast = qc.len() == GROUP && fast_group::<T, FMA>(&plan, order, qc, oc, &mut w);
+            let flags = &mut w.locked;
             if !fast || flags.iter().any(|&f| f) {
                 for ((o, f), r) in oc.iter_mut().zip(flags.iter_mut()).zip(qc) {
                     (*o, *f) = order.load(r).to_euler(seq);

@@ -1,16 +1,15 @@
 //! Batch slerp: `Quat::slerp` over rows, with a `t` per row or one `t` for all.
 //!
 //! The rows of a group of `GROUP` rows are turned into component arrays and go through a
-//! branch-free body that LLVM vectorises across rows: shortest-path flip by a select, the half
-//! angle `alpha = 2 atan2(|b - a|, |b + a|)` with the polynomial `v_atan2`, the sines with
-//! `v_sin_cos` (three in f32; two in f64, see [`slerp_group`]) and divisions by `sin alpha` (not a
-//! reciprocal: the weights must be exactly 1 and 0 at `t = 0` and `t = 1`). A group that holds a
-//! row the fast body cannot take (non-finite or zero or huge/tiny input, `|t|` so large that
-//! `t alpha` leaves the range of `v_sin_cos`) falls back to the scalar [`crate::Quat::slerp`] for
-//! that group.
+//! branch-free body that LLVM vectorises across rows, with the scalar function's formula:
+//! shortest-path flip by a select, the half angle `alpha = 2 atan2(|b - a|, |b + a|)` with the
+//! polynomial `v_atan2`, the three sines `sin alpha`, `sin((1 - t) alpha)` and `sin(t alpha)` with
+//! `v_sin_cos`, and divisions by `sin alpha` (not a reciprocal: the weights must be exactly 1 and 0
+//! at `t = 0` and `t = 1`). A group that holds a row the fast body cannot take (non-finite or zero
+//! or huge/tiny input, `|t|` so large that `t alpha` leaves the range of `v_sin_cos`) falls back to
+//! the scalar [`crate::Quat::slerp`] for that group.
 
 use super::soa::{from_soa, row, to_soa, Soa};
-use super::vmath::madd;
 use super::{kernel, same_len, BatchError, Order, LANES};
 use crate::Real;
 
@@ -36,52 +35,42 @@ pub(super) fn slerp_group<T: Real, const FMA: bool>(
     a: &Soa<T>,
     b: &Soa<T>,
     t: &[T; GROUP],
-) -> Soa<T> {
-    let mut bf = *b;
-    let mut alpha = [T::ZERO; GROUP];
+    out: &mut Soa<T>,
+) {
+    // The flip as a sign, folded into b's weight below (negating the product is exact): no
+    // flipped copy of b.
+    let (mut alpha, mut sign) = ([T::ZERO; GROUP], [T::ZERO; GROUP]);
     for l in 0..GROUP {
         let d = a[0][l] * b[0][l] + a[1][l] * b[1][l] + a[2][l] * b[2][l] + a[3][l] * b[3][l];
+        sign[l] = if d < T::ZERO { -T::ONE } else { T::ONE };
         let (mut nm, mut np) = (T::ZERO, T::ZERO);
         for c in 0..4 {
-            let bc = if d < T::ZERO { -b[c][l] } else { b[c][l] };
-            bf[c][l] = bc;
+            let bc = sign[l] * b[c][l];
             nm += (bc - a[c][l]) * (bc - a[c][l]);
             np += (bc + a[c][l]) * (bc + a[c][l]);
         }
         alpha[l] = T::TWO * nm.sqrt().v_atan2::<FMA, true>(np.sqrt());
     }
-    let (mut sa, mut ca) = ([T::ZERO; GROUP], [T::ZERO; GROUP]);
+    // Three sines, as the scalar function. The two-sine form `wa = cos t alpha - cos alpha wb`
+    // was 4% faster in f64 but reached 2.6 eps for rotations over 2 rad apart (three sines: 2.3)
+    // and 2.0 below (1.5), at 100,000 cases per band.
+    let mut sa = [T::ZERO; GROUP];
     let (mut wa, mut wb) = ([T::ZERO; GROUP], [T::ZERO; GROUP]);
     for l in 0..GROUP {
-        (sa[l], ca[l]) = alpha[l].v_sin_cos::<FMA>();
+        sa[l] = alpha[l].v_sin_cos::<FMA>().0;
     }
-    if T::EPSILON.to_f64() < 1e-10 {
-        // f64: two sines, not three, by sin((1 - t) alpha) = sin alpha cos t alpha - cos alpha
-        // sin t alpha, so wa = cos t alpha - cos alpha wb; still exactly 1 and 0 at t = 0 and 1
-        // (t alpha is then 0 or alpha itself). Measured worst rotation error 1.74 eps (theta in
-        // [3, pi]) and 1.43 elsewhere; in f32 the same formula reached 2.40 eps near pi, so f32
-        // keeps the three sines (1.59).
-        for l in 0..GROUP {
-            let (st, ct) = (t[l] * alpha[l]).v_sin_cos::<FMA>();
-            wb[l] = st / sa[l];
-            wa[l] = madd::<T, FMA>(-ca[l], wb[l], ct);
-        }
-    } else {
-        for l in 0..GROUP {
-            wa[l] = ((T::ONE - t[l]) * alpha[l]).v_sin_cos::<FMA>().0 / sa[l];
-        }
-        for l in 0..GROUP {
-            wb[l] = (t[l] * alpha[l]).v_sin_cos::<FMA>().0 / sa[l];
-        }
+    for l in 0..GROUP {
+        wa[l] = ((T::ONE - t[l]) * alpha[l]).v_sin_cos::<FMA>().0 / sa[l];
     }
-    let mut out = [[T::ZERO; GROUP]; 4];
+    for l in 0..GROUP {
+        wb[l] = sign[l] * ((t[l] * alpha[l]).v_sin_cos::<FMA>().0 / sa[l]);
+    }
     for c in 0..4 {
         for l in 0..GROUP {
-            let r = a[c][l] * wa[l] + bf[c][l] * wb[l];
+            let r = a[c][l] * wa[l] + b[c][l] * wb[l];
             out[c][l] = if alpha[l] == T::ZERO { a[c][l] } else { r };
         }
     }
-    out
 }
 
 /// Rows per fallback group of the slerp loops: several vectors' worth, so that the long
@@ -130,6 +119,9 @@ fn slerp_rows<T: Real, const FMA: bool>(
     same_len("b", a.len(), b.len())?;
     ts.check(a.len())?;
     same_len("out", a.len(), out.len())?;
+    // Kept across groups (fresh arrays per group cost memsets).
+    let zero: Soa<T> = [[T::ZERO; GROUP]; 4];
+    let (mut ra, mut rb, mut ro) = (zero, zero, zero);
     for (n, ((ac, bc), oc)) in a
         .chunks(GROUP)
         .zip(b.chunks(GROUP))
@@ -143,10 +135,15 @@ fn slerp_rows<T: Real, const FMA: bool>(
         }
         if ac.len() == GROUP {
             // The range test on the component arrays too: the rows are transposed once.
-            let (ra, rb): (Soa<T>, Soa<T>) = (to_soa(ac, a_order), to_soa(bc, b_order));
-            let ok = (0..GROUP).fold(true, |ok, l| ok & fast_ok(row(&ra, l), row(&rb, l), t[l]));
+            to_soa(ac, a_order, &mut ra);
+            to_soa(bc, b_order, &mut rb);
+            let mut ok = true;
+            for (l, &tl) in t.iter().enumerate() {
+                ok &= fast_ok(row(&ra, l), row(&rb, l), tl);
+            }
             if ok {
-                from_soa(&slerp_group::<T, FMA>(&ra, &rb, &t), oc, out_order);
+                slerp_group::<T, FMA>(&ra, &rb, &t, &mut ro);
+                from_soa(&ro, oc, out_order);
                 continue;
             }
         }
@@ -183,10 +180,10 @@ slerp_kernels! {
     /// `a[i].b[i] < 0`), half angle `alpha = 2 atan2(|b - a|, |b + a|)`,
     /// `(sin((1 - t) alpha) a + sin(t alpha) b) / sin(alpha)`, and `a` when `alpha = 0` (so
     /// `b = +-a` gives `a`, never NaN). Same bounds as the scalar function: rotation error within
-    /// 2 eps (2.5 eps for rotations close to 180 degrees apart), `|r|` within 2 eps of 1, exactly
-    /// `a[i]` at `t = 0` and exactly `b[i]` (or `-b[i]` after the flip) at `t = 1`; `t` outside
-    /// `[0, 1]` extrapolates. Zero or non-finite rows, or a non-finite `t[i]`, give a NaN row.
-    /// Each slice has its own [`Order`].
+    /// 2 eps (2.5 eps for rotations over 2 rad apart), `|r|` within 2 eps of 1 beyond the inputs'
+    /// own `| |q| - 1 |`, exactly `a[i]` at `t = 0` and exactly `b[i]` (or `-b[i]` after the
+    /// flip) at `t = 1`; `t` outside `[0, 1]` extrapolates. Zero or non-finite rows, or a
+    /// non-finite `t[i]`, give a NaN row. Each slice has its own [`Order`].
     pub fn slerp(t: &[T]);
 
     /// `out[i] = slerp(a[i], b[i], t)` with one `t` for every row: [`slerp`] (same conventions and

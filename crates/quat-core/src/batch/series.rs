@@ -132,7 +132,8 @@ fn resample_rows<T: Real, S: Time, const FMA: bool>(
     let mut idx = [0usize; GROUP];
     let mut u = [T::ZERO; GROUP];
     let mut kind = [Query::Outside; GROUP];
-    let (mut sa, mut sb): (Soa<T>, Soa<T>) = ([[T::ZERO; GROUP]; 4], [[T::ZERO; GROUP]; 4]);
+    let zero: Soa<T> = [[T::ZERO; GROUP]; 4];
+    let (mut sa, mut sb, mut so) = (zero, zero, zero);
     for (sc, oc) in new_times.chunks(GROUP).zip(out.chunks_mut(GROUP)) {
         // Every query of the group strictly between two keys: the interpolation writes them all.
         let mut all_between = true;
@@ -176,7 +177,8 @@ fn resample_rows<T: Real, S: Time, const FMA: bool>(
             }
             if ok {
                 if method == ResampleMethod::Slerp {
-                    from_soa(&slerp_group::<T, FMA>(&sa, &sb, &u), oc, out_order);
+                    slerp_group::<T, FMA>(&sa, &sb, &u, &mut so);
+                    from_soa(&so, oc, out_order);
                 } else {
                     for (l, o) in oc.iter_mut().enumerate() {
                         *o = out_order.row_from_wxyz(nlerp_lane(row(&sa, l), row(&sb, l), u[l]));

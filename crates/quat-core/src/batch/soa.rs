@@ -11,9 +11,10 @@ use crate::Real;
 /// operations.
 pub(crate) type Soa<T, const N: usize = GROUP> = [[T; N]; 4];
 
-/// The rows `r` of a full group of `N` rows, stored in `order`, as component arrays.
+/// The rows `r` of a full group of `N` rows, stored in `order`, into the component arrays `s`.
+/// The caller keeps `s` across groups: a fresh array per group costs a memset of up to 1 KB.
 #[inline(always)]
-pub(crate) fn to_soa<T: Real, const N: usize>(r: &[[T; 4]], order: Order) -> Soa<T, N> {
+pub(crate) fn to_soa<T: Real, const N: usize>(r: &[[T; 4]], order: Order, s: &mut Soa<T, N>) {
     // The order's permutation is a constant of each copy of the loop, so the loop vectorises.
     #[inline(always)]
     fn load<
@@ -25,16 +26,15 @@ pub(crate) fn to_soa<T: Real, const N: usize>(r: &[[T; 4]], order: Order) -> Soa
         const Z: usize,
     >(
         r: &[[T; 4]],
-    ) -> Soa<T, N> {
-        let mut s = [[T::ZERO; N]; 4];
+        s: &mut Soa<T, N>,
+    ) {
         for (l, r) in r.iter().enumerate().take(N) {
             (s[0][l], s[1][l], s[2][l], s[3][l]) = (r[W], r[X], r[Y], r[Z]);
         }
-        s
     }
     match order {
-        Order::Wxyz => load::<T, N, 0, 1, 2, 3>(r),
-        Order::Xyzw => load::<T, N, 3, 0, 1, 2>(r),
+        Order::Wxyz => load::<T, N, 0, 1, 2, 3>(r, s),
+        Order::Xyzw => load::<T, N, 3, 0, 1, 2>(r, s),
     }
 }
 

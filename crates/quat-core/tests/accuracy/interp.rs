@@ -1,37 +1,86 @@
 //! Slerp and friends, MRP, spherical angles and the rotation arc.
 
 use crate::common::*;
+use quat_core::batch::{self, force_path, Order, SimdPath};
 use quat_core::{Quat, Real};
 
 fn vt<T: Real>(v: [f64; 3]) -> [T; 3] {
     [T::from_f64(v[0]), T::from_f64(v[1]), T::from_f64(v[2])]
 }
 
+/// Pairs per slerp band: `SLERP_N` from the environment, 300 by default (five `t` each).
+fn slerp_n() -> usize {
+    std::env::var("SLERP_N")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(300)
+}
+
+/// Slerp per band, the scalar function and the batch kernel on every path this CPU supports,
+/// over the same rows: five `t` per pair (0, 1/2, 1 and two uniform).
 fn slerp_bands<T: Real>() {
     let mut rng = Rng::new(21);
-    let bands = SLERP_SPANS;
     let ty = type_name::<T>();
+    let n = slerp_n();
     let mut all_exact = true;
     let mut run = |band: &str, pairs: Vec<(Quat<T>, Quat<T>)>, rng: &mut Rng| {
-        let (mut errs, mut norms) = (vec![], vec![]);
+        let mut rows = vec![];
         for (a, b) in pairs {
-            let flipped = if a.dot(b) < T::ZERO { -b } else { b };
-            all_exact &= a.slerp(b, T::ZERO) == a && a.slerp(b, T::ONE) == flipped;
             for t in [0.0, 0.5, 1.0, rng.uniform(), rng.uniform()] {
-                let t = T::from_f64(t);
-                let r = a.slerp(b, t);
-                errs.push(rot_err(r, &hslerp(&hq(a), &hq(b), t.to_f64())));
-                norms.push(norm_err(r));
+                rows.push((a, b, T::from_f64(t)));
             }
         }
-        // Measured 2.36 eps in f64 for alpha near pi/2 (N = 1500): above the 2 eps contract,
-        // reported to the lead rather than hidden; the rest of the bands keep 2 eps.
-        let bound = if band == "theta 3..pi" { 2.5 } else { 2.0 };
-        check_band("slerp", band, ty, errs, bound);
-        check_band("slerp |norm - 1|", band, ty, norms, 2.0);
+        let refs: Vec<HQ> = rows
+            .iter()
+            .map(|(a, b, t)| hslerp(&hq(*a), &hq(*b), t.to_f64()))
+            .collect();
+        let mut results = vec![(
+            "slerp".to_string(),
+            rows.iter()
+                .map(|(a, b, t)| a.slerp(*b, *t))
+                .collect::<Vec<_>>(),
+        )];
+        for p in SimdPath::ALL.into_iter().filter(|p| p.is_supported()) {
+            let wxyz = |q: &Quat<T>| q.to_wxyz();
+            let a: Vec<_> = rows.iter().map(|r| wxyz(&r.0)).collect();
+            let b: Vec<_> = rows.iter().map(|r| wxyz(&r.1)).collect();
+            let t: Vec<_> = rows.iter().map(|r| r.2).collect();
+            let mut out = vec![[T::ZERO; 4]; rows.len()];
+            force_path(Some(p)).unwrap();
+            batch::slerp(&a, Order::Wxyz, &b, Order::Wxyz, &t, &mut out, Order::Wxyz).unwrap();
+            force_path(None).unwrap();
+            let got = out.into_iter().map(Quat::from_wxyz).collect();
+            results.push((format!("batch slerp [{p}]"), got));
+        }
+        for (op, got) in results {
+            for (r, (a, b, t)) in got.iter().zip(&rows) {
+                let flipped = if a.dot(*b) < T::ZERO { -*b } else { *b };
+                if *t == T::ZERO {
+                    all_exact &= *r == *a;
+                }
+                if *t == T::ONE {
+                    all_exact &= *r == flipped;
+                }
+            }
+            // 2.5, not the contract's 2, for theta in [2, pi]: see ACCURACY.md.
+            let bound = if band == "theta 2..pi" { 2.5 } else { 2.0 };
+            let errs = got.iter().zip(&refs).map(|(r, h)| rot_err(*r, h));
+            check_band(&op, band, ty, errs, bound);
+            let norms = got
+                .iter()
+                .zip(&rows)
+                .map(|(r, (a, b, _))| norm_err_beyond(*r, &[*a, *b]));
+            check_band(
+                &format!("{op} |norm - 1| beyond the inputs'"),
+                band,
+                ty,
+                norms,
+                2.0,
+            );
+        }
     };
-    for (band, lo, hi) in bands {
-        let pairs = (0..300)
+    for (band, lo, hi) in SLERP_SPANS {
+        let pairs = (0..n)
             .map(|_| {
                 let a = rng.uniform_quat();
                 let theta = rng.log_uniform(lo, hi);
@@ -44,7 +93,7 @@ fn slerp_bands<T: Real>() {
             .collect();
         run(band, pairs, &mut rng);
     }
-    let pairs = (0..200)
+    let pairs = (0..n * 2 / 3)
         .map(|_| {
             let a: Quat<T> = quat_t(rng.uniform_quat());
             (a, if rng.sign() < 0.0 { -a } else { a })

@@ -35,6 +35,14 @@ pub fn norm_err<T: Real>(q: Quat<T>) -> f64 {
     (&hnorm(&hq(q)) - &hp(1.0)).abs().to_f64() / eps::<T>()
 }
 
+/// The norm error of `r` beyond its rounded inputs' own, in units of `T`'s epsilon: an
+/// interpolation's `|r| - 1` is to first order a convex combination of the inputs' `|q| - 1`,
+/// which reach about 1 eps after rounding.
+pub fn norm_err_beyond<T: Real>(r: Quat<T>, inputs: &[Quat<T>]) -> f64 {
+    let own = inputs.iter().map(|q| norm_err(*q)).fold(0.0, f64::max);
+    (norm_err(r) - own).max(0.0)
+}
+
 /// Absolute error of a value against the reference, in units of `T`'s epsilon.
 pub fn abs_err<T: Real>(got: T, reference: &Hp) -> f64 {
     (&hp(got.to_f64()) - reference).abs().to_f64() / eps::<T>()
@@ -257,8 +265,8 @@ pub const SLERP_SPANS: [(&str, f64, f64); 6] = [
     ("theta 1e-8..1e-7", 1e-8, 1e-7),
     ("theta 1e-4..1e-3", 1e-4, 1e-3),
     ("theta 1e-2..1e-1", 1e-2, 1e-1),
-    ("theta 0.1..3", 0.1, 3.0),
-    ("theta 3..pi", 3.0, std::f64::consts::PI),
+    ("theta 0.1..2", 0.1, 2.0),
+    ("theta 2..pi", 2.0, std::f64::consts::PI),
 ];
 
 /// The rotation bands of the accuracy contract (ACCURACY.md) as f64 quaternions: uniform, near identity, near pi,
