@@ -49,7 +49,10 @@ pub(super) fn slerp_group<T: Real, const FMA: bool>(
             nm += (bc - a[c][l]) * (bc - a[c][l]);
             np += (bc + a[c][l]) * (bc + a[c][l]);
         }
-        alpha[l] = T::TWO * nm.sqrt().v_atan2::<FMA, true>(np.sqrt());
+        // Without the quotient's correction (5% faster): every sine below takes the same
+        // `alpha`, so an ulp in it moves the weights consistently, and the bands' maxima were
+        // unchanged at 100,000 cases each.
+        alpha[l] = T::TWO * nm.sqrt().v_atan2::<FMA, false>(np.sqrt());
     }
     // Three sines, as the scalar function. The two-sine form `wa = cos t alpha - cos alpha wb`
     // was 4% faster in f64 but reached 2.6 eps for rotations over 2 rad apart (three sines: 2.3)
