@@ -37,8 +37,9 @@ def slerp(
     Returns
     -------
     ndarray, shape (broadcast(...), 4)
-        Rotation error 2 eps, unit within 2 eps, exactly ``q0`` at ``t = 0`` and ``+-q1`` at
-        ``t = 1``, never NaN for ``q1 = +-q0``. Zero or non-finite rows (or ``t``) give NaN.
+        Rotation error 2 eps (2.5 eps for rotations over 2 rad apart), unit within 2 eps beyond
+        the inputs' own norm error, exactly ``q0`` at ``t = 0`` and ``+-q1`` at ``t = 1``, never
+        NaN for ``q1 = +-q0``. Zero or non-finite rows (or ``t``) give NaN.
 
     Examples
     --------
