@@ -97,13 +97,13 @@ fn permuted<T: Real>(p: &EulerPlan, s: &Soa<T, GROUP>, abcd: &mut [[T; GROUP]; 4
     }
 }
 
-/// The working arrays of one lane group: made once per call and overwritten by every group
-/// (fresh arrays per group cost three memsets of 0.75 to 1 KB, 3% of the f64 kernel's time).
+/// The working arrays of one lane group: made at a call's first full group and overwritten by
+/// every group (fresh arrays per group cost three memsets of 0.75 to 1 KB, 3% of the f64 kernel's
+/// time; a call shorter than a group makes none).
 struct Scratch<T> {
     rows: Soa<T, GROUP>,
     abcd: [[T; GROUP]; 4],
     angles: [[T; GROUP]; 3],
-    locked: [bool; GROUP],
 }
 
 impl<T: Real> Scratch<T> {
@@ -112,21 +112,19 @@ impl<T: Real> Scratch<T> {
             rows: [[T::ZERO; GROUP]; 4],
             abcd: [[T::ZERO; GROUP]; 4],
             angles: [[T::ZERO; GROUP]; 3],
-            locked: [false; GROUP],
         }
     }
 }
 
-/// The fast path over one full lane group, for the plan's kind of sequence, with the lock flags
-/// in `w.locked`. False, with nothing written, when a row is outside the fast range
-/// ([`in_fast_range`]).
+/// The fast path over one full lane group, for the plan's kind of sequence. False, with nothing
+/// written, when a row is outside the fast range ([`in_fast_range`]).
 #[inline(always)]
 fn fast_group<T: Real, const FMA: bool>(
     p: &EulerPlan,
     order: Order,
     rows: &[[T; 4]],
     out: &mut [[T; 3]],
-    w: &mut Scratch<T>,
+    (w, locked): (&mut Scratch<T>, &mut [bool; GROUP]),
 ) -> bool {
     to_soa(rows, order, &mut w.rows);
     // A plain loop: `Iterator::fold` here stayed a call, compiled without the kernel's features.
@@ -140,9 +138,9 @@ fn fast_group<T: Real, const FMA: bool>(
     let e = if p.positive { T::ONE } else { -T::ONE };
     permuted(p, &w.rows, &mut w.abcd);
     if p.proper {
-        group::<T, true, FMA>(e, &w.abcd, &mut w.angles, &mut w.locked);
+        group::<T, true, FMA>(e, &w.abcd, &mut w.angles, locked);
     } else {
-        group::<T, false, FMA>(e, &w.abcd, &mut w.angles, &mut w.locked);
+        group::<T, false, FMA>(e, &w.abcd, &mut w.angles, locked);
     }
     let ang = &w.angles;
     for (l, o) in out.iter_mut().enumerate().take(GROUP) {
@@ -183,12 +181,15 @@ kernel! {
             same_len("gimbal", q.len(), g.len())?;
         }
         let plan = EulerPlan::new(seq);
-        let mut w = Scratch::new();
+        let mut scratch = None;
+        let mut flags = [false; GROUP];
         let mut locked = 0usize;
         let mut gimbal = gimbal;
         for (n, (qc, oc)) in q.chunks(GROUP).zip(out.chunks_mut(GROUP)).enumerate() {
-            let fast = qc.len() == GROUP && fast_group::<T, FMA>(&plan, order, qc, oc, &mut w);
-            let flags = &mut w.locked;
+            let fast = qc.len() == GROUP && {
+                let w = scratch.get_or_insert_with(Scratch::new);
+                fast_group::<T, FMA>(&plan, order, qc, oc, (w, &mut flags))
+            };
             if !fast || flags.iter().any(|&f| f) {
                 for ((o, f), r) in oc.iter_mut().zip(flags.iter_mut()).zip(qc) {
                     (*o, *f) = order.load(r).to_euler(seq);

@@ -122,9 +122,9 @@ fn slerp_rows<T: Real, const FMA: bool>(
     same_len("b", a.len(), b.len())?;
     ts.check(a.len())?;
     same_len("out", a.len(), out.len())?;
-    // Kept across groups (fresh arrays per group cost memsets).
-    let zero: Soa<T> = [[T::ZERO; GROUP]; 4];
-    let (mut ra, mut rb, mut ro) = (zero, zero, zero);
+    // Made at the first full group and kept across groups (fresh arrays per group cost memsets;
+    // a call shorter than a group makes none).
+    let mut scratch: Option<[Soa<T>; 3]> = None;
     for (n, ((ac, bc), oc)) in a
         .chunks(GROUP)
         .zip(b.chunks(GROUP))
@@ -137,16 +137,17 @@ fn slerp_rows<T: Real, const FMA: bool>(
             *tl = ts.at(base + l);
         }
         if ac.len() == GROUP {
+            let [ra, rb, ro] = scratch.get_or_insert_with(Default::default);
             // The range test on the component arrays too: the rows are transposed once.
-            to_soa(ac, a_order, &mut ra);
-            to_soa(bc, b_order, &mut rb);
+            to_soa(ac, a_order, ra);
+            to_soa(bc, b_order, rb);
             let mut ok = true;
             for (l, &tl) in t.iter().enumerate() {
-                ok &= fast_ok(row(&ra, l), row(&rb, l), tl);
+                ok &= fast_ok(row(ra, l), row(rb, l), tl);
             }
             if ok {
-                slerp_group::<T, FMA>(&ra, &rb, &t, &mut ro);
-                from_soa(&ro, oc, out_order);
+                slerp_group::<T, FMA>(ra, rb, &t, ro);
+                from_soa(ro, oc, out_order);
                 continue;
             }
         }
