@@ -98,7 +98,7 @@ fn permuted<T: Real>(p: &EulerPlan, s: &Soa<T, GROUP>, abcd: &mut [[T; GROUP]; 4
 }
 
 /// The working arrays of one lane group: made at a call's first full group and overwritten by
-/// every group (fresh arrays per group cost three memsets of 0.75 to 1 KB, 3% of the f64 kernel's
+/// every group (fresh arrays per group cost three memsets of 0.75 to 1 KB, 6% of the f64 kernel's
 /// time; a call shorter than a group makes none).
 struct Scratch<T> {
     rows: Soa<T, GROUP>,
