@@ -69,6 +69,21 @@ order_kernel! {
     Angle: quat -> T, angle_fast, Quat::angle;
 }
 
+/// How many leading rows of `len` a kernel on quaternion rows takes in groups of 4 rows
+/// transposed within 128-bit lanes (`to_soa::<T, 4>`): all whole groups for f32 on AVX2 (`avx2`:
+/// the AVX2 copy, not the AVX-512 one), else none. There LLVM's own loop runs 8 rows wide and
+/// de-interleaves the 16-byte rows with lane-crossing shuffles, slower than the baseline path
+/// (compose 3.5 against 2.6 ns per row; the 4-row groups take 2.5). f64 rows fill a 256-bit
+/// register and AVX-512 permutes across lanes cheaply: their own loops are the faster.
+#[inline(always)]
+fn in_lane_rows<T: Real>(len: usize, avx2: bool) -> usize {
+    if avx2 && size_of::<T>() == 4 {
+        len / 4 * 4
+    } else {
+        0
+    }
+}
+
 kernel! {
     /// `out[i] = a[i] * b[i]` (Hamilton product; rotation `b[i]` first, then `a[i]`), each slice in
     /// its own [`Order`]. Bound as [`Quat`]'s `*`: 2 eps; the same bits on every path.
@@ -82,15 +97,7 @@ kernel! {
     ) -> Result<(), BatchError> {
         same_len("b", a.len(), b.len())?;
         same_len("out", a.len(), out.len())?;
-        // f32 on AVX2: LLVM's own loop runs 8 rows wide and de-interleaves the 16-byte rows with
-        // lane-crossing shuffles, slower than the baseline path (3.5 against 2.6 ns per row);
-        // groups of 4 rows, transposed in 128-bit lanes, take 2.5. f64 rows fill a 256-bit
-        // register and AVX-512 permutes across lanes cheaply: their own loops are the faster.
-        let n = if FMA && !AVX512 && size_of::<T>() == 4 {
-            a.len() / 4 * 4
-        } else {
-            0
-        };
+        let n = in_lane_rows::<T>(a.len(), FMA && !AVX512);
         let chunks = a[..n].chunks_exact(4).zip(b[..n].chunks_exact(4));
         for ((pa, pb), po) in chunks.zip(out[..n].chunks_exact_mut(4)) {
             let (mut p, mut q) = ([[T::ZERO; 4]; 4], [[T::ZERO; 4]; 4]);
@@ -102,6 +109,35 @@ kernel! {
         }
         for ((p, q), o) in a[n..].iter().zip(&b[n..]).zip(&mut out[n..]) {
             *o = out_order.store(a_order.load(p) * b_order.load(q));
+        }
+        Ok(())
+    }
+}
+
+/// `q* / |q|^2`, inlined into each instruction-set copy (a closure would be compiled apart).
+#[inline(always)]
+fn inverse_of<T: Real>(q: Quat<T>) -> Quat<T> {
+    q.conjugate().scale(T::ONE / q.norm_squared())
+}
+
+kernel! {
+    /// `out[i] = q[i]^-1 = q[i]* / |q[i]|^2` (NaN rows for zero quaternions).
+    pub fn inverse<T: Real>(
+        q: &[[T; 4]],
+        order: Order,
+        out: &mut [[T; 4]],
+    ) -> Result<(), BatchError> {
+        same_len("out", q.len(), out.len())?;
+        let n = in_lane_rows::<T>(q.len(), FMA && !AVX512);
+        for (pq, po) in q[..n].chunks_exact(4).zip(out[..n].chunks_exact_mut(4)) {
+            let mut p = [[T::ZERO; 4]; 4];
+            to_soa(pq, order, &mut p);
+            for (l, o) in po.iter_mut().enumerate() {
+                *o = order.store(inverse_of(Quat::from_wxyz(row(&p, l))));
+            }
+        }
+        for (r, o) in q[n..].iter().zip(&mut out[n..]) {
+            *o = order.store(inverse_of(order.load(r)));
         }
         Ok(())
     }
@@ -154,14 +190,6 @@ rows_kernel! {
     pub fn rotate(q: &[[T; 4]], order: Order, v: &[[T; 3]], out: &mut [[T; 3]]);
     each (q, v) -> (out) { |(q, v)| order.load(&q).rotate(v) }
 
-    /// `out[i] = q[i]^-1 = q[i]* / |q[i]|^2` (NaN rows for zero quaternions).
-    pub fn inverse(q: &[[T; 4]], order: Order, out: &mut [[T; 4]]);
-    each (q) -> (out) {
-        |r| {
-            let q = order.load(&r);
-            order.store(q.conjugate().scale(T::ONE / q.norm_squared()))
-        }
-    }
 
     /// `out[i]` = the conjugate of `q[i]`, `(w, -x, -y, -z)`: the inverse rotation of a unit
     /// quaternion. Exact.
