@@ -104,10 +104,7 @@ fn slerp_accuracy<T: Real>() {
                         exact &= *g == flipped;
                     }
                 }
-                assert!(
-                    exact || std::env::var("ACC_NOFAIL").is_ok(),
-                    "slerp {p} {band} {ty}: not exact at t = 0 or 1"
-                );
+                assert!(exact, "slerp {p} {band} {ty}: not exact at t = 0 or 1");
                 let bound = if band == "theta 2..pi" { 2.5 } else { 2.0 };
                 let tag = format!("batch slerp [{p}]");
                 check_band(

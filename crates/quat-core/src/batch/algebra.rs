@@ -190,7 +190,6 @@ rows_kernel! {
     pub fn rotate(q: &[[T; 4]], order: Order, v: &[[T; 3]], out: &mut [[T; 3]]);
     each (q, v) -> (out) { |(q, v)| order.load(&q).rotate(v) }
 
-
     /// `out[i]` = the conjugate of `q[i]`, `(w, -x, -y, -z)`: the inverse rotation of a unit
     /// quaternion. Exact.
     pub fn conjugate(q: &[[T; 4]], order: Order, out: &mut [[T; 4]]);
