@@ -1,7 +1,8 @@
 """``Slerp``: spherical linear interpolation between key rotations at strictly increasing times
 (scipy's ``Slerp``), on quat-core's resampling kernel: between the keys ``q_i`` and ``q_i+1``
 it follows the shorter arc at constant angular rate, ``q_i exp(alpha log(q_i^-1 q_i+1))``,
-within 2 eps of the exact rotation; at a key time the key itself.
+within 2 eps of the exact rotation (2.5 eps between keys over 2 rad apart); at a key time the
+key itself.
 """
 
 from __future__ import annotations
