@@ -124,7 +124,8 @@ fn fast_group<T: Real, const FMA: bool>(
     order: Order,
     rows: &[[T; 4]],
     out: &mut [[T; 3]],
-    (w, locked): (&mut Scratch<T>, &mut [bool; GROUP]),
+    w: &mut Scratch<T>,
+    locked: &mut [bool; GROUP],
 ) -> bool {
     to_soa(rows, order, &mut w.rows);
     // A plain loop: `Iterator::fold` here stayed a call, compiled without the kernel's features.
@@ -188,7 +189,7 @@ kernel! {
         for (n, (qc, oc)) in q.chunks(GROUP).zip(out.chunks_mut(GROUP)).enumerate() {
             let fast = qc.len() == GROUP && {
                 let w = scratch.get_or_insert_with(Scratch::new);
-                fast_group::<T, FMA>(&plan, order, qc, oc, (w, &mut flags))
+                fast_group::<T, FMA>(&plan, order, qc, oc, w, &mut flags)
             };
             if !fast || flags.iter().any(|&f| f) {
                 for ((o, f), r) in oc.iter_mut().zip(flags.iter_mut()).zip(qc) {

@@ -40,11 +40,10 @@ fn slerp_bands<T: Real>() {
                 .map(|(a, b, t)| a.slerp(*b, *t))
                 .collect::<Vec<_>>(),
         )];
+        let a: Vec<_> = rows.iter().map(|r| r.0.to_wxyz()).collect();
+        let b: Vec<_> = rows.iter().map(|r| r.1.to_wxyz()).collect();
+        let t: Vec<_> = rows.iter().map(|r| r.2).collect();
         for p in SimdPath::ALL.into_iter().filter(|p| p.is_supported()) {
-            let wxyz = |q: &Quat<T>| q.to_wxyz();
-            let a: Vec<_> = rows.iter().map(|r| wxyz(&r.0)).collect();
-            let b: Vec<_> = rows.iter().map(|r| wxyz(&r.1)).collect();
-            let t: Vec<_> = rows.iter().map(|r| r.2).collect();
             let mut out = vec![[T::ZERO; 4]; rows.len()];
             force_path(Some(p)).unwrap();
             batch::slerp(&a, Order::Wxyz, &b, Order::Wxyz, &t, &mut out, Order::Wxyz).unwrap();
