@@ -31,14 +31,19 @@ type Band<T> = (String, Vec<(Quat<T>, Quat<T>, T)>, Vec<HQ>);
 fn slerp_bands<T: Real>() -> Vec<Band<T>> {
     let mut rng = Rng::new(31);
     let spans = SLERP_SPANS;
-    let ts = |i: usize, rng: &mut Rng| match i % 5 {
-        0 => 0.0,
-        1 => 0.5,
-        2 => 1.0,
-        _ => rng.uniform(),
-    };
+    // The last band extrapolates: `t` in [-1, 2], so its groups take the kernel's general
+    // sine (the others, with `t` in [0, 1], the short-range one).
+    let extrapolated = ("t -1..2, theta 1e-4..2", 1e-4, 2.0);
     let mut out = vec![];
-    for (name, lo, hi) in spans {
+    for (name, lo, hi) in spans.into_iter().chain([extrapolated]) {
+        let wide = name == extrapolated.0;
+        let ts = |i: usize, rng: &mut Rng| match i % 5 {
+            0 => 0.0,
+            1 => 0.5,
+            2 => 1.0,
+            _ if wide => 3.0 * rng.uniform() - 1.0,
+            _ => rng.uniform(),
+        };
         let rows: Vec<_> = (0..250)
             .map(|i| {
                 let a = rng.uniform_quat();
@@ -61,7 +66,7 @@ fn slerp_bands<T: Real>() -> Vec<Band<T>> {
             (
                 a,
                 if rng.sign() < 0.0 { -a } else { a },
-                T::from_f64(ts(i, &mut rng)),
+                T::from_f64(if i % 5 == 2 { 1.0 } else { rng.uniform() }),
             )
         })
         .collect();

@@ -4,7 +4,7 @@
 //! branch-free body that LLVM vectorises across rows, with the scalar function's formula:
 //! shortest-path flip by a select, the half angle `alpha = 2 atan2(|b - a|, |b + a|)` with the
 //! polynomial `v_atan2`, the three sines `sin alpha`, `sin((1 - t) alpha)` and `sin(t alpha)` with
-//! `v_sin_cos`, and divisions by `sin alpha` (not a reciprocal: the weights must be exactly 1 and 0
+//! `v_sin_small` (a group whose `t` are all in `[0, 1]`) or `v_sin_cos`, and divisions by `sin alpha` (not a reciprocal: the weights must be exactly 1 and 0
 //! at `t = 0` and `t = 1`). A group that holds a row the fast body cannot take (non-finite or zero
 //! or huge/tiny input, `|t|` so large that `t alpha` leaves the range of `v_sin_cos`) falls back to
 //! the scalar [`crate::Quat::slerp`] for that group.
@@ -29,9 +29,9 @@ pub(super) fn fast_ok<T: Real>(a: [T; 4], b: [T; 4], t: T) -> bool {
 /// [`crate::Quat::slerp`] with the polynomial `atan2` and `sin`, in stages, each a short loop of
 /// independent iterations, so that the out-of-order core overlaps the rows' long dependency
 /// chains (square root, division, polynomials). One loop body per row, on the rows as stored,
-/// was 1.4x slower (f32, AVX2).
+/// was 1.4x slower (f32, AVX2). `UNIT`: every `t` is in `[0, 1]` (see [`sine`]).
 #[inline(always)]
-pub(super) fn slerp_group<T: Real, const FMA: bool>(
+pub(super) fn slerp_group<T: Real, const FMA: bool, const UNIT: bool>(
     a: &Soa<T>,
     b: &Soa<T>,
     t: &[T; GROUP],
@@ -60,19 +60,32 @@ pub(super) fn slerp_group<T: Real, const FMA: bool>(
     let mut sa = [T::ZERO; GROUP];
     let (mut wa, mut wb) = ([T::ZERO; GROUP], [T::ZERO; GROUP]);
     for l in 0..GROUP {
-        sa[l] = alpha[l].v_sin_cos::<FMA>().0;
+        sa[l] = sine::<T, FMA, UNIT>(alpha[l]);
     }
     for l in 0..GROUP {
-        wa[l] = ((T::ONE - t[l]) * alpha[l]).v_sin_cos::<FMA>().0 / sa[l];
+        wa[l] = sine::<T, FMA, UNIT>((T::ONE - t[l]) * alpha[l]) / sa[l];
     }
     for l in 0..GROUP {
-        wb[l] = sign[l] * ((t[l] * alpha[l]).v_sin_cos::<FMA>().0 / sa[l]);
+        wb[l] = sign[l] * (sine::<T, FMA, UNIT>(t[l] * alpha[l]) / sa[l]);
     }
     for c in 0..4 {
         for l in 0..GROUP {
             let r = a[c][l] * wa[l] + b[c][l] * wb[l];
             out[c][l] = if alpha[l] == T::ZERO { a[c][l] } else { r };
         }
+    }
+}
+
+/// `sin x` for slerp's angles. The half angle `alpha` is in `[0, pi/2]` (after the flip
+/// `|b - a| <= |b + a|`, to within rounding), so with `t` in `[0, 1]` (`UNIT`) all three angles
+/// are, and `v_sin_small` serves (N = 4096, AVX2: f64 18.4 -> 15.3 ns per row, f32 9.4 -> 7.5,
+/// band maxima unchanged at 100,000 cases per band); else `v_sin_cos`.
+#[inline(always)]
+fn sine<T: Real, const FMA: bool, const UNIT: bool>(x: T) -> T {
+    if UNIT {
+        x.v_sin_small::<FMA>()
+    } else {
+        x.v_sin_cos::<FMA>().0
     }
 }
 
@@ -141,12 +154,17 @@ fn slerp_rows<T: Real, const FMA: bool>(
             // The range test on the component arrays too: the rows are transposed once.
             to_soa(ac, a_order, ra);
             to_soa(bc, b_order, rb);
-            let mut ok = true;
+            let (mut ok, mut unit) = (true, true);
             for (l, &tl) in t.iter().enumerate() {
                 ok &= fast_ok(row(ra, l), row(rb, l), tl);
+                unit &= (tl >= T::ZERO) & (tl <= T::ONE);
             }
             if ok {
-                slerp_group::<T, FMA>(ra, rb, &t, ro);
+                if unit {
+                    slerp_group::<T, FMA, true>(ra, rb, &t, ro);
+                } else {
+                    slerp_group::<T, FMA, false>(ra, rb, &t, ro);
+                }
                 from_soa(ro, oc, out_order);
                 continue;
             }

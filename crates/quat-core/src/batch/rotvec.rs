@@ -2,16 +2,24 @@
 //! `Quat::to_axis_angle` and `Quat::from_axis_angle` over rows.
 //!
 //! The same formulas as the scalar functions, branch-free, with the polynomial `atan2` and
-//! `sin_cos` of `vmath` instead of libm calls. A lane group of `LANES` rows in which a row is not
-//! finite, has a norm whose square is not a normal float (the scalar path rescales those), or a
-//! half angle beyond `TRIG_LIMIT`, is redone by the scalar function.
+//! `sin_cos` of `vmath` instead of libm calls. A group of rows in which a row is not finite, has a
+//! norm whose square is not a normal float (the scalar path rescales those), or a half angle
+//! beyond `TRIG_LIMIT`, is redone by the scalar function.
 //!
-//! These row kernels take no per-path `FMA` parameter (the row-kernel trait does not carry one):
+//! quat -> rotvec reads its rows into component arrays first ([`to_soa`]) and takes the path's
+//! FMA: read as rows of four f64, its body stayed scalar on every path (N = 4096: AVX2 10.0 ns
+//! per row, baseline 26.3; now 7.1 and 15.6; f32 AVX2 4.9 -> 3.8). quat -> axis-angle, with the
+//! same body, gained nothing from component arrays (its f64 rows as fast on AVX2, slower on the
+//! baseline), and stays on rows.
+//!
+//! The row kernels take no per-path `FMA` parameter (the row-kernel trait does not carry one):
 //! their polynomials use the crate's compile-time choice, `HW_FMA`. On two threads at a million
 //! rows they already run at the memory floor (about 0.9x a copy of the bytes they read and write).
 
+use super::interp::GROUP;
 use super::rows::{normal_norm2, order_kernel, rows_kernel, RowKernel};
-use super::Order;
+use super::soa::{row, to_soa, Soa};
+use super::{kernel, same_len, BatchError, Order};
 use crate::exact::HW_FMA;
 use crate::vec3::{self, Vec3};
 use crate::{Quat, Real};
@@ -23,20 +31,32 @@ fn plain_norm<T: Real>(a: Vec3<T>, aa: T) -> bool {
     normal_norm2(aa) | zero
 }
 
-/// Branch-free `Quat::to_rotvec` and whether the row is in its fast range.
+/// `|v|` and the angle `2 atan2(|v|, |w|)` of each row of a group in component arrays `s`, for
+/// `Quat::to_rotvec`. False, with nothing written, when a row is outside the fast range:
+/// `|q|^2` not normal, or `|v|^2` not normal and `v` not zero.
 #[inline(always)]
-fn to_rotvec<T: Real>(q: Quat<T>) -> (Vec3<T>, bool) {
-    let s = q.norm_squared();
-    let q = if q.w.is_sign_negative() { -q } else { q };
-    let v = q.vector();
-    let vv = vec3::dot(v, v);
-    let n = vv.sqrt();
-    let k = if n == T::ZERO {
-        T::TWO / q.w
-    } else {
-        T::TWO * n.v_atan2::<HW_FMA, true>(q.w) / n
-    };
-    (vec3::scale(v, k), normal_norm2(s) & plain_norm(v, vv))
+fn rotvec_angles<T: Real, const FMA: bool>(
+    s: &Soa<T>,
+    norm: &mut [T; GROUP],
+    angle: &mut [T; GROUP],
+) -> bool {
+    // Three loops (range test, angles, output rows): with fewer, LLVM kept the f64 body scalar
+    // on one path or the other.
+    let mut ok = true;
+    for l in 0..GROUP {
+        let q = Quat::from_wxyz(row(s, l));
+        let v = q.vector();
+        ok &= normal_norm2(q.norm_squared()) & plain_norm(v, vec3::dot(v, v));
+    }
+    if !ok {
+        return false;
+    }
+    for l in 0..GROUP {
+        let v = [s[1][l], s[2][l], s[3][l]];
+        norm[l] = vec3::dot(v, v).sqrt();
+        angle[l] = T::TWO * norm[l].v_atan2::<FMA, true>(s[0][l].abs());
+    }
+    true
 }
 
 /// Branch-free `Quat::from_rotvec` and whether the row is in its fast range.
@@ -83,9 +103,6 @@ fn from_axis_angle<T: Real>(axis: Vec3<T>, angle: T) -> (Quat<T>, bool) {
 }
 
 order_kernel! {
-    /// `Quat::to_rotvec` per row, in the given storage order.
-    ToRotvec: quat -> Vec3<T>, to_rotvec, Quat::to_rotvec;
-
     /// `Quat::from_rotvec` per row, in the given storage order.
     FromRotvec: Vec3<T> => quat, from_rotvec, Quat::from_rotvec;
 
@@ -111,13 +128,6 @@ impl<T: Real> RowKernel<T> for FromAxisAngle {
 }
 
 rows_kernel! {
-    /// `out[i]` = the rotation vector `angle * axis` of `q[i]`, angle in `[0, pi]`
-    /// ([`Quat::to_rotvec`]: `w >= 0` chosen, `r = v (2 atan2(|v|, w) / |v|)`, the limit `2/w` at
-    /// `v = 0`; relative error within 2 eps for every angle). The input need not be unit. Zero or
-    /// non-finite rows give NaN.
-    pub fn quat_to_rotvec(q: &[[T; 4]], order: Order, out: &mut [[T; 3]]);
-    lanes (q) -> (out) { ToRotvec(order) }
-
     /// `out[i]` = the rotation by `|r[i]|` radians about `r[i]` ([`Quat::from_rotvec`]:
     /// `q = (cos(t/2), r sin(t/2)/t)`, `t = |r|`, the identity at `r = 0`; relative error within
     /// 2 eps). NaN rows give NaN.
@@ -142,4 +152,45 @@ rows_kernel! {
     /// libm, stays near 1.7). A zero or non-finite axis, or a NaN angle, gives a NaN row.
     pub fn axis_angle_to_quat(axis: &[[T; 3]], angle: &[T], out: &mut [[T; 4]], order: Order);
     lanes (axis, angle) -> (out) { FromAxisAngle(order) }
+}
+
+kernel! {
+    /// `out[i]` = the rotation vector `angle * axis` of `q[i]`, angle in `[0, pi]`
+    /// ([`Quat::to_rotvec`]: `w >= 0` chosen, `r = v (2 atan2(|v|, w) / |v|)`, the limit `2/w` at
+    /// `v = 0`; relative error within 2 eps for every angle). The input need not be unit. Zero or
+    /// non-finite rows give NaN.
+    pub fn quat_to_rotvec<T: Real>(
+        q: &[[T; 4]],
+        order: Order,
+        out: &mut [[T; 3]],
+    ) -> Result<(), BatchError> {
+        same_len("out", q.len(), out.len())?;
+        // Made at the first full group and kept (fresh arrays per group cost memsets).
+        let mut work: Option<(Soa<T>, [[T; GROUP]; 2])> = None;
+        for (qc, oc) in q.chunks(GROUP).zip(out.chunks_mut(GROUP)) {
+            if qc.len() == GROUP {
+                let (s, [norm, angle]) = work.get_or_insert_with(Default::default);
+                to_soa(qc, order, s);
+                if rotvec_angles::<T, FMA>(s, norm, angle) {
+                    for (l, o) in oc.iter_mut().enumerate() {
+                        // The scalar function's `k` for `w >= 0`; it negates `q` for `w < 0`,
+                        // here the sign goes into `k` (exact).
+                        let n = norm[l];
+                        let k = if n == T::ZERO {
+                            T::TWO / s[0][l].abs()
+                        } else {
+                            angle[l] / n
+                        };
+                        let k = if s[0][l].is_sign_negative() { -k } else { k };
+                        *o = [s[1][l] * k, s[2][l] * k, s[3][l] * k];
+                    }
+                    continue;
+                }
+            }
+            for (o, r) in oc.iter_mut().zip(qc) {
+                *o = order.load(r).to_rotvec();
+            }
+        }
+        Ok(())
+    }
 }

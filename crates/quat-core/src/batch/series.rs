@@ -177,7 +177,7 @@ fn resample_rows<T: Real, S: Time, const FMA: bool>(
             }
             if ok {
                 if method == ResampleMethod::Slerp {
-                    slerp_group::<T, FMA>(&sa, &sb, &u, &mut so);
+                    slerp_group::<T, FMA, true>(&sa, &sb, &u, &mut so);
                     from_soa(&so, oc, out_order);
                 } else {
                     for (l, o) in oc.iter_mut().enumerate() {

@@ -39,6 +39,13 @@ pub trait VMath: Sized {
     fn v_sin_cos<const FMA: bool>(self) -> (Self, Self);
     /// The largest argument for which the 3-part Cody-Waite reduction in `v_sin_cos` is exact.
     const TRIG_LIMIT: Self;
+    /// `sin self` for `|self| <= SIN_SMALL_LIMIT` (3 pi/4), within 1 ulp, as `v_sin_cos` but
+    /// with one reduction step (`pi/2 - |x|` above pi/4) in place of the Cody-Waite reduction,
+    /// its carried low part and the quadrant logic: about half the work. Slerp's angles lie in
+    /// that range whenever `t` is in `[0, 1]`.
+    fn v_sin_small<const FMA: bool>(self) -> Self;
+    /// The top of the range of `v_sin_small`: `pi/2 - |x|` stays within `[-pi/4, pi/4]`.
+    const SIN_SMALL_LIMIT: Self;
 }
 
 /// `a x + b`: one fused multiply-add with `FMA` (one rounding), else a product and a sum.
@@ -84,6 +91,7 @@ macro_rules! vmath {
      $pio2:expr, $pi_4:expr, $fma:ident, $set:ident, $get:ident) => {
         impl VMath for $t {
             const TRIG_LIMIT: Self = $limit;
+            const SIN_SMALL_LIMIT: Self = 3.0 * core::$t::consts::FRAC_PI_4;
 
             #[cfg(target_arch = "x86_64")]
             #[inline(always)]
@@ -164,6 +172,28 @@ macro_rules! vmath {
                     (-sn, -cs)
                 } else {
                     (sn, cs)
+                }
+            }
+
+            #[inline(always)]
+            fn v_sin_small<const FMA: bool>(self) -> Self {
+                // Above pi/4, sin x = cos(pi/2 - |x|) (signed): `pio2.0 - |x|` is exact there
+                // (Sterbenz), and the rounding of `+ pio2.1` moves the cosine by under 0.2 ulp
+                // (the slope is small where that rounding is large). One polynomial on all of
+                // [0, pi/2] was cheaper but reached 1.5 eps near pi/2, where its tail is 0.57 of
+                // the result.
+                let x = self;
+                let big = x.abs() > core::$t::consts::FRAC_PI_4;
+                let r = if big { $pio2.0 - x.abs() + $pio2.1 } else { x };
+                let s = r * r;
+                let hz = 0.5 * s;
+                let w = 1.0 - hz;
+                let sin_r = r + r * s * estrin::<$t, FMA, _>(s, &$sin);
+                let cos_r = w + (((1.0 - w) - hz) + s * s * estrin::<$t, FMA, _>(s, &$cos));
+                if big {
+                    cos_r.copysign(x)
+                } else {
+                    sin_r
                 }
             }
         }
@@ -395,6 +425,44 @@ mod tests {
         );
     }
     both_ways!(sin_cos_within_1_ulp, sin_cos);
+
+    fn sin_small<const FMA: bool>() {
+        let (mut abs64, mut rel64, mut abs32) = (0.0f64, 0.0f64, 0.0f64);
+        for u in points(200_000, 6) {
+            let x = (u - 0.5) * 2.0 * f64::SIN_SMALL_LIMIT * if u < 0.6 { 1.0 } else { 1e-6 };
+            let (got, want) = (x.v_sin_small::<FMA>(), x.sin());
+            // As `v_sin_cos`: absolute error relative to 1; and relative below pi/4, where
+            // the result is the plain polynomial.
+            abs64 = abs64.max((got - want).abs() / f64::EPSILON);
+            if x.abs() < core::f64::consts::FRAC_PI_4 {
+                rel64 = rel64.max(ulps64(got, want));
+            }
+            let x = x as f32;
+            abs32 = abs32.max(
+                (x.v_sin_small::<FMA>() as f64 - (x as f64).sin()).abs() / f32::EPSILON as f64,
+            );
+        }
+        println!("sin_small (FMA {FMA}): f64 {abs64} eps, {rel64} ulp below pi/4; f32 {abs32} eps");
+        assert!(
+            abs64 <= 1.0 && rel64 <= 1.0,
+            "sin_small f64 (FMA {FMA}): {abs64} eps, {rel64} ulp"
+        );
+        assert!(abs32 <= 1.0, "sin_small f32 (FMA {FMA}): {abs32} eps");
+        for x in [
+            0.0f64,
+            -0.0,
+            1e-300,
+            f64::SIN_SMALL_LIMIT,
+            -f64::SIN_SMALL_LIMIT,
+        ] {
+            assert!(
+                (x.v_sin_small::<FMA>() - x.sin()).abs() <= f64::EPSILON,
+                "sin_small({x})"
+            );
+        }
+        assert!(f64::NAN.v_sin_small::<FMA>().is_nan());
+    }
+    both_ways!(sin_small_within_1_ulp, sin_small);
 
     /// The two exact products agree bit for bit, so the FMA copies of the kernels that use only
     /// them (not the polynomials) give the baseline's results.
