@@ -34,16 +34,16 @@ fn slerp_bands<T: Real>() -> Vec<Band<T>> {
     // The last band extrapolates: `t` in [-1, 2], so its groups take the kernel's general
     // sine (the others, with `t` in [0, 1], the short-range one).
     let extrapolated = ("t -1..2, theta 1e-4..2", 1e-4, 2.0);
+    let ts = |i: usize, wide: bool, rng: &mut Rng| match i % 5 {
+        0 => 0.0,
+        1 => 0.5,
+        2 => 1.0,
+        _ if wide => 3.0 * rng.uniform() - 1.0,
+        _ => rng.uniform(),
+    };
     let mut out = vec![];
     for (name, lo, hi) in spans.into_iter().chain([extrapolated]) {
         let wide = name == extrapolated.0;
-        let ts = |i: usize, rng: &mut Rng| match i % 5 {
-            0 => 0.0,
-            1 => 0.5,
-            2 => 1.0,
-            _ if wide => 3.0 * rng.uniform() - 1.0,
-            _ => rng.uniform(),
-        };
         let rows: Vec<_> = (0..250)
             .map(|i| {
                 let a = rng.uniform_quat();
@@ -55,7 +55,7 @@ fn slerp_bands<T: Real>() -> Vec<Band<T>> {
                 let b: Quat<T> =
                     quat_t([b[0].to_f64(), b[1].to_f64(), b[2].to_f64(), b[3].to_f64()]);
                 let b = if rng.sign() < 0.0 { -b } else { b };
-                (quat_t(a), b, T::from_f64(ts(i, &mut rng)))
+                (quat_t(a), b, T::from_f64(ts(i, wide, &mut rng)))
             })
             .collect();
         out.push((name.to_string(), rows));
@@ -66,7 +66,7 @@ fn slerp_bands<T: Real>() -> Vec<Band<T>> {
             (
                 a,
                 if rng.sign() < 0.0 { -a } else { a },
-                T::from_f64(if i % 5 == 2 { 1.0 } else { rng.uniform() }),
+                T::from_f64(ts(i, false, &mut rng)),
             )
         })
         .collect();

@@ -4,10 +4,11 @@
 //! branch-free body that LLVM vectorises across rows, with the scalar function's formula:
 //! shortest-path flip by a select, the half angle `alpha = 2 atan2(|b - a|, |b + a|)` with the
 //! polynomial `v_atan2`, the three sines `sin alpha`, `sin((1 - t) alpha)` and `sin(t alpha)` with
-//! `v_sin_small` (a group whose `t` are all in `[0, 1]`) or `v_sin_cos`, and divisions by `sin alpha` (not a reciprocal: the weights must be exactly 1 and 0
-//! at `t = 0` and `t = 1`). A group that holds a row the fast body cannot take (non-finite or zero
-//! or huge/tiny input, `|t|` so large that `t alpha` leaves the range of `v_sin_cos`) falls back to
-//! the scalar [`crate::Quat::slerp`] for that group.
+//! `v_sin_small` (a group whose `t` are all in `[0, 1]`) or `v_sin_cos`, and divisions by
+//! `sin alpha` (not a reciprocal: the weights must be exactly 1 and 0 at `t = 0` and `t = 1`). A
+//! group that holds a row the fast body cannot take (non-finite or zero or huge/tiny input, `|t|`
+//! so large that `t alpha` leaves the range of `v_sin_cos`) falls back to the scalar
+//! [`crate::Quat::slerp`] for that group.
 
 use super::soa::{from_soa, row, to_soa, Soa};
 use super::{kernel, same_len, BatchError, Order, LANES};

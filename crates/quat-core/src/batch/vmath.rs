@@ -177,7 +177,7 @@ macro_rules! vmath {
 
             #[inline(always)]
             fn v_sin_small<const FMA: bool>(self) -> Self {
-                // Above pi/4, sin x = cos(pi/2 - |x|) (signed): `pio2.0 - |x|` is exact there
+                // Above pi/4, sin x = sign(x) cos(pi/2 - |x|): `pio2.0 - |x|` is exact there
                 // (Sterbenz), and the rounding of `+ pio2.1` moves the cosine by under 0.2 ulp
                 // (the slope is small where that rounding is large). One polynomial on all of
                 // [0, pi/2] was cheaper but reached 1.5 eps near pi/2, where its tail is 0.57 of
