@@ -32,7 +32,7 @@ fn plain_norm<T: Real>(a: Vec3<T>, aa: T) -> bool {
 }
 
 /// `|v|` and the angle `2 atan2(|v|, |w|)` of each row of a group in component arrays `s`, for
-/// `Quat::to_rotvec`. False, with nothing written, when a row is outside the fast range:
+/// `Quat::to_rotvec`. False when a row is outside the fast range (`norm` then holds scratch):
 /// `|q|^2` not normal, or `|v|^2` not normal and `v` not zero.
 #[inline(always)]
 fn rotvec_angles<T: Real, const FMA: bool>(
@@ -43,17 +43,18 @@ fn rotvec_angles<T: Real, const FMA: bool>(
     // Three loops (range test, angles, output rows): with fewer, LLVM kept the f64 body scalar
     // on one path or the other.
     let mut ok = true;
-    for l in 0..GROUP {
+    for (l, vv) in norm.iter_mut().enumerate() {
         let q = Quat::from_wxyz(row(s, l));
         let v = q.vector();
-        ok &= normal_norm2(q.norm_squared()) & plain_norm(v, vec3::dot(v, v));
+        // |v|^2, kept for the square root below.
+        *vv = vec3::dot(v, v);
+        ok &= normal_norm2(q.norm_squared()) & plain_norm(v, *vv);
     }
     if !ok {
         return false;
     }
     for l in 0..GROUP {
-        let v = [s[1][l], s[2][l], s[3][l]];
-        norm[l] = vec3::dot(v, v).sqrt();
+        norm[l] = norm[l].sqrt();
         angle[l] = T::TWO * norm[l].v_atan2::<FMA, true>(s[0][l].abs());
     }
     true
