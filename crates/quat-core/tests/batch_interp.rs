@@ -346,6 +346,62 @@ fn resample_vs_naive<T: Real>() {
 
 typed_tests!(resample_vs_naive_f32, resample_vs_naive_f64 => resample_vs_naive);
 
+/// The key search's two ways (a count over the next keys, a walk) find the naive search's key
+/// at every boundary: queries at, just before and just after keys, with runs of repeated key
+/// times (up to three), at densities from ten queries per key to ten keys per query and at the
+/// key times themselves, so that blocks of queries fall both inside and across the counted
+/// window, and a run of equal times crosses its end. Checked through `Nearest`, which returns a
+/// key's bits, and `Slerp`, whose keys must be the same interval's.
+#[test]
+fn resample_key_search_matches_a_linear_scan() {
+    let mut rng = Rng::new(35);
+    let nk = 400;
+    let mut times = vec![0i64; nk];
+    for k in 1..nk {
+        times[k] = times[k - 1] + if k % 5 < 2 || k % 29 == 0 { 0 } else { 10 };
+    }
+    let keys: Vec<Quat<f64>> = (0..nk)
+        .map(|_| Quat::from_wxyz(rng.uniform_quat()))
+        .collect();
+    let q: Vec<[f64; 4]> = keys.iter().map(|k| k.to_wxyz()).collect();
+    let span = times[nk - 1] + 20;
+    on_paths(|p| {
+        // The densities, then the key times themselves, every one and every other one.
+        let mut sets: Vec<(f64, Vec<i64>)> = [10.0, 3.0, 1.0, 0.6, 0.5, 0.45, 0.3, 0.1]
+            .iter()
+            .map(|&queries_per_key| {
+                let nq = (nk as f64 * queries_per_key) as usize;
+                let mut s: Vec<i64> = (0..nq)
+                    .map(|i| (i as i64 * span) / nq as i64 - 10 + [0, 1, -1][i % 3])
+                    .collect();
+                s.sort();
+                (queries_per_key, s)
+            })
+            .collect();
+        sets.push((1.0, times.clone()));
+        sets.push((0.5, times.iter().copied().step_by(2).collect()));
+        for (queries_per_key, s) in sets {
+            let nq = s.len();
+            for m in [ResampleMethod::Nearest, ResampleMethod::Slerp] {
+                let mut out = vec![[0.0; 4]; nq];
+                let w = Order::Wxyz;
+                batch::resample(&times, &q, w, &s, &mut out, w, m).unwrap();
+                for (i, &si) in s.iter().enumerate() {
+                    let want = naive_resample(&times, &keys, si, m).map(|r| r.to_wxyz());
+                    let ok = match want {
+                        None => is_nan_row(out[i]),
+                        Some(r) if m == ResampleMethod::Nearest => same_bits(out[i], r),
+                        Some(r) => {
+                            Quat::from_wxyz(out[i]).angle_between(Quat::from_wxyz(r)) <= 1e-14
+                        }
+                    };
+                    assert!(ok, "{p} {m:?} {queries_per_key} query {si}: {:?}", out[i]);
+                }
+            }
+        }
+    });
+}
+
 #[test]
 fn resample_duplicates_take_the_later_key() {
     let a = Quat::from_axis_angle([0.0, 0.0, 1.0], 0.2f64);
