@@ -349,7 +349,7 @@ MISSES = [
     "- matrix -> quat, in cache: 0.8x glam. Rows of nine floats load as gathers; the kernel builds",
     "  all four Shepperd candidates to select without branches and normalises (sqrt and division)",
     "  for the 2 eps bound, where glam scales one branch's column.",
-    "- unflip at N = 1e6: the serial sign parity and a fresh output; 5 ns in cache.",
+    "- unflip at N = 1e6: the serial sign parity and a fresh output; within the 5 ns target in cache (N = 4096).",
     "",
 ]
 
