@@ -56,25 +56,32 @@ except ImportError:  # pragma: no cover
 SIZES = (1, 1000, 1_000_000)
 
 
+def counts(n: int, quick: bool):
+    """(calls per repeat, repeats) for a call on n rows."""
+    if n == 1:
+        return (2000, 5) if quick else (20000, 7)
+    if n <= 1000:
+        return (50, 5) if quick else (300, 7)
+    return 1, (3 if quick else 5)
+
+
 def med_time(f, n: int, quick: bool) -> float:
     """Median seconds per call of f()."""
-    if n == 1:
-        number, repeat = (2000, 5) if quick else (20000, 7)
-    elif n <= 1000:
-        number, repeat = (50, 5) if quick else (300, 7)
-    else:
-        number, repeat = 1, (3 if quick else 5)
-    f()  # warm up (page faults of the first allocation, thread pool start)
-    ts = timeit.repeat(f, number=number, repeat=repeat)
-    return statistics.median(ts) / number
+    return med_times({"f": f}, n, quick)["f"]
 
 
-def scipy_med_time(f, n: int, quick: bool) -> float:
-    if n >= 1_000_000:
-        f()
-        ts = timeit.repeat(f, number=1, repeat=1 if quick else 3)
-        return statistics.median(ts)
-    return med_time(f, n, quick)
+def med_times(fs, n: int, quick: bool):
+    """{name: median seconds per call} of the functions fs ({name: f}), their repeats
+    alternating (one repeat of each in turn), so that a slow spell of a shared machine falls on
+    every column of a row alike rather than on one."""
+    number, repeat = counts(n, quick)
+    for f in fs.values():
+        f()  # warm up (page faults of the first allocation, thread pool start, JIT)
+    ts = {k: [] for k in fs}
+    for _ in range(repeat):
+        for k, f in fs.items():
+            ts[k].append(timeit.timeit(f, number=number))
+    return {k: statistics.median(v) / number for k, v in ts.items()}
 
 
 def inputs(n: int, dt):
@@ -201,17 +208,14 @@ def main():
                 notes[name] = note
                 row = res.setdefault((dn, name), {})
                 qk.set_num_threads(1)
-                row[(n, "qk1")] = med_time(fq, n, args.quick) / n * 1e9
+                peers = {"scipy": fs, "npq": fn, "qn": qnc.get(name)}
+                fns = {"qk1": fq} | {k: f for k, f in peers.items() if f is not None}
+                for k, sec in med_times(fns, n, args.quick).items():
+                    row[(n, k)] = sec / n * 1e9
                 if n == SIZES[-1] and all_threads > 1:
                     qk.set_num_threads(0)
                     row[(n, "qkall")] = med_time(fq, n, args.quick) / n * 1e9
                     qk.set_num_threads(1)
-                if fs is not None:
-                    row[(n, "scipy")] = scipy_med_time(fs, n, args.quick) / n * 1e9
-                if fn is not None:
-                    row[(n, "npq")] = scipy_med_time(fn, n, args.quick) / n * 1e9
-                if name in qnc:
-                    row[(n, "qn")] = scipy_med_time(qnc[name], n, args.quick) / n * 1e9
                 print(f"{dn} N={n} {name}: " + ", ".join(
                     f"{k[1]} {fmt(v)}" for k, v in row.items() if k[0] == n), flush=True)
             if n == SIZES[-1]:
@@ -243,8 +247,9 @@ def main():
          "slowed and noisier than on an idle machine; ratios from one run are fairer than the "
          "absolute figures.**" if busy else "."))
     w("- **One run on a 2-vCPU VM: figures vary by 10-20 % between runs.** Medians over repeats "
-      "(N = 1: 7 x 20000 calls; N = 1e3: 7 x 300; N = 1e6: 5 single calls for quatkit, 3 for "
-      "scipy and numpy-quaternion).")
+      "(N = 1: 7 x 20000 calls; N = 1e3: 7 x 300; N = 1e6: 5 single calls), the repeats of a "
+      "row's implementations alternating (one of each in turn), so that a slow spell of the "
+      "shared host falls on all of a row's columns, not on one; `qk all` is timed after them.")
     w("")
     w("Figures: ns per element (N = 1: microseconds per call). `qk 1t` = quatkit on 1 thread, "
       f"`qk all` = on all {all_threads} threads (only at N = 1e6: smaller calls stay on one thread), "

@@ -30,7 +30,10 @@ pub(super) fn fast_ok<T: Real>(a: [T; 4], b: [T; 4], t: T) -> bool {
 /// [`crate::Quat::slerp`] with the polynomial `atan2` and `sin`, in stages, each a short loop of
 /// independent iterations, so that the out-of-order core overlaps the rows' long dependency
 /// chains (square root, division, polynomials). One loop body per row, on the rows as stored,
-/// was 1.4x slower (f32, AVX2). `UNIT`: every `t` is in `[0, 1]` (see [`sine`]).
+/// was 1.4x slower (f32, AVX2); the flip's sign, the two lengths and the half angle in one loop
+/// took 8% longer than in three, whose shorter chains let more rows overlap (N = 4096, AVX2:
+/// f64 14.2 -> 13.1 ns per row, f32 8.0 -> 7.4; baseline f64 32.7 -> 28.6). `UNIT`: every `t`
+/// is in `[0, 1]` (see [`sine`]).
 #[inline(always)]
 pub(super) fn slerp_group<T: Real, const FMA: bool, const UNIT: bool>(
     a: &Soa<T>,
@@ -41,19 +44,25 @@ pub(super) fn slerp_group<T: Real, const FMA: bool, const UNIT: bool>(
     // The flip as a sign, folded into b's weight below (negating the product is exact): no
     // flipped copy of b.
     let (mut alpha, mut sign) = ([T::ZERO; GROUP], [T::ZERO; GROUP]);
+    let (mut dm, mut dp) = ([T::ZERO; GROUP], [T::ZERO; GROUP]);
     for l in 0..GROUP {
         let d = a[0][l] * b[0][l] + a[1][l] * b[1][l] + a[2][l] * b[2][l] + a[3][l] * b[3][l];
         sign[l] = if d < T::ZERO { -T::ONE } else { T::ONE };
+    }
+    for l in 0..GROUP {
         let (mut nm, mut np) = (T::ZERO, T::ZERO);
         for c in 0..4 {
             let bc = sign[l] * b[c][l];
             nm += (bc - a[c][l]) * (bc - a[c][l]);
             np += (bc + a[c][l]) * (bc + a[c][l]);
         }
+        (dm[l], dp[l]) = (nm.sqrt(), np.sqrt());
+    }
+    for l in 0..GROUP {
         // Without the quotient's correction (5% faster): every sine below takes the same
         // `alpha`, so an ulp in it moves the weights consistently, and the bands' maxima were
         // unchanged at 100,000 cases each.
-        alpha[l] = T::TWO * nm.sqrt().v_atan2::<FMA, false>(np.sqrt());
+        alpha[l] = T::TWO * dm[l].v_atan2::<FMA, false>(dp[l]);
     }
     // Three sines, as the scalar function. The two-sine form `wa = cos t alpha - cos alpha wb`
     // was 4% faster in f64 but reached 2.6 eps for rotations over 2 rad apart (three sines: 2.3)
