@@ -80,14 +80,10 @@ def as_euler(
     >>> locked
     array([ True])
     """
-    if out is None and errors == "propagate" and not degrees:
-        one = _rs.one_as_euler(q, order, seq)
-        if one is not None:
-            r, locked = one
-            if return_gimbal:
-                return r, np.bool_(locked)
-            if locked:
-                _warn_gimbal(1, 1, seq)
+    if out is None and errors == "propagate" and not (degrees or return_gimbal):
+        # One rotation away from gimbal lock (None otherwise: the general path below).
+        r = _rs.one_as_euler(q, order, seq)
+        if r is not None:
             return r
     strict = check_errors(errors)
     a = pl.quat_input(q)

@@ -240,15 +240,14 @@ class Rotation:
         if seq not in _SEQ3:
             seq = _euler_seq(seq, max_len=3, exact=True)
         q = self._quat
-        one = _rs.one_as_euler(q, qu.ORDER, seq)
-        if one is not None:
-            out, locked = one
-        else:
+        # One rotation away from gimbal lock, or None: the general path, which reports a lock.
+        out = _rs.one_as_euler(q, qu.ORDER, seq)
+        if out is None:
             q = qu.c_of(q, q.dtype)
             out = np.empty(q.shape[:-1] + (3,), q.dtype)
             locked = _rs.quat_to_euler(q, out, qu.ORDER, seq, None)
-        if locked and not suppress_warnings:
-            warnings.warn(_GIMBAL, UserWarning, stacklevel=2)
+            if locked and not suppress_warnings:
+                warnings.warn(_GIMBAL, UserWarning, stacklevel=2)
         return np.rad2deg(out) if degrees else out
 
     def as_davenport(

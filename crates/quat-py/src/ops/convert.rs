@@ -68,21 +68,26 @@ pub fn one_euler<'py>(
     }))
 }
 
-/// [`quat_to_euler`] of one float64 or float32 quaternion: the angles and whether it is at
-/// gimbal lock.
+/// [`quat_to_euler`] of one float64 or float32 quaternion away from gimbal lock: its angles;
+/// None at the lock, as for any input without the fast path, so that the caller's general path
+/// reports it (the common call builds no tuple).
 #[pyfunction]
 pub fn one_as_euler<'py>(
     py: Python<'py>,
     q: &Arr,
     order: OrderArg,
     seq: EulerSeqArg,
-) -> PyResult<Option<(Arr<'py>, bool)>> {
-    one_row!((q: 4), |T| {
+) -> PyResult<Option<Arr<'py>>> {
+    let angles = one_row!((q: 4), |T| {
         let mut a = [[T::ZERO; 3]];
         batch::quat_to_euler(&[q], order.0, seq.0, &mut a, None)
             .map_err(batch_err)
-            .and_then(|locked| Ok((new_array(py, a[0], &[3])?, locked > 0)))
-    })
+            .and_then(|locked| match locked {
+                0 => new_array(py, a[0], &[3]).map(Some),
+                _ => Ok(None),
+            })
+    });
+    angles.map(Option::flatten)
 }
 
 /// What the matrix test found in one chunk of rows.
