@@ -80,11 +80,11 @@ def as_euler(
     >>> locked
     array([ True])
     """
-    if out is None and errors == "propagate" and not (degrees or return_gimbal):
+    if out is None and errors == "propagate" and not degrees:
         # One rotation away from gimbal lock (None otherwise: the general path below).
         r = _rs.one_as_euler(q, order, seq)
         if r is not None:
-            return r
+            return (r, np.False_) if return_gimbal else r
     strict = check_errors(errors)
     a = pl.quat_input(q)
     lead = a.shape[:-1]
