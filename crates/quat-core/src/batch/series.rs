@@ -121,9 +121,10 @@ const WINDOW: usize = 2 * BLOCK;
 /// those keys at or before `s` (they are sorted): a fixed-length count that vectorises, with no
 /// branch. N = 1e6 keys and queries, AVX2, f64 rows: random float times 31.5 -> 23.6 ns per
 /// row, random int64 times 28.1 -> 22.3, a regular grid (whose steps the branch predictor
-/// learns) 21.5 -> 22.8. Denser keys take the walk, whose long steps make the one exit cheap. `COUNT` is for the paths that compare 64-bit lanes (AVX2, NEON); on
-/// SSE2, which has no 64-bit integer compare, the count of int64 times was the slower (a grid
-/// 36 -> 48 ns per row).
+/// learns) 21.5 -> 22.8. Denser keys take the walk, whose long steps make the one exit cheap,
+/// and so do the last queries, within [`WINDOW`] keys of the end. `COUNT` is for the paths that
+/// compare 64-bit lanes (AVX2, NEON); on SSE2, which has no 64-bit integer compare, the count of
+/// int64 times was the slower (a grid 36 -> 48 ns per row).
 #[inline(always)]
 fn locate<S: Time, const COUNT: bool>(
     times: &[S],
