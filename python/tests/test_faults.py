@@ -124,26 +124,34 @@ def test_signal_mid_write_leaves_no_partial_output(tmp_path, sig, code, word):
     os.mkfifo(fifo)
     out = tmp_path / "out.csv"
     out.write_text("previous\n")
-    p = subprocess.Popen(
-        [
-            sys.executable,
-            "-m",
-            "quatkit",
-            "convert",
-            str(fifo),
-            "--from",
-            "tum",
-            "--to",
-            "euroc",
-            "--block-bytes",
-            "1024",
-            "-q",
-            "-o",
-            str(out),
-        ],
-        stderr=subprocess.PIPE,
-        text=True,
-    )
+    # A shell starts a background job with SIGINT ignored and children inherit that, so in a
+    # suite run as one (`pytest &`) the CLI would rightly ignore the signal. While a handler is
+    # set here the child starts with the default disposition (exec resets handlers, not an
+    # ignore).
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
+    try:
+        p = subprocess.Popen(
+            [
+                sys.executable,
+                "-m",
+                "quatkit",
+                "convert",
+                str(fifo),
+                "--from",
+                "tum",
+                "--to",
+                "euroc",
+                "--block-bytes",
+                "1024",
+                "-q",
+                "-o",
+                str(out),
+            ],
+            stderr=subprocess.PIPE,
+            text=True,
+        )
+    finally:
+        signal.signal(signal.SIGINT, previous)
     stop = threading.Event()
 
     def rows():  # an input still being written: a block every few milliseconds
