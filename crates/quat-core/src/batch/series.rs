@@ -176,7 +176,6 @@ fn resample_rows<T: Real, S: Time, const FMA: bool>(
     let nan = [T::NAN; 4];
     let mut outside = 0usize;
     let mut j = 0usize;
-    let mut idx = [0usize; GROUP];
     let mut at = [0usize; GROUP];
     let mut u = [T::ZERO; GROUP];
     let mut kind = [Query::Outside; GROUP];
@@ -188,26 +187,26 @@ fn resample_rows<T: Real, S: Time, const FMA: bool>(
         j = locate::<S, FMA>(times, j, sc, &mut at);
         for (l, &s) in sc.iter().enumerate() {
             if s < first || s > last {
-                (kind[l], idx[l], u[l]) = (Query::Outside, 0, T::ZERO);
+                (kind[l], u[l]) = (Query::Outside, T::ZERO);
                 all_between = false;
                 continue;
             }
             let j = at[l];
             if times[j] == s {
-                (kind[l], idx[l], u[l]) = (Query::AtKey, j, T::ZERO);
+                (kind[l], u[l]) = (Query::AtKey, T::ZERO);
                 all_between = false;
             } else {
                 let f = S::fraction(s, times[j], times[j + 1]);
-                (kind[l], idx[l], u[l]) = (Query::Between, j, T::from_f64(f));
+                (kind[l], u[l]) = (Query::Between, T::from_f64(f));
             }
         }
         let len = sc.len();
-        let key = |l: usize| order.load(&q[idx[l]]);
+        let key = |l: usize| order.load(&q[at[l]]);
         let next = |l: usize| {
             if kind[l] == Query::Between {
-                order.load(&q[idx[l] + 1])
+                order.load(&q[at[l] + 1])
             } else {
-                order.load(&q[idx[l]])
+                order.load(&q[at[l]])
             }
         };
         let mut done = false;
