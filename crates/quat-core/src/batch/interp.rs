@@ -11,6 +11,7 @@
 //! [`crate::Quat::slerp`] for that group.
 
 use super::soa::{from_soa, row, to_soa, Soa};
+use super::vmath::madd;
 use super::{kernel, same_len, BatchError, Order, LANES};
 use crate::Real;
 
@@ -18,12 +19,41 @@ use crate::Real;
 /// `|b|^2` normal and far from overflow (so that no norm needs the scalar rescaling; zero and
 /// non-finite rows fail), and `(|t| + 1) pi/2 <= TRIG_LIMIT`.
 #[inline(always)]
-pub(super) fn fast_ok<T: Real>(a: [T; 4], b: [T; 4], t: T) -> bool {
+fn fast_ok<T: Real, const FMA: bool>(a: [T; 4], b: [T; 4], t: T) -> bool {
     let lo = T::MIN_POSITIVE / T::EPSILON;
     let hi = T::MAX / T::from_f64(16.0);
-    let na = a[0] * a[0] + a[1] * a[1] + a[2] * a[2] + a[3] * a[3];
-    let nb = b[0] * b[0] + b[1] * b[1] + b[2] * b[2] + b[3] * b[3];
+    // For a range test the norms' rounding does not matter: fused where that is cheaper.
+    let norm2 = |q: [T; 4]| {
+        let s = madd::<T, FMA>(q[1], q[1], q[0] * q[0]);
+        madd::<T, FMA>(q[3], q[3], madd::<T, FMA>(q[2], q[2], s))
+    };
+    let (na, nb) = (norm2(a), norm2(b));
     (na > lo) & (na < hi) & (nb > lo) & (nb < hi) & (t.abs() <= T::TRIG_LIMIT * T::HALF - T::ONE)
+}
+
+/// Which body computes a full group as the scalar function does: `Some(unit)` when every row
+/// passes [`fast_ok`], `unit` when moreover every `t` is in `[0, 1]` (see [`sine`]); `None` when
+/// a row needs the scalar function.
+#[inline(always)]
+pub(super) fn fast_body<T: Real, const FMA: bool>(
+    a: &Soa<T>,
+    b: &Soa<T>,
+    t: &[T; GROUP],
+) -> Option<bool> {
+    // Flags or-ed over the rows (bit 1: not fast, bit 0: `t` outside [0, 1]), one vector OR per
+    // vector of rows; `bool &=` packed each vector's mask to bytes first (the test took 7% of
+    // the time of a slerp, f64 AVX2).
+    let mut flags = 0u32;
+    for (l, &tl) in t.iter().enumerate() {
+        let fast = fast_ok::<T, FMA>(row(a, l), row(b, l), tl);
+        let unit = (tl >= T::ZERO) & (tl <= T::ONE);
+        flags |= if fast { 0 } else { 2 } | if unit { 0 } else { 1 };
+    }
+    match flags {
+        0 => Some(true),
+        1 => Some(false),
+        _ => None,
+    }
 }
 
 /// The branch-free slerp of one group of [`GROUP`] rows in component arrays: the formula of
@@ -107,6 +137,8 @@ pub(super) const GROUP: usize = 2 * LANES;
 trait SlerpT<T>: Copy {
     /// `Ok` when there is a `t` for each of `rows` rows.
     fn check(self, rows: usize) -> Result<(), BatchError>;
+    /// The `t` of the rows of full group `n` into `t`.
+    fn group(self, n: usize, t: &mut [T; GROUP]);
     /// The `t` of row `i`.
     fn at(self, i: usize) -> T;
 }
@@ -115,6 +147,12 @@ impl<T: Real> SlerpT<T> for &[T] {
     #[inline(always)]
     fn check(self, rows: usize) -> Result<(), BatchError> {
         same_len("t", rows, self.len())
+    }
+    #[inline(always)]
+    fn group(self, n: usize, t: &mut [T; GROUP]) {
+        if let Some(g) = self.as_chunks::<GROUP>().0.get(n) {
+            *t = *g;
+        }
     }
     #[inline(always)]
     fn at(self, i: usize) -> T {
@@ -128,13 +166,19 @@ impl<T: Real> SlerpT<T> for T {
         Ok(())
     }
     #[inline(always)]
+    fn group(self, _n: usize, t: &mut [T; GROUP]) {
+        *t = [self; GROUP];
+    }
+    #[inline(always)]
     fn at(self, _i: usize) -> T {
         self
     }
 }
 
 /// The shared loop of [`slerp`] and [`slerp_scalar_t`]: the two inputs and the output, each with
-/// its order.
+/// its order. Full groups as arrays, so that every loop over a group has a constant trip count
+/// (as slices of checked length, the transpositions and the copy of `t` kept scalar remainder
+/// loops that took 4% of the time).
 #[inline(always)]
 fn slerp_rows<T: Real, const FMA: bool>(
     (a, a_order): (&[[T; 4]], Order),
@@ -145,43 +189,34 @@ fn slerp_rows<T: Real, const FMA: bool>(
     same_len("b", a.len(), b.len())?;
     ts.check(a.len())?;
     same_len("out", a.len(), out.len())?;
-    // Made at the first full group and kept across groups (fresh arrays per group cost memsets;
-    // a call shorter than a group makes none).
-    let mut scratch: Option<[Soa<T>; 3]> = None;
-    for (n, ((ac, bc), oc)) in a
-        .chunks(GROUP)
-        .zip(b.chunks(GROUP))
-        .zip(out.chunks_mut(GROUP))
-        .enumerate()
-    {
-        let base = n * GROUP;
-        let mut t = [T::ZERO; GROUP];
-        for (l, tl) in t.iter_mut().enumerate().take(ac.len()) {
-            *tl = ts.at(base + l);
-        }
-        if ac.len() == GROUP {
-            let [ra, rb, ro] = scratch.get_or_insert_with(Default::default);
+    let one = |o: &mut [T; 4], p: &[T; 4], q: &[T; 4], t: T| {
+        *o = out_order.store(a_order.load(p).slerp(b_order.load(q), t));
+    };
+    let ((ag, ar), (bg, br)) = (a.as_chunks::<GROUP>(), b.as_chunks::<GROUP>());
+    let (og, or) = out.as_chunks_mut::<GROUP>();
+    if !ag.is_empty() {
+        let (mut t, [mut ra, mut rb, mut ro]) = ([T::ZERO; GROUP], <[Soa<T>; 3]>::default());
+        for (n, ((ac, bc), oc)) in ag.iter().zip(bg).zip(og.iter_mut()).enumerate() {
+            ts.group(n, &mut t);
             // The range test on the component arrays too: the rows are transposed once.
-            to_soa(ac, a_order, ra);
-            to_soa(bc, b_order, rb);
-            let (mut ok, mut unit) = (true, true);
-            for (l, &tl) in t.iter().enumerate() {
-                ok &= fast_ok(row(ra, l), row(rb, l), tl);
-                unit &= (tl >= T::ZERO) & (tl <= T::ONE);
-            }
-            if ok {
-                if unit {
-                    slerp_group::<T, FMA, true>(ra, rb, &t, ro);
-                } else {
-                    slerp_group::<T, FMA, false>(ra, rb, &t, ro);
+            to_soa(ac, a_order, &mut ra);
+            to_soa(bc, b_order, &mut rb);
+            match fast_body::<T, FMA>(&ra, &rb, &t) {
+                Some(true) => slerp_group::<T, FMA, true>(&ra, &rb, &t, &mut ro),
+                Some(false) => slerp_group::<T, FMA, false>(&ra, &rb, &t, &mut ro),
+                None => {
+                    for (((o, p), q), &tl) in oc.iter_mut().zip(ac).zip(bc).zip(&t) {
+                        one(o, p, q, tl);
+                    }
+                    continue;
                 }
-                from_soa(ro, oc, out_order);
-                continue;
             }
+            from_soa(&ro, oc, out_order);
         }
-        for (((o, p), q), &tl) in oc.iter_mut().zip(ac).zip(bc).zip(&t) {
-            *o = out_order.store(a_order.load(p).slerp(b_order.load(q), tl));
-        }
+    }
+    let base = ag.len() * GROUP;
+    for (i, ((o, p), q)) in or.iter_mut().zip(ar).zip(br).enumerate() {
+        one(o, p, q, ts.at(base + i));
     }
     Ok(())
 }

@@ -5,7 +5,7 @@
 //! differences and order matter), or `f64` in any unit ([`resample_f64_times`], for float
 //! seconds, hours or microseconds, interpolated in f64 without rounding to a grid).
 
-use super::interp::{fast_ok, slerp_group, GROUP};
+use super::interp::{fast_body, slerp_group, GROUP};
 use super::soa::{from_soa, row, Soa};
 use super::{kernel, same_len, BatchError, Order, LANES};
 use crate::{Quat, Real};
@@ -212,15 +212,14 @@ fn resample_rows<T: Real, S: Time, const FMA: bool>(
         let mut done = false;
         if len == GROUP && method != ResampleMethod::Nearest {
             // The keys of each query, gathered straight into component arrays.
-            let mut ok = true;
             for l in 0..GROUP {
                 let (a, b) = (key(l).to_wxyz(), next(l).to_wxyz());
                 for c in 0..4 {
                     (sa[c][l], sb[c][l]) = (a[c], b[c]);
                 }
-                ok &= fast_ok(a, b, u[l]);
             }
-            if ok {
+            // Every fraction is in [0, 1]: the test's `unit` holds whenever the group is fast.
+            if fast_body::<T, FMA>(&sa, &sb, &u).is_some() {
                 if method == ResampleMethod::Slerp {
                     slerp_group::<T, FMA, true>(&sa, &sb, &u, &mut so);
                     from_soa(&so, oc, out_order);
