@@ -2,8 +2,9 @@
 //!
 //! The rows of a group of `GROUP` rows are turned into component arrays and go through a
 //! branch-free body that LLVM vectorises across rows, with the scalar function's formula:
-//! shortest-path flip by a select, the half angle `alpha = 2 atan2(|b - a|, |b + a|)` with the
-//! polynomial `v_atan2`, the three sines `sin alpha`, `sin((1 - t) alpha)` and `sin(t alpha)` with
+//! shortest-path flip by a select, the half angle `alpha = 2 atan(|b - a| / |b + a|)` with the
+//! polynomial `v_atan_ratio` (the ratio as `sqrt(|b - a|^2 |b + a|^2) / |b + a|^2`: one square
+//! root), the three sines `sin alpha`, `sin((1 - t) alpha)` and `sin(t alpha)` with
 //! `v_sin_small` (a group whose `t` are all in `[0, 1]`) or `v_sin_cos`, and divisions by
 //! `sin alpha` (not a reciprocal: the weights must be exactly 1 and 0 at `t = 0` and `t = 1`). A
 //! group that holds a row the fast body cannot take (non-finite or zero or huge/tiny input, `|t|`
@@ -16,12 +17,13 @@ use super::{kernel, same_len, BatchError, Order, LANES};
 use crate::Real;
 
 /// True when the fast body computes slerp of these inputs as the scalar path does: `|a|^2` and
-/// `|b|^2` normal and far from overflow (so that no norm needs the scalar rescaling; zero and
-/// non-finite rows fail), and `(|t| + 1) pi/2 <= TRIG_LIMIT`.
+/// `|b|^2` between `sqrt(MIN_POSITIVE) / eps` and `sqrt(MAX) / 16`, so that no norm needs the
+/// scalar rescaling and the product `|b - a|^2 |b + a|^2` neither overflows nor loses digits to
+/// underflow (zero and non-finite rows fail), and `(|t| + 1) pi/2 <= TRIG_LIMIT`.
 #[inline(always)]
 fn fast_ok<T: Real, const FMA: bool>(a: [T; 4], b: [T; 4], t: T) -> bool {
-    let lo = T::MIN_POSITIVE / T::EPSILON;
-    let hi = T::MAX / T::from_f64(16.0);
+    let lo = T::MIN_POSITIVE.sqrt() / T::EPSILON;
+    let hi = T::MAX.sqrt() / T::from_f64(16.0);
     // For a range test the norms' rounding does not matter: fused where that is cheaper.
     let norm2 = |q: [T; 4]| {
         let s = madd::<T, FMA>(q[1], q[1], q[0] * q[0]);
@@ -57,7 +59,7 @@ pub(super) fn fast_body<T: Real, const FMA: bool>(
 }
 
 /// The branch-free slerp of one group of [`GROUP`] rows in component arrays: the formula of
-/// [`crate::Quat::slerp`] with the polynomial `atan2` and `sin`, in stages, each a short loop of
+/// [`crate::Quat::slerp`] with the polynomial `atan` and `sin`, in stages, each a short loop of
 /// independent iterations, so that the out-of-order core overlaps the rows' long dependency
 /// chains (square root, division, polynomials). One loop body per row, on the rows as stored,
 /// was 1.4x slower (f32, AVX2); the flip's sign, the two lengths and the half angle in one loop
@@ -74,7 +76,7 @@ pub(super) fn slerp_group<T: Real, const FMA: bool, const UNIT: bool>(
     // The flip as a sign, folded into b's weight below (negating the product is exact): no
     // flipped copy of b.
     let (mut alpha, mut sign) = ([T::ZERO; GROUP], [T::ZERO; GROUP]);
-    let (mut dm, mut dp) = ([T::ZERO; GROUP], [T::ZERO; GROUP]);
+    let (mut y, mut x) = ([T::ZERO; GROUP], [T::ZERO; GROUP]);
     for l in 0..GROUP {
         let d = a[0][l] * b[0][l] + a[1][l] * b[1][l] + a[2][l] * b[2][l] + a[3][l] * b[3][l];
         sign[l] = if d < T::ZERO { -T::ONE } else { T::ONE };
@@ -86,13 +88,16 @@ pub(super) fn slerp_group<T: Real, const FMA: bool, const UNIT: bool>(
             nm += (bc - a[c][l]) * (bc - a[c][l]);
             np += (bc + a[c][l]) * (bc + a[c][l]);
         }
-        (dm[l], dp[l]) = (nm.sqrt(), np.sqrt());
+        // alpha/2 = atan(|b - a| / |b + a|) with the ratio as y / x: one square root instead
+        // of two (f64 AVX2: 12.3 -> 12.0 ns per row), and no less accurate (the band maxima
+        // within 0.2 eps of the two roots', at 100,000 cases per band).
+        (y[l], x[l]) = ((nm * np).sqrt(), np);
     }
     for l in 0..GROUP {
         // Without the quotient's correction (5% faster): every sine below takes the same
         // `alpha`, so an ulp in it moves the weights consistently, and the bands' maxima were
         // unchanged at 100,000 cases each.
-        alpha[l] = T::TWO * dm[l].v_atan2::<FMA, false>(dp[l]);
+        alpha[l] = T::TWO * y[l].v_atan_ratio::<FMA>(x[l]);
     }
     // Three sines, as the scalar function. The two-sine form `wa = cos t alpha - cos alpha wb`
     // was 4% faster in f64 but reached 2.6 eps for rotations over 2 rad apart (three sines: 2.3)
@@ -244,7 +249,7 @@ macro_rules! slerp_kernels {
 
 slerp_kernels! {
     /// `out[i] = slerp(a[i], b[i], t[i])`, as [`crate::Quat::slerp`]: shortest path (`b[i]` negated when
-    /// `a[i].b[i] < 0`), half angle `alpha = 2 atan2(|b - a|, |b + a|)`,
+    /// `a[i].b[i] < 0`), half angle `alpha = 2 atan(|b - a| / |b + a|)`,
     /// `(sin((1 - t) alpha) a + sin(t alpha) b) / sin(alpha)`, and `a` when `alpha = 0` (so
     /// `b = +-a` gives `a`, never NaN). Same bounds as the scalar function: rotation error within
     /// 2 eps (2.5 eps for rotations over 2 rad apart), `|r|` within 2 eps of 1 beyond the inputs'

@@ -26,6 +26,11 @@ pub trait VMath: Sized {
     /// still within 1 ulp of libm, but more often one off (1.6% of the test's results against
     /// 1.5%), which shows in the tails of sums of errors (the Euler middle angle keeps it).
     fn v_atan2<const FMA: bool, const CORRECT: bool>(self, x: Self) -> Self;
+    /// `atan(self / x)` for finite `self >= 0` and `x > 0`, in `[0, pi/2)`: the first octant's
+    /// reduction and polynomial of `v_atan2` (without its correction term), with neither the
+    /// swap nor the quadrants nor the zero and sign cases, which slerp's half angle never needs
+    /// (a third fewer operations). Within 1.5 ulp, as `v_atan2` without `CORRECT`.
+    fn v_atan_ratio<const FMA: bool>(self, x: Self) -> Self;
     /// `self * b + c` rounded once, by the FMA instruction.
     ///
     /// # Safety
@@ -139,6 +144,20 @@ macro_rules! vmath {
                 let k = base + if big { sign } else { 0.0 };
                 let r = k * $pi_4.0 + ((sign * p + k * $pi_4.1) + sign * u);
                 r.copysign(y)
+            }
+
+            #[inline(always)]
+            fn v_atan_ratio<const FMA: bool>(self, x: Self) -> Self {
+                // As in `v_atan2`: above a ratio of 1/2, atan(u) = pi/4 + atan((u - 1)/(u + 1))
+                // with `self - x` exact (Sterbenz). A ratio above 1 (rounding in the caller)
+                // takes the same branch, where the reduced quotient is small and positive.
+                // `k` in {0, 1} as a factor, not selects of the quotient's terms, which LLVM
+                // turned into two quotients and two polynomials.
+                let k: $t = if self >= 0.5 * x { 1.0 } else { 0.0 };
+                let u = (self - k * x) / (x + k * self);
+                let s = u * u;
+                let p = u * s * estrin::<$t, FMA, _>(s, &$atan);
+                k * $pi_4.0 + ((p + k * $pi_4.1) + u)
             }
 
             #[inline(always)]
@@ -401,6 +420,27 @@ mod tests {
         );
     }
     four_ways!(atan2_special_values, atan2_special);
+
+    fn atan_ratio<const FMA: bool>() {
+        // Ratios in [0, 1 + 1e-6] (slerp's, with rounding above 1) over a wide range of scales.
+        let (mut w64, mut w32) = (0.0f64, 0.0f64);
+        let u: Vec<f64> = points(200_000, 5).collect();
+        for w in u.chunks(2) {
+            let x = 10f64.powf(w[1] * 8.0 - 4.0);
+            let y = x * w[0] * (1.0 + 1e-6);
+            w64 = w64.max(ulps64(y.v_atan_ratio::<FMA>(x), y.atan2(x)));
+            let (y, x) = (y as f32, x as f32);
+            let want = (y as f64).atan2(x as f64);
+            let got = y.v_atan_ratio::<FMA>(x) as f64;
+            w32 = w32.max((got - want).abs() / (f32::EPSILON as f64 * want.abs().max(1e-30)));
+        }
+        assert!(w64 <= 1.5, "atan_ratio f64 (FMA {FMA}): {w64} ulp");
+        assert!(w32 <= 1.5, "atan_ratio f32 (FMA {FMA}): {w32} ulp");
+        for (y, x) in [(0.0f64, 1.0), (1.0, 1.0), (1e-300, 1.0), (3.0, 3.0)] {
+            assert_eq!(y.v_atan_ratio::<FMA>(x), y.atan2(x), "atan_ratio({y}, {x})");
+        }
+    }
+    both_ways!(atan_ratio_within_1_5_ulp_of_libm, atan_ratio);
 
     fn sin_cos<const FMA: bool>() {
         let mut worst = 0.0f64;
