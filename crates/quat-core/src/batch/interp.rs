@@ -101,7 +101,12 @@ pub(super) fn slerp_group<T: Real, const FMA: bool, const UNIT: bool>(
     }
     // Three sines, as the scalar function. The two-sine form `wa = cos t alpha - cos alpha wb`
     // was 4% faster in f64 but reached 2.6 eps for rotations over 2 rad apart (three sines: 2.3)
-    // and 2.0 below (1.5), at 100,000 cases per band.
+    // and 2.0 below (1.5), at 100,000 cases per band. `sin alpha` without a polynomial, as
+    // `2 sqrt(nm np) / (nm + np)` (`sin(2 atan r) = 2 r / (1 + r^2)`) with one reciprocal for
+    // both weights, was 12% faster, but its rounding and the atan's no longer cancel in the
+    // weights' common factor: `|r|` reached 2.33 eps beyond the inputs' (2.03 from the atan's
+    // reduced ratio; bound 2, three sines 1.79), and correcting for the rounding of `alpha` cost
+    // the whole gain.
     let mut sa = [T::ZERO; GROUP];
     let (mut wa, mut wb) = ([T::ZERO; GROUP], [T::ZERO; GROUP]);
     for l in 0..GROUP {
