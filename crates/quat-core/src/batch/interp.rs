@@ -2,11 +2,12 @@
 //!
 //! The rows of a group of `GROUP` rows are turned into component arrays and go through a
 //! branch-free body that LLVM vectorises across rows, with the scalar function's formula:
-//! shortest-path flip by a select, the half angle `alpha = 2 atan(|b - a| / |b + a|)` with the
-//! polynomial `v_atan_ratio` (the ratio as `sqrt(|b - a|^2 |b + a|^2) / |b + a|^2`: one square
-//! root), the three sines `sin alpha`, `sin((1 - t) alpha)` and `sin(t alpha)` with
-//! `v_sin_small` (a group whose `t` are all in `[0, 1]`) or `v_sin_cos`, and divisions by
-//! `sin alpha` (not a reciprocal: the weights must be exactly 1 and 0 at `t = 0` and `t = 1`). A
+//! shortest-path flip by a select, the half angle `alpha = 2 atan(|b - a| / |b + a|)` (the
+//! ratio as `sqrt(|b - a|^2 |b + a|^2) / |b + a|^2`: one square root), the three sines
+//! `sin alpha`, `sin((1 - t) alpha)` and `sin(t alpha)`, and divisions by `sin alpha` (not a
+//! reciprocal: the weights must be exactly 1 and 0 at `t = 0` and `t = 1`). The range of a
+//! group's angles picks the polynomials ([`Trig`]): the Taylor ones for the small steps of a
+//! smooth log, one-step reductions while every `t` is in `[0, 1]`, the full `v_sin_cos`. A
 //! group that holds a row the fast body cannot take (non-finite or zero or huge/tiny input, `|t|`
 //! so large that `t alpha` leaves the range of `v_sin_cos`) falls back to the scalar
 //! [`crate::Quat::slerp`] for that group.
@@ -65,7 +66,7 @@ pub(super) fn fast_body<T: Real, const FMA: bool>(
 /// was 1.4x slower (f32, AVX2); the flip's sign, the two lengths and the half angle in one loop
 /// took 8% longer than in three, whose shorter chains let more rows overlap (N = 4096, AVX2:
 /// f64 14.2 -> 13.1 ns per row, f32 8.0 -> 7.4; baseline f64 32.7 -> 28.6). `UNIT`: every `t`
-/// is in `[0, 1]` (see [`sine`]).
+/// is in `[0, 1]`; the angles' range then picks the polynomials ([`Trig`]).
 #[inline(always)]
 pub(super) fn slerp_group<T: Real, const FMA: bool, const UNIT: bool>(
     a: &Soa<T>,
@@ -75,7 +76,7 @@ pub(super) fn slerp_group<T: Real, const FMA: bool, const UNIT: bool>(
 ) {
     // The flip as a sign, folded into b's weight below (negating the product is exact): no
     // flipped copy of b.
-    let (mut alpha, mut sign) = ([T::ZERO; GROUP], [T::ZERO; GROUP]);
+    let mut sign = [T::ZERO; GROUP];
     let (mut y, mut x) = ([T::ZERO; GROUP], [T::ZERO; GROUP]);
     for l in 0..GROUP {
         let d = a[0][l] * b[0][l] + a[1][l] * b[1][l] + a[2][l] * b[2][l] + a[3][l] * b[3][l];
@@ -93,11 +94,35 @@ pub(super) fn slerp_group<T: Real, const FMA: bool, const UNIT: bool>(
         // within 0.2 eps of the two roots', at 100,000 cases per band).
         (y[l], x[l]) = ((nm * np).sqrt(), np);
     }
+    // The ratio at most 1/16 in every row (flags or-ed as integers, as in `fast_body`).
+    let mut wide = 0u32;
+    for l in 0..GROUP {
+        wide |= u32::from(y[l] * T::from_f64(16.0) > x[l]);
+    }
+    let half = (&sign, &y, &x);
+    match (UNIT, wide) {
+        (true, 0) => weigh::<T, FMA, Tiny>(a, b, t, half, out),
+        (true, _) => weigh::<T, FMA, Unit>(a, b, t, half, out),
+        _ => weigh::<T, FMA, Any>(a, b, t, half, out),
+    }
+}
+
+/// The rest of [`slerp_group`] from the flip's sign and the half angle's ratio `y / x`: the
+/// angle, the weights and the result, with the polynomials of `R`.
+#[inline(always)]
+fn weigh<T: Real, const FMA: bool, R: Trig>(
+    a: &Soa<T>,
+    b: &Soa<T>,
+    t: &[T; GROUP],
+    (sign, y, x): (&[T; GROUP], &[T; GROUP], &[T; GROUP]),
+    out: &mut Soa<T>,
+) {
+    let mut alpha = [T::ZERO; GROUP];
     for l in 0..GROUP {
         // Without the quotient's correction (5% faster): every sine below takes the same
         // `alpha`, so an ulp in it moves the weights consistently, and the bands' maxima were
         // unchanged at 100,000 cases each.
-        alpha[l] = T::TWO * y[l].v_atan_ratio::<FMA>(x[l]);
+        alpha[l] = T::TWO * R::atan_ratio::<T, FMA>(y[l], x[l]);
     }
     // Three sines, as the scalar function. The two-sine form `wa = cos t alpha - cos alpha wb`
     // was 4% faster in f64 but reached 2.6 eps for rotations over 2 rad apart (three sines: 2.3)
@@ -110,13 +135,13 @@ pub(super) fn slerp_group<T: Real, const FMA: bool, const UNIT: bool>(
     let mut sa = [T::ZERO; GROUP];
     let (mut wa, mut wb) = ([T::ZERO; GROUP], [T::ZERO; GROUP]);
     for l in 0..GROUP {
-        sa[l] = sine::<T, FMA, UNIT>(alpha[l]);
+        sa[l] = R::sin::<T, FMA>(alpha[l]);
     }
     for l in 0..GROUP {
-        wa[l] = sine::<T, FMA, UNIT>((T::ONE - t[l]) * alpha[l]) / sa[l];
+        wa[l] = R::sin::<T, FMA>((T::ONE - t[l]) * alpha[l]) / sa[l];
     }
     for l in 0..GROUP {
-        wb[l] = sign[l] * (sine::<T, FMA, UNIT>(t[l] * alpha[l]) / sa[l]);
+        wb[l] = sign[l] * (R::sin::<T, FMA>(t[l] * alpha[l]) / sa[l]);
     }
     for c in 0..4 {
         for l in 0..GROUP {
@@ -126,16 +151,54 @@ pub(super) fn slerp_group<T: Real, const FMA: bool, const UNIT: bool>(
     }
 }
 
-/// `sin x` for slerp's angles. The half angle `alpha` is in `[0, pi/2]` (after the flip
-/// `|b - a| <= |b + a|`, to within rounding), so with `t` in `[0, 1]` (`UNIT`) all three angles
-/// are, and `v_sin_small` serves (N = 4096, AVX2: f64 18.4 -> 15.3 ns per row, f32 9.4 -> 7.5,
-/// band maxima unchanged at 100,000 cases per band); else `v_sin_cos`.
-#[inline(always)]
-fn sine<T: Real, const FMA: bool, const UNIT: bool>(x: T) -> T {
-    if UNIT {
-        x.v_sin_small::<FMA>()
-    } else {
+/// The polynomials of a group's half angle and sines, by the range of its angles. The half
+/// angle `alpha` is in `[0, pi/2]` (after the flip `|b - a| <= |b + a|`, to within rounding).
+trait Trig {
+    /// `atan(y / x)`, for `0 <= y <= x` (to within rounding).
+    #[inline(always)]
+    fn atan_ratio<T: Real, const FMA: bool>(y: T, x: T) -> T {
+        y.v_atan_ratio::<FMA>(x)
+    }
+    /// `sin x` for the group's angles.
+    fn sin<T: Real, const FMA: bool>(x: T) -> T;
+}
+
+/// Any `t` (an extrapolating group): angles up to `TRIG_LIMIT`, by `v_sin_cos`.
+struct Any;
+
+/// Every `t` in `[0, 1]`: all three angles in `[0, pi/2]`, by `v_sin_small` (N = 4096, AVX2:
+/// f64 18.4 -> 15.3 ns per row, f32 9.4 -> 7.5, band maxima unchanged at 100,000 cases per band).
+struct Unit;
+
+/// Every `t` in `[0, 1]` and every ratio `y / x` at most 1/16 (rotations up to 0.25 rad apart:
+/// the steps of any smooth log): angles up to 1/8, by the Taylor polynomials `v_atan_ratio_tiny`
+/// and `v_sin_tiny`, with no reduction and one polynomial per sine. N = 4096, pairs 0.02 apart:
+/// AVX2 f64 11.1 -> 7.6 ns per row, f32 6.2 -> 4.0, baseline f64 25.7 -> 14.7; resample of a
+/// smooth log f64 19.1 -> 16.5; band maxima unchanged at 100,000 cases per band.
+struct Tiny;
+
+impl Trig for Any {
+    #[inline(always)]
+    fn sin<T: Real, const FMA: bool>(x: T) -> T {
         x.v_sin_cos::<FMA>().0
+    }
+}
+
+impl Trig for Unit {
+    #[inline(always)]
+    fn sin<T: Real, const FMA: bool>(x: T) -> T {
+        x.v_sin_small::<FMA>()
+    }
+}
+
+impl Trig for Tiny {
+    #[inline(always)]
+    fn atan_ratio<T: Real, const FMA: bool>(y: T, x: T) -> T {
+        y.v_atan_ratio_tiny::<FMA>(x)
+    }
+    #[inline(always)]
+    fn sin<T: Real, const FMA: bool>(x: T) -> T {
+        x.v_sin_tiny::<FMA>()
     }
 }
 

@@ -51,6 +51,19 @@ pub trait VMath: Sized {
     fn v_sin_small<const FMA: bool>(self) -> Self;
     /// The top of the range of `v_sin_small`: `pi/2 - |x|` stays within `[-pi/4, pi/4]`.
     const SIN_SMALL_LIMIT: Self;
+    /// `sin self` for `|self| <= TINY_LIMIT` (1/8), within 1 ulp: `x + x s P(s)` with `s = x^2`
+    /// and `P` the Taylor series through `x^11` (f32: `x^5`), whose next term is below 1e-20
+    /// (f32: 1e-9) of the result; no reduction and no second polynomial, a third of the work
+    /// of `v_sin_small`.
+    fn v_sin_tiny<const FMA: bool>(self) -> Self;
+    /// `atan(self / x)` for `0 <= self <= x / 16`, within 1.5 ulp as `v_atan_ratio` (the
+    /// quotient's rounding is not corrected): `u + u s P(s)` with `u = self / x`, `s = u^2` and
+    /// `P` the Taylor series through `u^13` (f32: `u^7`), whose next term is below 1e-18 (f32:
+    /// 3e-11) of the result; no reduction.
+    fn v_atan_ratio_tiny<const FMA: bool>(self, x: Self) -> Self;
+    /// The top of the range of `v_sin_tiny`: 1/8. `v_atan_ratio_tiny` takes ratios up to 1/16,
+    /// twice whose atan (0.1248) is below it: slerp's angles, when its half angle's ratio is.
+    const TINY_LIMIT: Self;
 }
 
 /// `a x + b`: one fused multiply-add with `FMA` (one rounding), else a product and a sum.
@@ -92,11 +105,12 @@ fn estrin<T: Real, const FMA: bool, const N: usize>(s: T, c: &[T; N]) -> T {
 }
 
 macro_rules! vmath {
-    ($t:ident, $magic:expr, $limit:expr, $atan:expr, $sin:expr, $cos:expr,
-     $pio2:expr, $pi_4:expr, $fma:ident, $set:ident, $get:ident) => {
+    ($t:ident, $magic:expr, $limit:expr, $atan:expr, $sin:expr, $cos:expr, $atan_tiny:expr,
+     $sin_tiny:expr, $pio2:expr, $pi_4:expr, $fma:ident, $set:ident, $get:ident) => {
         impl VMath for $t {
             const TRIG_LIMIT: Self = $limit;
             const SIN_SMALL_LIMIT: Self = 3.0 * core::$t::consts::FRAC_PI_4;
+            const TINY_LIMIT: Self = 0.125;
 
             #[cfg(target_arch = "x86_64")]
             #[inline(always)]
@@ -158,6 +172,19 @@ macro_rules! vmath {
                 let s = u * u;
                 let p = u * s * estrin::<$t, FMA, _>(s, &$atan);
                 k * $pi_4.0 + ((p + k * $pi_4.1) + u)
+            }
+
+            #[inline(always)]
+            fn v_atan_ratio_tiny<const FMA: bool>(self, x: Self) -> Self {
+                let u = self / x;
+                let s = u * u;
+                u + u * s * estrin::<$t, FMA, _>(s, &$atan_tiny)
+            }
+
+            #[inline(always)]
+            fn v_sin_tiny<const FMA: bool>(self) -> Self {
+                let s = self * self;
+                self + self * s * estrin::<$t, FMA, _>(s, &$sin_tiny)
             }
 
             #[inline(always)]
@@ -255,6 +282,22 @@ vmath!(
         -0.0013888888888887397237,
         0.041666666666666665389
     ],
+    // Taylor: atan u = u (1 - u^2/3 + u^4/5 - ...), sin x = x (1 - x^2/6 + x^4/120 - ...).
+    [
+        1.0 / 13.0,
+        -1.0 / 11.0,
+        1.0 / 9.0,
+        -1.0 / 7.0,
+        1.0 / 5.0,
+        -1.0 / 3.0
+    ],
+    [
+        -1.0 / 39916800.0,
+        1.0 / 362880.0,
+        -1.0 / 5040.0,
+        1.0 / 120.0,
+        -1.0 / 6.0
+    ],
     (
         1.5707963267341256,
         6.077100506303966e-11,
@@ -292,6 +335,8 @@ vmath!(
         -0.001388888767,
         0.04166666666
     ],
+    [-1.0 / 7.0, 1.0 / 5.0, -1.0 / 3.0],
+    [1.0 / 120.0, -1.0 / 6.0],
     (
         1.57080078125,
         -4.453584551811218e-06,
@@ -503,6 +548,50 @@ mod tests {
         assert!(f64::NAN.v_sin_small::<FMA>().is_nan());
     }
     both_ways!(sin_small_within_1_ulp, sin_small);
+
+    /// `got` against the f64 `want` in units of the last place of `want` rounded to f32.
+    fn ulps32(got: f32, want: f64) -> f64 {
+        let w = (want as f32).abs();
+        (got as f64 - want).abs() / (f32::from_bits(w.to_bits() + 1) - w) as f64
+    }
+
+    fn tiny<const FMA: bool>() {
+        // Relative errors over the whole ranges, both signs for the sine, and over six decades
+        // below them (where the polynomial terms fall under the last place).
+        let (mut s64, mut s32, mut a64, mut a32) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
+        for w in points(200_000, 7).collect::<Vec<_>>().chunks(2) {
+            let scale = if w[1] < 0.5 {
+                1.0
+            } else {
+                10f64.powf(-6.0 * w[1])
+            };
+            let x = (w[0] * 2.0 - 1.0) * f64::TINY_LIMIT * scale;
+            s64 = s64.max(ulps64(x.v_sin_tiny::<FMA>(), x.sin()));
+            s32 = s32.max(ulps32(
+                (x as f32).v_sin_tiny::<FMA>(),
+                (x as f32 as f64).sin(),
+            ));
+            let (y, d) = (w[0] * scale, 16.0 + 1e3 * w[1]);
+            a64 = a64.max(ulps64(y.v_atan_ratio_tiny::<FMA>(d), y.atan2(d)));
+            let (y, d) = (y as f32, d as f32);
+            a32 = a32.max(ulps32(
+                y.v_atan_ratio_tiny::<FMA>(d),
+                (y as f64).atan2(d as f64),
+            ));
+        }
+        println!("tiny (FMA {FMA}): sin f64 {s64} f32 {s32}, atan f64 {a64} f32 {a32} ulp");
+        assert!(
+            s64 <= 1.0 && s32 <= 1.0,
+            "sin_tiny (FMA {FMA}): {s64}, {s32} ulp"
+        );
+        assert!(
+            a64 <= 1.5 && a32 <= 1.5,
+            "atan_ratio_tiny (FMA {FMA}): {a64}, {a32} ulp"
+        );
+        assert_eq!(0.0f64.v_sin_tiny::<FMA>(), 0.0);
+        assert_eq!(0.0f64.v_atan_ratio_tiny::<FMA>(1.0), 0.0);
+    }
+    both_ways!(sin_tiny_within_1_ulp_atan_tiny_within_1_5, tiny);
 
     /// The two exact products agree bit for bit, so the FMA copies of the kernels that use only
     /// them (not the polynomials) give the baseline's results.
