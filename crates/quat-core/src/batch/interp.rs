@@ -94,10 +94,10 @@ pub(super) fn slerp_group<T: Real, const FMA: bool, const UNIT: bool>(
         // within 0.2 eps of the two roots', at 100,000 cases per band).
         (y[l], x[l]) = ((nm * np).sqrt(), np);
     }
-    // The ratio at most 1/16 in every row (flags or-ed as integers, as in `fast_body`).
+    // The ratio within `TINY_RATIO` in every row (flags or-ed as integers, as in `fast_body`).
     let mut wide = 0u32;
     for l in 0..GROUP {
-        wide |= u32::from(y[l] * T::from_f64(16.0) > x[l]);
+        wide |= u32::from(y[l] > T::TINY_RATIO * x[l]);
     }
     let half = (&sign, &y, &x);
     match (UNIT, wide) {
@@ -170,11 +170,12 @@ struct Any;
 /// f64 18.4 -> 15.3 ns per row, f32 9.4 -> 7.5, band maxima unchanged at 100,000 cases per band).
 struct Unit;
 
-/// Every `t` in `[0, 1]` and every ratio `y / x` at most 1/16 (rotations up to 0.25 rad apart:
-/// the steps of any smooth log): angles up to 1/8, by the Taylor polynomials `v_atan_ratio_tiny`
-/// and `v_sin_tiny`, with no reduction and one polynomial per sine. N = 4096, pairs 0.02 apart:
-/// AVX2 f64 11.1 -> 7.6 ns per row, f32 6.2 -> 4.0, baseline f64 25.7 -> 14.7; resample of a
-/// smooth log f64 19.1 -> 16.5; band maxima unchanged at 100,000 cases per band.
+/// Every `t` in `[0, 1]` and every ratio `y / x` at most `TINY_RATIO` (1/16: rotations up to
+/// 0.25 rad apart, the steps of any smooth log): angles up to 1/8, by the Taylor polynomials
+/// `v_atan_ratio_tiny` and `v_sin_tiny`, with no reduction and one polynomial per sine.
+/// N = 4096, pairs about 0.05 rad apart: AVX2 f64 11.1 -> 7.6 ns per row, f32 6.2 -> 4.0,
+/// baseline f64 25.7 -> 14.7; resample of a smooth log f64 19.1 -> 16.5; band maxima unchanged
+/// at 100,000 cases per band.
 struct Tiny;
 
 impl Trig for Any {

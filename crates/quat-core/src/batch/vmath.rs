@@ -56,14 +56,16 @@ pub trait VMath: Sized {
     /// (f32: 1e-9) of the result; no reduction and no second polynomial, a third of the work
     /// of `v_sin_small`.
     fn v_sin_tiny<const FMA: bool>(self) -> Self;
-    /// `atan(self / x)` for `0 <= self <= x / 16`, within 1.5 ulp as `v_atan_ratio` (the
+    /// `atan(self / x)` for `0 <= self <= TINY_RATIO x`, within 1.5 ulp as `v_atan_ratio` (the
     /// quotient's rounding is not corrected): `u + u s P(s)` with `u = self / x`, `s = u^2` and
     /// `P` the Taylor series through `u^13` (f32: `u^7`), whose next term is below 1e-18 (f32:
     /// 3e-11) of the result; no reduction.
     fn v_atan_ratio_tiny<const FMA: bool>(self, x: Self) -> Self;
-    /// The top of the range of `v_sin_tiny`: 1/8. `v_atan_ratio_tiny` takes ratios up to 1/16,
-    /// twice whose atan (0.1248) is below it: slerp's angles, when its half angle's ratio is.
+    /// The top of the range of `v_sin_tiny`: 1/8.
     const TINY_LIMIT: Self;
+    /// The top of the range of `v_atan_ratio_tiny`: 1/16, twice whose atan (0.1248) is below
+    /// `TINY_LIMIT`, so that slerp's angles are in range when its half angle's ratio is.
+    const TINY_RATIO: Self;
 }
 
 /// `a x + b`: one fused multiply-add with `FMA` (one rounding), else a product and a sum.
@@ -111,6 +113,7 @@ macro_rules! vmath {
             const TRIG_LIMIT: Self = $limit;
             const SIN_SMALL_LIMIT: Self = 3.0 * core::$t::consts::FRAC_PI_4;
             const TINY_LIMIT: Self = 0.125;
+            const TINY_RATIO: Self = 0.0625;
 
             #[cfg(target_arch = "x86_64")]
             #[inline(always)]
@@ -556,14 +559,15 @@ mod tests {
     }
 
     fn tiny<const FMA: bool>() {
-        // Relative errors over the whole ranges, both signs for the sine, and over six decades
-        // below them (where the polynomial terms fall under the last place).
+        // Relative errors over the whole ranges (both signs for the sine; the ratio's terms
+        // over eight decades of scale), half the points up to six decades below them, where the
+        // polynomial terms fall under the last place.
         let (mut s64, mut s32, mut a64, mut a32) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
-        for w in points(200_000, 7).collect::<Vec<_>>().chunks(2) {
-            let scale = if w[1] < 0.5 {
+        for w in points(300_000, 7).collect::<Vec<_>>().chunks(3) {
+            let scale = if w[2] < 0.5 {
                 1.0
             } else {
-                10f64.powf(-6.0 * w[1])
+                10f64.powf(-6.0 * w[2])
             };
             let x = (w[0] * 2.0 - 1.0) * f64::TINY_LIMIT * scale;
             s64 = s64.max(ulps64(x.v_sin_tiny::<FMA>(), x.sin()));
@@ -571,7 +575,8 @@ mod tests {
                 (x as f32).v_sin_tiny::<FMA>(),
                 (x as f32 as f64).sin(),
             ));
-            let (y, d) = (w[0] * scale, 16.0 + 1e3 * w[1]);
+            let d = 10f64.powf(w[1] * 8.0 - 4.0);
+            let y = d * w[0] * f64::TINY_RATIO * scale;
             a64 = a64.max(ulps64(y.v_atan_ratio_tiny::<FMA>(d), y.atan2(d)));
             let (y, d) = (y as f32, d as f32);
             a32 = a32.max(ulps32(
