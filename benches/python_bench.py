@@ -104,7 +104,12 @@ def inputs(n: int, dt):
             q=one(q), p=one(p), m=one(m), e=one(e), v=one(v), t=float(t[0]),
             q2=q, p2=p, m2=m, e2=e, v2=v, t2=t, times=times, new_times=new_times, series=series,
         )
-    return dict(q=q, p=p, m=m, e=e, v=v, t=t, times=times, new_times=new_times, series=series)
+    # The small steps of a real log: keys a random walk (about 0.035 rad per step), and partners
+    # about 0.05 rad from q (the batch slerp's small-angle path).
+    walk = qk.from_euler(np.cumsum(rng.normal(0, 0.02, (n, 3)), axis=0), "ZYX").astype(dt)
+    near = qk.multiply(q, qk.from_rotvec(rng.normal(0, 0.03, (n, 3)).astype(dt)))
+    return dict(q=q, p=p, m=m, e=e, v=v, t=t, times=times, new_times=new_times, series=series,
+                walk=walk, near=near)
 
 
 def cases(d, n, dt):
@@ -148,6 +153,13 @@ def cases(d, n, dt):
                   lambda: sl(new_times), None, "scipy: prebuilt Slerp, evaluation only"))
         c.append(("resample vs Slerp build+eval", lambda: qk.resample(times, q, new_times),
                   lambda: Slerp(times, r)(new_times), None, "scipy: Slerp(times, r)(new_times)"))
+        near, walk = d["near"], d["walk"]
+        c.append(("slerp (pairwise, pairs ~0.05 rad apart)", lambda: qk.slerp(q, near, t), None,
+                  None, "not a target row: the pairs of a smooth log"))
+        sw = Slerp(times, Rotation.from_quat(np.roll(walk.astype(np.float64), -1, axis=-1)))
+        c.append(("resample (smooth log keys)", lambda: qk.resample(times, walk, new_times),
+                  lambda: sw(new_times), None,
+                  "not a target row: keys a random walk of ~0.035 rad steps; scipy prebuilt"))
         series = d["series"]
         sa = npq.as_quat_array(series.astype(np.float64)) if npq is not None else None
         c.append(("unflip", lambda: qk.unflip(series), None,
@@ -179,6 +191,8 @@ def quaternionic_cases(d, n):
     if n > 1:
         sa = qn.array(f64(d["series"]))
         c["slerp (pairwise, per-row t)"] = lambda: qn.slerp(pa, qa, t)
+        na = qn.array(f64(d["near"]))
+        c["slerp (pairwise, pairs ~0.05 rad apart)"] = lambda: qn.slerp(qa, na, t)
         c["unflip"] = lambda: qn.unflip_rotors(sa)
     else:
         c["slerp (one pair, scalar t)"] = lambda: qn.slerp(pa, qa, t)
