@@ -1,20 +1,37 @@
-"""The names quatkit accepts, in one place: quaternion orders, ``errors=`` values and the
-representation grammar of :func:`quatkit.convert` (``"quat:xyzw"``, ``"euler:ZYX:deg"``, ...).
+"""The names quatkit accepts, in one place: quaternion orders, ``errors=`` values, the
+representation grammar of :func:`quatkit.convert` (``"quat:xyzw"``, ``"euler:ZYX:deg"``, ...),
+and the table of every vocabulary and log format that the compiled module exports.
 
 The compiled core parses the options it receives itself (``order``, the Euler sequence, the
-resample method), in its signatures; :func:`check_order` and :func:`euler_seq` ask the same parsers
-for the functions that never reach the core with that option (``conjugate``, ``identity``,
-``random``), and the representation grammar is quat-io's, shared with the command line. Only
-``errors=`` is Python's alone.
+resample method, the conversion policies), each through the Rust enum that owns its spellings;
+:data:`VOCABULARIES` and :data:`LOG_FORMATS` are those enums' table, from which the command line
+takes its ``choices`` and its notes (a test checks the ``.pyi`` ``Literal`` types against it).
+:func:`check_order` and :func:`euler_seq` ask the same parsers for the functions that never reach
+the core with that option (``conjugate``, ``identity``, ``random``), and the representation
+grammar is quat-io's, shared with the command line. Only ``errors=`` is Python's alone.
 """
 
 from __future__ import annotations
 
-from typing import NamedTuple, Optional
+from typing import Dict, NamedTuple, Optional, Tuple
 
 from . import _quatkit as _rs
 
 ERRORS = ("propagate", "raise")
+
+#: ``{key: spellings}`` of every vocabulary of quat-core and quat-io (``"order"``,
+#: ``"duplicates"``, ``"format"``, ...), in the order they are listed to users.
+VOCABULARIES: Dict[str, Tuple[str, ...]] = {k: tuple(v) for k, v in _rs.vocabularies().items()}
+
+#: ``{format: facts}`` of every log format: ``text`` (read and written by quat-io),
+#: ``writable``, ``extension``, and what its numbers mean (``order``, ``convention``,
+#: ``direction``, ``frames``, ``time``).
+LOG_FORMATS: Dict[str, dict] = _rs.log_formats()
+
+
+def choices(key: str) -> list:
+    """The spellings of the vocabulary ``key``, as argparse's ``choices``."""
+    return list(VOCABULARIES[key])
 
 
 def check_order(order: str) -> str:

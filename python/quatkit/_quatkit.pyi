@@ -20,12 +20,29 @@ from typing_extensions import final
 _F = NDArray[np.floating]
 _B = NDArray[np.bool_]
 _I = NDArray[np.int64]
+# The vocabularies of the compiled core, one Literal per key of ``vocabularies()`` (a test checks
+# each against it).
 _Order = Literal["wxyz", "xyzw"]
+_Method = Literal["slerp", "nlerp", "nearest"]
+_MatrixMode = Literal["checked", "nearest"]
+_LogFormat = Literal["tum", "euroc", "kitti", "px4", "ulog", "csv", "rosbag", "parquet"]
+_TextFormat = Literal["tum", "euroc", "kitti", "px4", "csv"]
+_TimeUnit = Literal["s", "ms", "us", "ns"]
+_Convention = Literal["hamilton", "jpl"]
+_Direction = Literal["body->world", "world->body"]
+_Invalid = Literal["error", "drop", "nan"]
+_Duplicates = Literal["keep", "error", "first", "last", "mean"]
+_Unsorted = Literal["keep", "error", "drop"]
+_Signs = Literal["keep", "unflip", "canonical"]
+_GapPolicy = Literal["split", "nan"]
+_OnError = Literal["error", "skip"]
+_Stamp = Literal["header", "bag"]
 _State = Optional[Tuple[float, float, float, float]]
 
 __all__ = [
     "Chunks",
     "DEFAULT_MIN_PARALLEL_ROWS",
+    "GIMBAL_BAND_DEG",
     "LogFormatError",
     "REPR_GRAMMAR",
     "Writer",
@@ -42,6 +59,8 @@ __all__ = [
     "format_time",
     "get_min_parallel_rows",
     "get_num_threads",
+    "gimbal_mask",
+    "guess_format",
     "inverse",
     "io_bag_read",
     "io_bag_topics",
@@ -51,6 +70,7 @@ __all__ = [
     "io_info",
     "io_info_arrays",
     "io_writer",
+    "log_formats",
     "matrix_to_quat",
     "matrix_validity",
     "mean",
@@ -68,6 +88,7 @@ __all__ = [
     "one_normalize",
     "one_rotate",
     "one_slerp",
+    "parse_choice",
     "parse_columns",
     "parse_euler_seq",
     "parse_order",
@@ -89,6 +110,7 @@ __all__ = [
     "slerp",
     "unflip",
     "validity",
+    "vocabularies",
 ]
 
 DEFAULT_MIN_PARALLEL_ROWS: int
@@ -143,6 +165,20 @@ def one_from_mrp(p: _F, order: _Order) -> Optional[_F]: ...
 def parse_order(order: str) -> _Order:
     """``order`` if it is ``"wxyz"`` or ``"xyzw"``; ``ValueError`` otherwise."""
 
+def vocabularies() -> Dict[str, List[str]]:
+    """``{key: spellings}`` of every vocabulary the core accepts, in the order listed to users."""
+
+def parse_choice(key: str, text: str) -> str:
+    """``text`` parsed and named again by the vocabulary ``key`` (ValueError listing the
+    choices; KeyError for an unknown key)."""
+
+def log_formats() -> Dict[str, Dict[str, Any]]:
+    """``{format: facts}``: ``text``, ``writable``, ``extension``, ``order``, ``convention``,
+    ``direction``, ``frames``, ``time``."""
+
+def guess_format(path: str) -> Optional[_LogFormat]:
+    """The format a path's name makes certain, or None."""
+
 def parse_euler_seq(seq: str) -> str:
     """The scipy spelling of an Euler sequence; ``ValueError`` if it is not one."""
 
@@ -157,9 +193,7 @@ def euler_to_quat(angles: _F, out: _F, order: _Order, seq: str) -> None:
 
 def one_euler(angles: _F, order: _Order, seq: str) -> Optional[_F]: ...
 def one_as_euler(q: _F, order: _Order, seq: str) -> Optional[_F]: ...
-def matrix_to_quat(
-    m: _F, out: _F, order: _Order, mode: Literal["checked", "nearest"], tol: float
-) -> Tuple[int, int]:
+def matrix_to_quat(m: _F, out: _F, order: _Order, mode: _MatrixMode, tol: float) -> Tuple[int, int]:
     """Matrices (..., 3, 3) to quaternions; ``"checked"``: rotations within ``tol`` by Shepperd,
     the others the nearest rotation (NaN for non-finite or det <= 0). Returns (invalid rows,
     first invalid row or -1)."""
@@ -187,7 +221,7 @@ def resample(
     new_times: Union[_I, NDArray[np.float64]],
     out: _F,
     order: _Order,
-    method: Literal["slerp", "nlerp", "nearest"],
+    method: _Method,
 ) -> int:
     """Keyframe resampling; times sorted, both int64 (exact) or both float64 (any unit, fractions
     in float64). Returns the rows outside the key range (NaN)."""
@@ -220,6 +254,7 @@ def _panic_for_test(in_worker: bool) -> None:
 # logs (quat-io): options are dicts of the command line's names; see quatkit.io and quatkit.cli
 _Opts = Dict[str, Any]
 REPR_GRAMMAR: str
+GIMBAL_BAND_DEG: float
 _Progress = Optional[Callable[[int], object]]
 
 class LogFormatError(ValueError):
@@ -267,7 +302,7 @@ def io_convert_arrays(
     """Converts an in-memory log (a ULog topic, a bag topic, a Parquet file)."""
 
 def io_info(
-    path: str, fmt: str, opts: _Opts, gimbal_deg: float = 0.5, gap_ns: Optional[int] = None
+    path: str, fmt: str, opts: _Opts, gimbal_deg: float = ..., gap_ns: Optional[int] = None
 ) -> Dict[str, Any]:
     """``quatkit info``'s statistics of a log file (times in ns)."""
 
@@ -276,7 +311,7 @@ def io_info_arrays(
     q: _F,
     reset: Optional[_I],
     opts: _Opts,
-    gimbal_deg: float = 0.5,
+    gimbal_deg: float = ...,
     gap_ns: Optional[int] = None,
 ) -> Dict[str, Any]:
     """``quatkit info``'s statistics of an in-memory log."""
@@ -284,15 +319,15 @@ def io_info_arrays(
 def io_chunks(path: str, fmt: str, opts: _Opts) -> Chunks: ...
 def io_writer(
     path: Optional[str],
-    fmt: str,
+    fmt: _TextFormat,
     times: Optional[str] = None,
     columns: Optional[List[str]] = None,
-    time_unit: str = "s",
+    time_unit: _TimeUnit = ...,
 ) -> Writer: ...
-def parse_time(text: str, unit: str) -> int:
+def parse_time(text: str, unit: _TimeUnit) -> int:
     """A decimal time in ``unit`` -> exact int64 nanoseconds."""
 
-def format_time(ns: int, unit: str) -> str:
+def format_time(ns: int, unit: _TimeUnit) -> str:
     """int64 nanoseconds -> the shortest exact decimal in ``unit``."""
 
 def parse_columns(spec: str) -> List[Tuple[str, str]]:
@@ -305,9 +340,12 @@ def io_bag_topics(path: str) -> List[Dict[str, Any]]:
     """The topics of a bag: topic, type, count, first and last stamp (ns), decoded in Rust."""
 
 def io_bag_read(
-    path: str, topic: Optional[str] = None, tf: Optional[str] = None, stamp: str = "header"
+    path: str, topic: Optional[str] = None, tf: Optional[str] = None, stamp: _Stamp = ...
 ) -> Dict[str, Any]:
     """One topic (or the ``PARENT:CHILD`` transform of /tf) as arrays, as ``io_chunks`` gives."""
+
+def gimbal_mask(middle: NDArray[np.float64], seq: str, band_deg: float) -> _B:
+    """Whether each middle angle (radians) of ``seq`` is within ``band_deg`` of gimbal lock."""
 
 def parse_repr(s: str) -> Tuple[str, Optional[str], bool, bool]:
     """``(kind, order or Euler sequence, degrees, unwrap)`` of a representation string."""

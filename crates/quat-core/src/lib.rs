@@ -64,6 +64,7 @@ mod real;
 mod rigid;
 pub mod stats;
 pub mod vec3;
+mod vocab;
 
 pub use convert::euler::{Axis, EulerSeq, EulerSeqError, Frame};
 pub use convert::matrix::{rotation_matrix_from_axis_angle, rotation_matrix_from_rotvec};
@@ -71,3 +72,4 @@ pub use quat::Quat;
 pub use real::Real;
 pub use rigid::Rigid;
 pub use vec3::{Mat3, Vec3};
+pub use vocab::{Unknown, Vocab};

@@ -13,65 +13,27 @@
 use crate::{Error, Result};
 use quat_core::{Mat3, Quat};
 
-/// The multiplication convention of stored quaternions.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
-pub enum Convention {
-    /// `ij = k` (the default; ROS, PX4, Eigen, scipy).
-    #[default]
-    Hamilton,
-    /// `ij = -k` (JPL/Shuster; Kalibr, MSCKF).
-    Jpl,
-}
-
-/// Which way the stored rotation maps.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
-pub enum Direction {
-    /// Body axes to world axes (the default; ROS tf child -> parent, PX4, TUM, EuRoC).
-    #[default]
-    BodyToWorld,
-    /// World axes to body axes (COLMAP, camera extrinsics).
-    WorldToBody,
-}
-
-impl Convention {
-    /// `"hamilton"` or `"jpl"`.
-    pub fn parse(s: &str) -> Result<Self> {
-        match s {
-            "hamilton" => Ok(Convention::Hamilton),
-            "jpl" => Ok(Convention::Jpl),
-            _ => Err(Error::Usage(format!(
-                "convention must be hamilton or jpl, not {s:?}"
-            ))),
-        }
-    }
-
-    /// The name.
-    pub fn name(self) -> &'static str {
-        match self {
-            Convention::Hamilton => "hamilton",
-            Convention::Jpl => "jpl",
-        }
+quat_core::vocab! {
+    /// The multiplication convention of stored quaternions: `"hamilton"` or `"jpl"`.
+    #[derive(Default)]
+    pub enum Convention("convention", "quaternion convention") {
+        /// `ij = k` (the default; ROS, PX4, Eigen, scipy).
+        #[default]
+        Hamilton = "hamilton",
+        /// `ij = -k` (JPL/Shuster; Kalibr, MSCKF).
+        Jpl = "jpl",
     }
 }
 
-impl Direction {
-    /// `"body->world"` or `"world->body"`.
-    pub fn parse(s: &str) -> Result<Self> {
-        match s {
-            "body->world" => Ok(Direction::BodyToWorld),
-            "world->body" => Ok(Direction::WorldToBody),
-            _ => Err(Error::Usage(format!(
-                "direction must be body->world or world->body, not {s:?}"
-            ))),
-        }
-    }
-
-    /// The name.
-    pub fn name(self) -> &'static str {
-        match self {
-            Direction::BodyToWorld => "body->world",
-            Direction::WorldToBody => "world->body",
-        }
+quat_core::vocab! {
+    /// Which way the stored rotation maps: `"body->world"` or `"world->body"`.
+    #[derive(Default)]
+    pub enum Direction("direction", "rotation direction") {
+        /// Body axes to world axes (the default; ROS tf child -> parent, PX4, TUM, EuRoC).
+        #[default]
+        BodyToWorld = "body->world",
+        /// World axes to body axes (COLMAP, camera extrinsics).
+        WorldToBody = "world->body",
     }
 }
 

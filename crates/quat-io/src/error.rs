@@ -88,6 +88,12 @@ impl fmt::Display for Error {
     }
 }
 
+impl<T: quat_core::Vocab> From<quat_core::Unknown<'_, T>> for Error {
+    fn from(e: quat_core::Unknown<'_, T>) -> Self {
+        Error::Usage(e.to_string())
+    }
+}
+
 impl std::error::Error for Error {
     fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
         match self {

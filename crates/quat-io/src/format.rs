@@ -5,54 +5,23 @@ use crate::time::TimeUnit;
 use crate::{Error, Result};
 use quat_core::batch::Order;
 
-/// A text log format.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum Format {
-    /// TUM RGB-D: `t tx ty tz qx qy qz qw`, seconds, spaces.
-    Tum,
-    /// EuRoC MAV: `t_ns, px, py, pz, qw, qx, qy, qz[, more]`, commas, a `#` header.
-    Euroc,
-    /// KITTI odometry: 12 numbers per line (3x4 pose, row-major), times in a second file.
-    Kitti,
-    /// PX4 `ulog2csv` of `vehicle_attitude`: `timestamp` (us), `q[0..3]` (w x y z).
-    Px4,
-    /// Any delimited table with a header; columns mapped by name.
-    Csv,
+quat_core::vocab! {
+    /// A text log format: the ones quat-io's reader and writer handle.
+    pub enum Format("text_format", "text log format") {
+        /// TUM RGB-D: `t tx ty tz qx qy qz qw`, seconds, spaces.
+        Tum = "tum",
+        /// EuRoC MAV: `t_ns, px, py, pz, qw, qx, qy, qz[, more]`, commas, a `#` header.
+        Euroc = "euroc",
+        /// KITTI odometry: 12 numbers per line (3x4 pose, row-major), times in a second file.
+        Kitti = "kitti",
+        /// PX4 `ulog2csv` of `vehicle_attitude`: `timestamp` (us), `q[0..3]` (w x y z).
+        Px4 = "px4",
+        /// Any delimited table with a header; columns mapped by name.
+        Csv = "csv",
+    }
 }
 
 impl Format {
-    /// Every format quat-io reads and writes.
-    pub const ALL: [Format; 5] = [
-        Format::Tum,
-        Format::Euroc,
-        Format::Kitti,
-        Format::Px4,
-        Format::Csv,
-    ];
-
-    /// `"tum"`, `"euroc"`, `"kitti"`, `"px4"` or `"csv"`.
-    pub fn parse(name: &str) -> Result<Self> {
-        Format::ALL
-            .into_iter()
-            .find(|f| f.name() == name)
-            .ok_or_else(|| {
-                Error::Usage(format!(
-                    "unknown format {name:?}; formats: tum, euroc, kitti, px4, csv"
-                ))
-            })
-    }
-
-    /// The format's name.
-    pub fn name(self) -> &'static str {
-        match self {
-            Format::Tum => "tum",
-            Format::Euroc => "euroc",
-            Format::Kitti => "kitti",
-            Format::Px4 => "px4",
-            Format::Csv => "csv",
-        }
-    }
-
     /// The quaternion storage order of the format (`None`: a matrix, or mapped by name).
     pub fn order(self) -> Option<Order> {
         match self {
@@ -131,7 +100,7 @@ pub fn parse_columns(spec: &str) -> Result<Vec<(&'static str, String)>> {
     for item in spec.split(',').filter(|s| !s.trim().is_empty()) {
         let (k, v) = item.split_once('=').ok_or_else(|| {
             Error::Usage(format!(
-                "--columns: {item:?} is not KEY=COLUMN (keys: {})",
+                "`read.columns`: {item:?} is not KEY=COLUMN (keys: {})",
                 COLUMN_KEYS.join(", ")
             ))
         })?;
@@ -140,13 +109,13 @@ pub fn parse_columns(spec: &str) -> Result<Vec<(&'static str, String)>> {
             .find(|c| *c == k.trim())
             .ok_or_else(|| {
                 Error::Usage(format!(
-                    "--columns: unknown key {:?} (keys: {})",
+                    "`read.columns`: unknown key {:?} (keys: {})",
                     k.trim(),
                     COLUMN_KEYS.join(", ")
                 ))
             })?;
         if out.iter().any(|(c, _)| *c == key) {
-            return Err(Error::Usage(format!("--columns: {key}= given twice")));
+            return Err(Error::Usage(format!("`read.columns`: {key}= given twice")));
         }
         out.push((key, v.trim().to_owned()));
     }

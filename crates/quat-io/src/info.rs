@@ -8,6 +8,23 @@ use quat_core::batch::{self, Order};
 use quat_core::{EulerSeq, Quat};
 use std::collections::HashMap;
 
+/// The band of [`near_gimbal_lock`] that the log tools use unless told otherwise (degrees).
+pub const GIMBAL_BAND_DEG: f64 = 0.5;
+
+/// The one definition of a row near gimbal lock, for `info`, `plot` and the summary of an Euler
+/// conversion: the middle angle (radians) of `seq` within `band_deg` degrees of its lock
+/// ([`EulerSeq::lock_distance`]).
+///
+/// ```
+/// use quat_core::EulerSeq;
+/// use quat_io::info::near_gimbal_lock;
+/// assert!(near_gimbal_lock(EulerSeq::INTRINSIC_ZYX, 89.6f64.to_radians(), 0.5));
+/// assert!(!near_gimbal_lock(EulerSeq::INTRINSIC_ZYX, 89.4f64.to_radians(), 0.5));
+/// ```
+pub fn near_gimbal_lock(seq: EulerSeq, middle: f64, band_deg: f64) -> bool {
+    seq.lock_distance(middle).to_degrees() <= band_deg
+}
+
 /// What `quatkit info` reports of a log.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Info {
@@ -41,7 +58,8 @@ pub struct Info {
     pub sign_flips: u64,
     /// Rows with `w < 0`.
     pub w_negative_rows: u64,
-    /// Valid rows whose ZYX pitch is within the gimbal band of +-90 degrees.
+    /// Valid rows near gimbal lock ([`near_gimbal_lock`]) in the ZYX sequence: pitch within the
+    /// band of +-90 degrees.
     pub gimbal_rows: u64,
     /// Changes of PX4's reset counter, when the log has one.
     pub quat_resets: Option<u64>,
@@ -120,8 +138,11 @@ impl InfoBuilder {
                 i.norm_error_max = i.norm_error_max.max(err);
                 self.sq += err * err;
                 self.valid += 1;
-                let pitch = e[k][1].to_degrees();
-                i.gimbal_rows += u64::from((pitch.abs() - 90.0).abs() <= self.gimbal_band);
+                i.gimbal_rows += u64::from(near_gimbal_lock(
+                    EulerSeq::INTRINSIC_ZYX,
+                    e[k][1],
+                    self.gimbal_band,
+                ));
             }
         }
         if let Some(r) = &c.reset {

@@ -17,6 +17,7 @@ use crate::table::{parse_block, Col, Delim, OnError, Table, TableSpec};
 use crate::time::TimeUnit;
 use crate::{Error, Result};
 use quat_core::batch::Order;
+use quat_core::Vocab;
 use std::collections::VecDeque;
 use std::fs::File;
 use std::io::Read;
@@ -102,10 +103,10 @@ impl Reader {
         let fmt = opts.format;
         if opts.order.is_some() && fmt.order().is_none() {
             return Err(Error::Usage(format!(
-                "--in-order applies to tum, euroc and px4; {} {}",
+                "`read.order` applies to tum, euroc and px4; {} {}",
                 fmt.name(),
                 if fmt == Format::Csv {
-                    "maps the quaternion columns by name with --columns"
+                    "maps the quaternion columns by name with `read.columns`"
                 } else {
                     "stores matrices"
                 }
@@ -206,12 +207,10 @@ impl Reader {
         };
         let times = match (fmt, &opts.times) {
             (Format::Kitti, Some(t)) => Some(TimesFeed::open(t, opts.block_bytes)?),
-            (Format::Kitti, None) => {
-                return Err(Error::input(
-                    path,
-                    "KITTI poses have no timestamps: give --times FILE (seconds, one per line)",
-                ))
-            }
+            (Format::Kitti, None) => return Err(Error::input(
+                path,
+                "KITTI poses have no timestamps: give `read.times` FILE (seconds, one per line)",
+            )),
             _ => None,
         };
         Ok(Reader {
@@ -238,7 +237,7 @@ impl Reader {
                 Error::input(
                     path,
                     format!(
-                        "cannot tell the columns from the header [{}]: give --columns t=TIME,w=QW,x=QX,y=QY,z=QZ",
+                        "cannot tell the columns from the header [{}]: give `read.columns` t=TIME,w=QW,x=QX,y=QY,z=QZ",
                         h.join(", ")
                     ),
                 )
@@ -248,7 +247,7 @@ impl Reader {
         for k in ["t", "w", "x", "y", "z"] {
             if get(k).is_none() {
                 return Err(Error::Usage(format!(
-                    "--columns lacks {k}= (t, w, x, y, z are needed)"
+                    "`read.columns` lacks {k}= (t, w, x, y, z are needed)"
                 )));
             }
         }
@@ -256,7 +255,7 @@ impl Reader {
             Error::input(
                 path,
                 format!(
-                    "the time unit of column {:?} is unknown: give --time-unit s|ms|us|ns",
+                    "the time unit of column {:?} is unknown: give `read.time_unit` s|ms|us|ns",
                     get("t").unwrap_or_default()
                 ),
             )

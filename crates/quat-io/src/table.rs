@@ -22,14 +22,34 @@ pub enum Delim {
     Byte(u8),
 }
 
-/// What a malformed data line does.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
-pub enum OnError {
-    /// Stop with an error naming the file and line (the default).
-    #[default]
-    Error,
-    /// Skip the line and count it.
-    Skip,
+impl Delim {
+    /// A delimiter given as text: one byte, neither a newline nor a quote.
+    ///
+    /// ```
+    /// use quat_io::table::Delim;
+    /// assert_eq!(Delim::parse(";").unwrap(), Delim::Byte(b';'));
+    /// assert!(Delim::parse("ab").is_err());
+    /// ```
+    pub fn parse(sep: &str) -> Result<Self> {
+        match sep.as_bytes() {
+            [b] if *b != b'\n' && *b != b'"' => Ok(Delim::Byte(*b)),
+            _ => Err(Error::Usage(format!(
+                "`read.delim` must be one character, not {sep:?}"
+            ))),
+        }
+    }
+}
+
+quat_core::vocab! {
+    /// What a malformed data line does: `"error"` or `"skip"`.
+    #[derive(Default)]
+    pub enum OnError("on_error", "malformed-line policy") {
+        /// Stop with an error naming the file and line (the default).
+        #[default]
+        Error = "error",
+        /// Skip the line and count it.
+        Skip = "skip",
+    }
 }
 
 /// One float column to take from each line.

@@ -13,40 +13,24 @@
 //! assert_eq!(s, b"1305031102.175304");
 //! ```
 
+use quat_core::Vocab;
 use std::fmt;
 
-/// The unit of a time column. The one owner of the unit names (`s`, `ms`, `us`, `ns`).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum TimeUnit {
-    /// Seconds (TUM, KITTI times, generic CSV default).
-    S,
-    /// Milliseconds.
-    Ms,
-    /// Microseconds (PX4).
-    Us,
-    /// Nanoseconds (EuRoC, ROS).
-    Ns,
+quat_core::vocab! {
+    /// The unit of a time column. The one owner of the unit names (`s`, `ms`, `us`, `ns`).
+    pub enum TimeUnit("time_unit", "time unit") {
+        /// Seconds (TUM, KITTI times, generic CSV default).
+        S = "s",
+        /// Milliseconds.
+        Ms = "ms",
+        /// Microseconds (PX4).
+        Us = "us",
+        /// Nanoseconds (EuRoC, ROS).
+        Ns = "ns",
+    }
 }
 
 impl TimeUnit {
-    /// Every unit, by name.
-    pub const ALL: [TimeUnit; 4] = [TimeUnit::S, TimeUnit::Ms, TimeUnit::Us, TimeUnit::Ns];
-
-    /// `"s"`, `"ms"`, `"us"` or `"ns"`.
-    pub fn parse(name: &str) -> Option<Self> {
-        TimeUnit::ALL.into_iter().find(|u| u.name() == name)
-    }
-
-    /// The unit's name.
-    pub fn name(self) -> &'static str {
-        match self {
-            TimeUnit::S => "s",
-            TimeUnit::Ms => "ms",
-            TimeUnit::Us => "us",
-            TimeUnit::Ns => "ns",
-        }
-    }
-
     /// Decimal digits between the unit and a nanosecond (9 for seconds, 0 for nanoseconds).
     pub fn digits(self) -> u32 {
         match self {
@@ -310,7 +294,7 @@ mod tests {
             "-9223372036",
             "0.1234567891",
         ] {
-            for u in TimeUnit::ALL {
+            for &u in TimeUnit::ALL {
                 assert_eq!(
                     plain(s.as_bytes(), u).unwrap(),
                     general(s.as_bytes(), u),

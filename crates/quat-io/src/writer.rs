@@ -239,7 +239,7 @@ impl LogWriter {
             (Layout::Kitti, Some(t)) => Some(Text::create(Some(t), None)?),
             (Layout::Kitti, None) => {
                 return Err(Error::Usage(
-                    "writing KITTI needs a file for the stamps (--times-out FILE)".into(),
+                    "writing KITTI needs a file for the stamps (`output.times` FILE)".into(),
                 ))
             }
             _ => None,

@@ -4,6 +4,7 @@ mod common;
 
 use common::{file, read_all, small_blocks};
 use quat_io::pipeline::{self, ConvertOptions, Meaning, Output};
+use quat_io::Vocab;
 use quat_io::{Format, Layout, LogWriter, ReadOptions, Repr, Rot, TimeUnit};
 
 fn rows(n: usize) -> (Vec<i64>, Vec<[f64; 4]>, Vec<[f64; 3]>) {
@@ -65,7 +66,7 @@ fn int64_edges_survive_every_unit() {
     let dir = tempfile::tempdir().unwrap();
     let t = vec![i64::MIN, -1, 0, 1, i64::MAX];
     let q = [[1.0, 0.0, 0.0, 0.0]; 5];
-    for unit in TimeUnit::ALL {
+    for &unit in TimeUnit::ALL {
         let path = file(&dir, unit.name(), b"");
         let layout = Layout::Csv {
             names: ["t", "qw", "qx", "qy", "qz"].map(String::from).into(),

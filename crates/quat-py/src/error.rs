@@ -1,8 +1,38 @@
-//! The one conversion of Rust failures into Python exceptions.
+//! The one conversion of Rust failures into Python exceptions: kernel refusals, quat-io's
+//! errors, and panics caught at the boundary.
 
-use pyo3::exceptions::{PyRuntimeError, PyValueError};
+use pyo3::exceptions::{
+    PyFileNotFoundError, PyIsADirectoryError, PyKeyboardInterrupt, PyOSError, PyPermissionError,
+    PyRuntimeError, PyValueError,
+};
 use pyo3::PyErr;
 use quat_core::batch::BatchError;
+use quat_io::Error;
+
+pyo3::create_exception!(
+    _quatkit,
+    LogFormatError,
+    PyValueError,
+    "A malformed input line (the message names file:line) or an inconsistent input."
+);
+
+/// quat-io's error as an exception: a bad line or input is a `LogFormatError` (a
+/// `ValueError`), bad options a `ValueError`, a file error the matching `OSError`, a stop (the
+/// progress callback's) a `KeyboardInterrupt`.
+pub fn py_err(e: Error) -> PyErr {
+    let msg = e.to_string();
+    match e {
+        Error::Line { .. } | Error::Input { .. } => LogFormatError::new_err(msg),
+        Error::Usage(_) => PyValueError::new_err(msg),
+        Error::Io { source, .. } => match source.kind() {
+            std::io::ErrorKind::NotFound => PyFileNotFoundError::new_err(msg),
+            std::io::ErrorKind::PermissionDenied => PyPermissionError::new_err(msg),
+            std::io::ErrorKind::IsADirectory => PyIsADirectoryError::new_err(msg),
+            _ => PyOSError::new_err(msg),
+        },
+        Error::Stopped => PyKeyboardInterrupt::new_err("stopped"),
+    }
+}
 
 /// A kernel's refusal (length mismatch, unsorted times) as a `ValueError`; nothing was written.
 pub fn batch_err(e: BatchError) -> PyErr {

@@ -5,20 +5,21 @@
 //! ([`arrays`]), and runs the kernel with the GIL released, over rayon threads above a size
 //! threshold ([`par::run`]). No maths and no argument policy here: broadcasting, dtype promotion,
 //! `out=` and `errors=` live in the Python package; the option strings are parsed once, in the
-//! signatures ([`conversion`]). This file only registers the functions of [`ops`].
+//! signatures ([`args`]). This file only registers the functions of [`ops`].
 
+mod args;
 mod arrays;
-mod conversion;
 mod error;
 mod io;
 mod ops;
 mod par;
+mod vocabularies;
 
 /// The compiled core of quatkit (use the functions of `quatkit` itself).
 #[pyo3::pymodule]
 mod _quatkit {
     #[pymodule_export]
-    use crate::conversion::{parse_euler_seq, parse_order};
+    use crate::args::{parse_euler_seq, parse_order};
     #[pymodule_export]
     use crate::ops::algebra::{
         compose, compose_one, one_multiply, one_rotate, rotate, rotate_by_one,
@@ -45,6 +46,8 @@ mod _quatkit {
         _panic_for_test, default_num_threads, get_min_parallel_rows, get_num_threads,
         set_min_parallel_rows, set_num_threads, simd_path,
     };
+    #[pymodule_export]
+    use crate::vocabularies::{guess_format, log_formats, parse_choice, vocabularies};
 
     #[pymodule_export]
     const DEFAULT_MIN_PARALLEL_ROWS: usize = crate::par::DEFAULT_MIN_PARALLEL_ROWS;

@@ -23,20 +23,33 @@ def _terminate(signum, frame):
     raise _Terminated
 
 
+def _command(args):
+    """The function of the command: one file or many for ``convert``. Imported here, not at the
+    top, so that each command loads only its own modules (start-up time)."""
+    if args.cmd == "convert":
+        from .convert import convert
+        from .fleet import is_fleet, run
+
+        return run if is_fleet(args) else convert
+    if args.cmd == "info":
+        from .info import info
+
+        return info
+    from .plot import plot
+
+    return plot
+
+
 def main(argv: Optional[List[str]] = None) -> int:
     ap = build_parser()
     args = ap.parse_args(argv)
     if args.cmd is None:
         ap.print_help()
         return 2
-    from .convert import convert
-    from .info import info
-    from .plot import plot
-
     # SIGTERM stops a conversion like Ctrl-C: the partial output is removed, not left behind.
     previous = signal.signal(signal.SIGTERM, _terminate)
     try:
-        return {"convert": convert, "info": info, "plot": plot}[args.cmd](args)
+        return _command(args)(args)
     except _Terminated:
         err("terminated; no output written")
         return 143

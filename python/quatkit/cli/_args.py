@@ -4,12 +4,8 @@ from __future__ import annotations
 
 import argparse
 
-from ..io.formats import FORMATS, TIME_DIGITS
-from .fleet import add_arguments as add_fleet_arguments
-
-CONVENTIONS = ("hamilton", "jpl")
-DIRECTIONS = ("body->world", "world->body")
-ORDERS = ["wxyz", "xyzw"]
+from .. import _quatkit as _rs
+from .._names import LOG_FORMATS, choices
 
 EPILOG_MAIN = """\
 examples:
@@ -82,11 +78,11 @@ _INPUT_OPTIONS = (
     (
         "--stamp",
         "rosbag: time from header.stamp (default) or the bag's receive time",
-        dict(choices=["header", "bag"], default="header"),
+        dict(choices=choices("stamp"), default="header"),
     ),
     ("--instance", "ulog: topic instance (multi_id, default 0)", dict(type=int, default=0)),
     ("--columns", "csv: mapping t=COL,w=COL,x=COL,y=COL,z=COL[,px=,py=,pz=,reset=]", {}),
-    ("--time-unit", "csv: unit of the time column", dict(choices=list(TIME_DIGITS))),
+    ("--time-unit", "csv: unit of the time column", dict(choices=choices("time_unit"))),
     ("--sep", "csv: delimiter (default ,)", dict(default=",")),
     (
         "--block-bytes",
@@ -96,37 +92,31 @@ _INPUT_OPTIONS = (
     (
         "--on-error",
         "a malformed line: error naming file:line (default), or skip and count it",
-        dict(choices=["error", "skip"], default="error"),
+        dict(choices=choices("on_error"), default="error"),
     ),
-    ("--in-order", "override the format's quaternion column order", dict(choices=ORDERS)),
+    ("--in-order", "override the format's quaternion column order", dict(choices=choices("order"))),
     (
         "--in-convention",
         "input quaternion convention (default hamilton)",
-        dict(choices=CONVENTIONS),
+        dict(choices=choices("convention")),
     ),
-    ("--in-direction", "input direction (default body->world)", dict(choices=DIRECTIONS)),
+    ("--in-direction", "input direction (default body->world)", dict(choices=choices("direction"))),
     ("--frame-in", "input frames WORLD/BODY (px4/ulog default NED/FRD)", {}),
 )
 
 
-#: The convert options for invalid, repeated and out-of-order rows: the flag, its help, and the
-#: choices (the first is the default).
+#: The convert options for invalid, repeated and out-of-order rows: the flag and its help (the
+#: choices are the vocabulary of the same name; the first is the default).
 _ROW_POLICIES = (
-    (
-        "--invalid",
-        "NaN/inf/all-zero quaternions: error (default), drop the row, or write NaN",
-        ["error", "drop", "nan"],
-    ),
+    ("--invalid", "NaN/inf/all-zero quaternions: error (default), drop the row, or write NaN"),
     (
         "--duplicates",
         "rows with the same stamp: keep and count them (default), error, or keep the first, the "
         "last or the mean (Markley) of each group",
-        ["keep", "error", "first", "last", "mean"],
     ),
     (
         "--unsorted",
         "a stamp earlier than an earlier one: keep and count it (default), error, or drop it",
-        ["keep", "error", "drop"],
     ),
 )
 
@@ -139,7 +129,7 @@ def _add_input(p, many=False):
     p.add_argument(
         "--from",
         dest="src",
-        choices=FORMATS,
+        choices=choices("format"),
         help="input format (default: from the extension, .ulg/.tum/.bag/.mcap/.db3/.parquet, "
         "or a ROS 2 bag folder)",
     )
@@ -171,6 +161,35 @@ class _Version(argparse.Action):
         parser.exit()
 
 
+def _add_fleet_arguments(c: argparse.ArgumentParser) -> None:
+    """The options of the many-file mode, on the ``convert`` parser."""
+    g = c.add_argument_group("many files (the mode of several IN or of --out-dir)")
+    g.add_argument("--out-dir", metavar="DIR", help="write one output per input into DIR")
+    g.add_argument(
+        "--recursive", "-r", action="store_true", help="take the logs under folders given as IN"
+    )
+    g.add_argument(
+        "--name-pattern",
+        default="{stem}.{ext}",
+        metavar="PATTERN",
+        help="output name in DIR from {stem} {name} {ext} {parent} {rel} (the folder under the "
+        "IN folder); default {stem}.{ext}",
+    )
+    g.add_argument(
+        "--jobs", "-j", type=int, metavar="N", help="local worker processes (default: the cores)"
+    )
+    g.add_argument(
+        "--scheduler",
+        metavar="ADDRESS",
+        help="run the files on this Dask cluster (needs quatkit[dask])",
+    )
+    g.add_argument(
+        "--resume",
+        action="store_true",
+        help="skip the inputs whose outputs DIR's manifest records as complete",
+    )
+
+
 def build_parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(
         prog="quatkit",
@@ -193,7 +212,7 @@ def build_parser() -> argparse.ArgumentParser:
     c.add_argument(
         "--to",
         dest="dst",
-        choices=[f for f in FORMATS if f != "ulog"],
+        choices=[f for f, facts in LOG_FORMATS.items() if facts["writable"]],
         required=True,
         help="output format",
     )
@@ -206,20 +225,24 @@ def build_parser() -> argparse.ArgumentParser:
     c.add_argument(
         "--repr", default="quat", help="csv output representation (see below; default quat)"
     )
-    c.add_argument("--out-order", choices=ORDERS, help="csv quaternion order (default wxyz)")
+    c.add_argument(
+        "--out-order", choices=choices("order"), help="csv quaternion order (default wxyz)"
+    )
     c.add_argument(
         "--out-time-unit",
-        choices=list(TIME_DIGITS),
+        choices=choices("time_unit"),
         default=None,
         help="csv output time unit (default s)",
     )
     c.add_argument(
         "--out-convention",
-        choices=CONVENTIONS,
+        choices=choices("convention"),
         help="output quaternion convention (default hamilton)",
     )
     c.add_argument(
-        "--out-direction", choices=DIRECTIONS, help="output direction (default body->world)"
+        "--out-direction",
+        choices=choices("direction"),
+        help="output direction (default body->world)",
     )
     c.add_argument(
         "--frame-out", help="output frames WORLD/BODY, e.g. ENU/FLU (needs known input frames)"
@@ -236,18 +259,19 @@ def build_parser() -> argparse.ArgumentParser:
         metavar="TOL",
         help="normalise every quaternion; count the rows with ||q|-1| > TOL",
     )
-    for flag, help, choices in _ROW_POLICIES:
-        c.add_argument(flag, choices=choices, default=choices[0], help=help)
+    for flag, help in _ROW_POLICIES:
+        names = choices(flag[2:])
+        c.add_argument(flag, choices=names, default=names[0], help=help)
     c.add_argument(
         "--resample",
         metavar="RATE",
         help="resample at RATE Hz, a decimal (an exact grid from the first stamp)",
     )
     c.add_argument("--at", metavar="OTHER_FILE", help="resample at the stamps of another log")
-    c.add_argument("--at-from", choices=FORMATS, help="format of --at (default: the input format)")
     c.add_argument(
-        "--method", choices=["slerp", "nlerp", "nearest"], default="slerp", help="interpolation"
+        "--at-from", choices=choices("format"), help="format of --at (default: the input format)"
     )
+    c.add_argument("--method", choices=choices("method"), default="slerp", help="interpolation")
     c.add_argument(
         "--max-gap",
         metavar="SECONDS",
@@ -255,12 +279,12 @@ def build_parser() -> argparse.ArgumentParser:
     )
     c.add_argument(
         "--gap-policy",
-        choices=["split", "nan"],
+        choices=choices("gap_policy"),
         default="split",
         help="queries inside a gap: no rows (split, default) or NaN rows",
     )
     c.add_argument("--quiet", "-q", action="store_true", help="no defaults/summary on stderr")
-    add_fleet_arguments(c)
+    _add_fleet_arguments(c)
 
     i = _command(
         sub,
@@ -272,8 +296,9 @@ def build_parser() -> argparse.ArgumentParser:
     i.add_argument(
         "--gimbal-deg",
         type=float,
-        default=0.5,
-        help="gimbal-lock band around ZYX pitch +-90 (degrees)",
+        default=_rs.GIMBAL_BAND_DEG,
+        help=f"gimbal-lock band around ZYX pitch +-90 (degrees, default {_rs.GIMBAL_BAND_DEG:g}; "
+        "convert counts with this default)",
     )
 
     p = _command(
@@ -282,5 +307,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("-o", "--output", required=True, help="figure file (png, pdf, svg)")
     p.add_argument("--euler", default="ZYX", help="Euler sequence (default ZYX: yaw, pitch, roll)")
     p.add_argument("--gap", **_GAP)
-    p.add_argument("--gimbal-deg", type=float, default=0.5, help="gimbal band (degrees)")
+    p.add_argument(
+        "--gimbal-deg",
+        type=float,
+        default=_rs.GIMBAL_BAND_DEG,
+        help=f"gimbal band (degrees, default {_rs.GIMBAL_BAND_DEG:g})",
+    )
     return ap

@@ -2,10 +2,11 @@
 
 from __future__ import annotations
 
-import os
+import re
 import sys
 import time
 
+from .. import _quatkit as _rs
 from ..io.formats import FORMATS, read_options
 
 
@@ -13,8 +14,39 @@ class CliError(Exception):
     """A usage error, printed as one line."""
 
 
+#: The flag of each option that quat-io's messages name by its field (`` `read.order` ``): the
+#: one place where the library's names become the command line's.
+FIELD_FLAGS = {
+    "read.order": "--in-order",
+    "read.times": "--times",
+    "read.columns": "--columns",
+    "read.time_unit": "--time-unit",
+    "read.delim": "--sep",
+    "input.frames": "--frame-in",
+    "output.times": "--times-out",
+    "output.repr": "--repr",
+    "output.meaning.convention": "--out-convention",
+    "output.meaning.frames": "--frame-out",
+    "invalid": "--invalid",
+    "duplicates": "--duplicates",
+    "unsorted": "--unsorted",
+    "renormalize": "--renormalize",
+    "resample.rate": "--resample",
+    "resample.at": "--at",
+    "resample.max_gap": "--max-gap",
+    "topic": "--topic",
+    "tf": "--tf",
+    "stamp": "--stamp",
+}
+
+
+def flags_in(message: str) -> str:
+    """A library message with each `` `field` `` it names spelled as its command-line flag."""
+    return re.sub(r"`([a-z_.]+)`", lambda m: FIELD_FLAGS.get(m[1], m[0]), message)
+
+
 def err(msg: str) -> None:
-    print(f"quatkit: {msg}", file=sys.stderr)
+    print(f"quatkit: {flags_in(msg)}", file=sys.stderr)
 
 
 def note(args, msg: str) -> None:
@@ -23,14 +55,8 @@ def note(args, msg: str) -> None:
 
 
 def guess_format(path: str):
-    low = path.lower()
-    if low.endswith((".bag", ".mcap", ".db3")) or os.path.isfile(
-        os.path.join(path, "metadata.yaml")
-    ):
-        return "rosbag"
-    if low.endswith(".parquet"):
-        return "parquet"
-    return "ulog" if low.endswith(".ulg") else "tum" if low.endswith(".tum") else None
+    """The format a path's name makes certain (quat-io's rule), or None."""
+    return _rs.guess_format(path)
 
 
 def src_format(args) -> str:

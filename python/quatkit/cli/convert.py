@@ -4,14 +4,14 @@ from __future__ import annotations
 
 import os
 import sys
+from dataclasses import dataclass
+from typing import Optional
 
 from .. import _quatkit as _rs
 from .._names import parse_representation
 from ..io.formats import FORMAT_DEFAULTS, read, read_ulog
 from . import _bags
 from ._common import CliError, Progress, meaning_opts, note, reader_kwargs, reader_opts, src_format
-from .fleet import is_fleet
-from .fleet import run as run_fleet
 
 
 def _repr(args, dst: str) -> str:
@@ -99,7 +99,7 @@ def _summary(args, s: dict, rep: str) -> str:
     if args.canonical:
         parts.append(f"rows negated (canonical) {s['negated']}")
     if rep.startswith("euler"):
-        parts.append(f"gimbal-lock rows {s['gimbal']}")
+        parts.append(f"gimbal-lock rows {s['gimbal']} (within {_rs.GIMBAL_BAND_DEG:g} deg)")
     if args.resample or args.at:
         parts.append(
             f"queries in gaps {s['in_gap']} ({args.gap_policy}), outside the log {s['outside']}"
@@ -107,9 +107,35 @@ def _summary(args, s: dict, rep: str) -> str:
     return "quatkit: " + ", ".join(parts)
 
 
-def convert_file(args, src: str, frame_in, rep: str, opts: dict, progress=None) -> dict:
+@dataclass
+class Prepared:
+    """One file's conversion, checked and ready for the pipeline: the input format, the
+    representation written, the input frames and the pipeline's options."""
+
+    src: str
+    rep: str
+    frame_in: Optional[str]
+    opts: dict
+
+
+def prepare(args) -> Prepared:
+    """The checks and options of one file's conversion, shared by one-file and many-file runs
+    (before anything is read)."""
+    src = src_format(args)
+    rep = _repr(args, args.dst)
+    frame_in = args.frame_in or FORMAT_DEFAULTS[src].get("frame")
+    times_out = args.times_out
+    if args.dst == "kitti" and times_out is None:
+        if args.output in (None, "-"):
+            raise CliError("--to kitti on stdout: give --times-out FILE for the stamps")
+        times_out = os.path.splitext(args.output)[0] + "_times.txt"
+    return Prepared(src, rep, frame_in, _options(args, src, rep, times_out))
+
+
+def convert_file(args, p: Prepared, progress=None) -> dict:
     """One file through the Rust pipeline (a ULog topic read by pyulog, a bag or Parquet file
     loaded first; a bag or Parquet output written from the pipeline's): the counts."""
+    src, frame_in = p.src, p.frame_in
 
     def run(opts):
         if src == "ulog":
@@ -122,45 +148,36 @@ def convert_file(args, src: str, frame_in, rep: str, opts: dict, progress=None) 
         return _rs.io_convert(args.input, src, opts, progress)
 
     if args.dst in _bags.LOADED:
-        return _bags.write_output(args, opts, rep, run)
-    return run(opts)
+        return _bags.write_output(args, p.opts, p.rep, run)
+    return run(p.opts)
 
 
 def convert(args) -> int:
-    if is_fleet(args):
-        return run_fleet(args)
+    """``quatkit convert`` of one file: the conventions it uses, the conversion, the summary."""
     args.input = args.input[0]
-    src = src_format(args)
-    dst = args.dst
-    rep = _repr(args, dst)
-    d = FORMAT_DEFAULTS[src]
-    frame_in = args.frame_in or d.get("frame")
+    p = prepare(args)
+    d = FORMAT_DEFAULTS[p.src]
     note(
         args,
-        f"quatkit: input {src}: order {args.in_order or d['order']}, convention "
+        f"quatkit: input {p.src}: order {args.in_order or d['order']}, convention "
         f"{args.in_convention or d['convention']}, "
         f"direction {args.in_direction or d['direction']}, "
-        f"frames {frame_in or 'as in the file (unnamed)'}, time {d['time']}",
+        f"frames {p.frame_in or 'as in the file (unnamed)'}, time {d['time']}",
     )
     note(
         args,
-        f"quatkit: output {dst}: {rep if dst == 'csv' else 'native layout'}, convention "
-        f"{args.out_convention or 'hamilton'}, direction {args.out_direction or 'body->world'}, "
-        f"frames {args.frame_out or frame_in or 'unchanged'}",
+        f"quatkit: output {args.dst}: {p.rep if args.dst == 'csv' else 'native layout'}, "
+        f"convention {args.out_convention or 'hamilton'}, "
+        f"direction {args.out_direction or 'body->world'}, "
+        f"frames {args.frame_out or p.frame_in or 'unchanged'}",
     )
-    times_out = args.times_out
-    if dst == "kitti" and times_out is None:
-        if args.output in (None, "-"):
-            raise CliError("--to kitti on stdout: give --times-out FILE for the stamps")
-        times_out = os.path.splitext(args.output)[0] + "_times.txt"
-    opts = _options(args, src, rep, times_out)
     progress = Progress(not args.quiet and args.output not in (None, "-"))
     try:
-        s = convert_file(args, src, frame_in, rep, opts, progress)
+        s = convert_file(args, p, progress)
     finally:
         progress.done()
     if s["read"] == 0:
         print(f"quatkit: {args.input}: no data rows", file=sys.stderr)
     if not args.quiet:
-        print(_summary(args, s, rep), file=sys.stderr)
+        print(_summary(args, s, p.rep), file=sys.stderr)
     return 0

@@ -22,19 +22,13 @@ import time
 from dataclasses import dataclass
 from typing import Dict, Iterable, List, Optional
 
+from .._names import LOG_FORMATS
+from ..threads import set_num_threads
 from ._common import CliError, Progress, err, guess_format, note
+from .convert import _repr, convert_file, prepare
+from .fleet_dask import run_dask
 
 MANIFEST = "quatkit-manifest.jsonl"
-# The file name extension of each output format.
-EXTENSIONS = {
-    "tum": "tum",
-    "euroc": "csv",
-    "kitti": "txt",
-    "px4": "csv",
-    "csv": "csv",
-    "rosbag": "bag",
-    "parquet": "parquet",
-}
 # The options that do not change an output's bytes, left out of the run's fingerprint.
 _NOT_CONVERSION = {
     "input",
@@ -48,35 +42,6 @@ _NOT_CONVERSION = {
     "cmd",
     "block_bytes",
 }
-
-
-def add_arguments(c: argparse.ArgumentParser) -> None:
-    """The options of the many-file mode, on the ``convert`` parser."""
-    g = c.add_argument_group("many files (the mode of several IN or of --out-dir)")
-    g.add_argument("--out-dir", metavar="DIR", help="write one output per input into DIR")
-    g.add_argument(
-        "--recursive", "-r", action="store_true", help="take the logs under folders given as IN"
-    )
-    g.add_argument(
-        "--name-pattern",
-        default="{stem}.{ext}",
-        metavar="PATTERN",
-        help="output name in DIR from {stem} {name} {ext} {parent} {rel} (the folder under the "
-        "IN folder); default {stem}.{ext}",
-    )
-    g.add_argument(
-        "--jobs", "-j", type=int, metavar="N", help="local worker processes (default: the cores)"
-    )
-    g.add_argument(
-        "--scheduler",
-        metavar="ADDRESS",
-        help="run the files on this Dask cluster (needs quatkit[dask])",
-    )
-    g.add_argument(
-        "--resume",
-        action="store_true",
-        help="skip the inputs whose outputs DIR's manifest records as complete",
-    )
 
 
 def is_fleet(args) -> bool:
@@ -139,7 +104,7 @@ def output_name(pattern: str, path: str, base: Optional[str], dst: str) -> str:
         out = pattern.format(
             stem=os.path.splitext(name)[0],
             name=name,
-            ext=EXTENSIONS[dst],
+            ext=LOG_FORMATS[dst]["extension"],
             parent=os.path.basename(os.path.dirname(os.path.abspath(path))),
             rel=rel,
         )
@@ -200,19 +165,13 @@ def sha256_file(path: str) -> str:
 
 def run_job(job: Job) -> Dict:
     """Converts one file (in a worker); the manifest record. Errors are recorded, not raised."""
-    from ..io.formats import FORMAT_DEFAULTS
-    from .convert import _options, _repr, convert_file
-
     a = job.args
     t0 = time.perf_counter()
     rec = dict(input=job.input, output=job.output, read=0, written=0, skipped=0)
     try:
-        src = a.src or guess_format(a.input)
-        rep = _repr(a, a.dst)
-        frame_in = a.frame_in or FORMAT_DEFAULTS[src].get("frame")
-        times_out = os.path.splitext(a.output)[0] + "_times.txt" if a.dst == "kitti" else None
+        p = prepare(a)
         os.makedirs(os.path.dirname(a.output) or ".", exist_ok=True)
-        s = convert_file(a, src, frame_in, rep, _options(a, src, rep, times_out))
+        s = convert_file(a, p)
         rec.update(read=s["read"], written=s["written"], skipped=s["skipped"])
         rec.update(status="ok", error=None, checksum=sha256_file(a.output))
     except Exception as e:  # one failing file must not stop the run: it is recorded instead
@@ -277,8 +236,6 @@ class FleetProgress(Progress):
 
 
 def _worker_init(threads: int) -> None:
-    from ..threads import set_num_threads
-
     set_num_threads(threads)
 
 
@@ -315,8 +272,6 @@ def run(args) -> int:
         raise CliError(f"--jobs must be >= 1, not {args.jobs}")
     if args.scheduler and args.jobs is not None:
         raise CliError("--jobs is for local workers; a --scheduler cluster has its own")
-    from .convert import _repr
-
     _repr(args, args.dst)  # a bad --repr is an error before any worker starts
     jobs = plan(args)
     os.makedirs(args.out_dir, exist_ok=True)
@@ -336,9 +291,7 @@ def run(args) -> int:
     t0 = time.perf_counter()
     try:
         if args.scheduler:
-            from .fleet_dask import run_dask
-
-            run_dask(todo, args.scheduler, args.out_dir, on_done)
+            run_dask(todo, args.scheduler, args.out_dir, on_done, run_job)
         else:
             run_local(todo, args.jobs or os.cpu_count() or 1, on_done)
     finally:

@@ -16,10 +16,14 @@ import json
 import os
 import shutil
 import uuid
-from typing import List
+from typing import Any, Callable, Dict, List
 
 from ._common import CliError
-from .fleet import Job, run_job
+
+#: A many-file run's job (``fleet.Job``: ``input``, ``output`` and the arguments), and the
+#: function that converts one into its manifest record.
+Job = Any
+RunJob = Callable[[Job], Dict]
 
 
 def _client(address: str):
@@ -34,8 +38,8 @@ def _key(job: Job) -> str:
     return "quatkit-convert-" + hashlib.sha256(job.output.encode()).hexdigest()[:20]
 
 
-def _run_once(job: Job, record_path: str) -> dict:
-    """``run_job``, unless an earlier attempt of this run finished it (then its record)."""
+def _run_once(run_job: RunJob, job: Job, record_path: str) -> dict:
+    """``run_job(job)``, unless an earlier attempt of this run finished it (then its record)."""
     try:
         with open(record_path, encoding="utf-8") as f:
             return json.load(f)
@@ -64,8 +68,9 @@ def _lost(job: Job, e: BaseException) -> dict:
     )
 
 
-def run_dask(jobs: List[Job], address: str, out_dir: str, on_done) -> None:
-    """Runs the jobs on the cluster at ``address``; ``on_done(record)`` as each one finishes."""
+def run_dask(jobs: List[Job], address: str, out_dir: str, on_done, run_job: RunJob) -> None:
+    """Runs ``run_job`` on each job on the cluster at ``address``; ``on_done(record)`` as each
+    one finishes."""
     client = _client(address)
     from distributed import as_completed
 
@@ -77,7 +82,7 @@ def run_dask(jobs: List[Job], address: str, out_dir: str, on_done) -> None:
         for j in jobs:
             key = _key(j)
             rec = os.path.join(records, key + ".json")
-            f = client.submit(_run_once, j, rec, key=key, pure=False)
+            f = client.submit(_run_once, run_job, j, rec, key=key, pure=False)
             pending[f.key] = (f, j)
         for fut in as_completed([f for f, _ in pending.values()], loop=client.loop):
             try:

@@ -49,8 +49,8 @@ def plot(args) -> int:
     stats = _rs.io_info_arrays(t_ns, q, reset, {}, args.gimbal_deg, gap_ns(args))
     t = (t_ns - t_ns[0]) / 1e9
     ang = np.unwrap(qk.as_euler(qk.normalize(q), args.euler, degrees=True), axis=0, period=360.0)
-    pitch = qk.as_euler(qk.normalize(q), "ZYX", degrees=True)[:, 1]
-    gim = np.abs(np.abs(pitch) - 90.0) <= args.gimbal_deg
+    pitch = np.ascontiguousarray(qk.as_euler(qk.normalize(q), "ZYX")[:, 1])
+    gim = _rs.gimbal_mask(pitch, "ZYX", args.gimbal_deg)
     gaps = np.flatnonzero(np.diff(t_ns) > stats["gap_threshold"]) if stats["median_dt"] else []
     fig, (a1, a2) = plt.subplots(2, 1, sharex=True, figsize=(11, 7))
     for k in range(3):

@@ -14,57 +14,24 @@ from typing import Dict, Iterator, List, Optional
 import numpy as np
 
 from .. import _quatkit as _rs
+from .._names import LOG_FORMATS, VOCABULARIES
 
 LogFormatError = _rs.LogFormatError
 
 # Decimal digits between each time unit and the nanosecond: a time written in a unit is stored
-# as its value times 10**digits, an int64 count of nanoseconds.
-TIME_DIGITS = {"s": 9, "ms": 6, "us": 3, "ns": 0}
+# as its value times 10**digits, an int64 count of nanoseconds (quat-io's units, read off the
+# nanoseconds of one unit).
+TIME_DIGITS = {u: len(str(_rs.parse_time("1", u))) - 1 for u in VOCABULARIES["time_unit"]}
 _UNIT_OF_DIGITS = {d: u for u, d in TIME_DIGITS.items()}
-FORMATS = ("tum", "euroc", "kitti", "px4", "ulog", "csv", "rosbag", "parquet")
+FORMATS = VOCABULARIES["format"]
 
-# What each format's numbers mean (printed by the CLI).
+# What each format's numbers mean (printed by the CLI), from quat-io's table of formats.
 FORMAT_DEFAULTS: Dict[str, Dict[str, str]] = {
-    "tum": {"order": "xyzw", "convention": "hamilton", "direction": "body->world", "time": "s"},
-    "euroc": {"order": "wxyz", "convention": "hamilton", "direction": "body->world", "time": "ns"},
-    "kitti": {
-        "order": "matrix row-major 3x4",
-        "convention": "-",
-        "direction": "body->world",
-        "time": "s (--times)",
-    },
-    "px4": {
-        "order": "wxyz",
-        "convention": "hamilton",
-        "direction": "body->world",
-        "frame": "NED/FRD",
-        "time": "us",
-    },
-    "ulog": {
-        "order": "wxyz",
-        "convention": "hamilton",
-        "direction": "body->world",
-        "frame": "NED/FRD",
-        "time": "us",
-    },
-    "csv": {
-        "order": "by --columns",
-        "convention": "hamilton",
-        "direction": "body->world",
-        "time": "--time-unit",
-    },
-    "rosbag": {
-        "order": "xyzw (geometry_msgs/Quaternion)",
-        "convention": "hamilton",
-        "direction": "body->world (child->parent)",
-        "time": "header.stamp ns (--stamp bag: receive time)",
-    },
-    "parquet": {
-        "order": "as its metadata says",
-        "convention": "as its metadata says",
-        "direction": "as its metadata says",
-        "time": "t int64 ns",
-    },
+    name: dict(
+        {k: f[k] for k in ("order", "convention", "direction", "time")},
+        **({"frame": f["frames"]} if f["frames"] else {}),
+    )
+    for name, f in LOG_FORMATS.items()
 }
 
 

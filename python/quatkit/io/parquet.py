@@ -22,6 +22,7 @@ from typing import Optional, Tuple
 import numpy as np
 
 from .. import _quatkit as _rs
+from .._names import check_order
 from .formats import Log, LogFormatError
 
 META_KEY = b"quatkit"
@@ -59,8 +60,7 @@ def write_parquet(
     pa = _pa()
     import pyarrow.parquet as pq
 
-    if order not in ("wxyz", "xyzw"):
-        raise ValueError(f"order must be wxyz or xyzw, not {order!r}")
+    order = check_order(order)
     t = np.ascontiguousarray(log.t, np.int64)
     if values is None:
         rep = f"quat:{order}"

@@ -61,14 +61,18 @@ pub const MAX_GROUP_ROWS: usize = interp::GROUP;
 const _: () =
     assert!(MAX_GROUP_ROWS.is_multiple_of(LANES) && MAX_GROUP_ROWS.is_multiple_of(interp::GROUP));
 
-/// The storage order of the four components of a quaternion row.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
-pub enum Order {
-    /// `[w, x, y, z]`: scalar first (the default; the maths, Eigen's constructor, numpy-quaternion).
-    #[default]
-    Wxyz,
-    /// `[x, y, z, w]`: scalar last (ROS, scipy, Eigen storage).
-    Xyzw,
+crate::vocab! {
+    /// The storage order of the four components of a quaternion row, spelled `"wxyz"` or
+    /// `"xyzw"` ([`crate::Vocab`]).
+    #[derive(Default)]
+    pub enum Order("order", "quaternion order") {
+        /// `[w, x, y, z]`: scalar first (the default; the maths, Eigen's constructor,
+        /// numpy-quaternion).
+        #[default]
+        Wxyz = "wxyz",
+        /// `[x, y, z, w]`: scalar last (ROS, scipy, Eigen storage).
+        Xyzw = "xyzw",
+    }
 }
 
 impl Order {

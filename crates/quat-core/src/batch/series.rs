@@ -10,17 +10,20 @@ use super::soa::{from_soa, row, Soa};
 use super::{kernel, same_len, BatchError, Order, LANES};
 use crate::{Quat, Real};
 
-/// How [`resample`] interpolates between the two keyframes around a query time.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
-pub enum ResampleMethod {
-    /// [`Quat::slerp`]: constant angular speed along the shortest arc (the default).
-    #[default]
-    Slerp,
-    /// [`Quat::nlerp`]: normalised linear interpolation along the shortest arc (faster; not at
-    /// constant speed, see its error figures).
-    Nlerp,
-    /// The nearer keyframe as stored (no flip); at the exact middle, the later one.
-    Nearest,
+crate::vocab! {
+    /// How [`resample`] interpolates between the two keyframes around a query time, spelled
+    /// `"slerp"`, `"nlerp"` or `"nearest"` ([`crate::Vocab`]).
+    #[derive(Default)]
+    pub enum ResampleMethod("method", "interpolation method") {
+        /// [`Quat::slerp`]: constant angular speed along the shortest arc (the default).
+        #[default]
+        Slerp = "slerp",
+        /// [`Quat::nlerp`]: normalised linear interpolation along the shortest arc (faster; not
+        /// at constant speed, see its error figures).
+        Nlerp = "nlerp",
+        /// The nearer keyframe as stored (no flip); at the exact middle, the later one.
+        Nearest = "nearest",
+    }
 }
 
 /// A time stamp of the resampling walk: ordered, with the fraction of an interval.

@@ -1,6 +1,7 @@
 //! Euler-angle conventions: the axes, the frame (extrinsic or intrinsic), the 24 sequences and
 //! their string forms (scipy's and transforms3d's). The conversions are in `euler`.
 
+use crate::Real;
 use core::fmt;
 use core::str::FromStr;
 
@@ -276,6 +277,28 @@ impl EulerSeq {
     /// `[-pi/2, pi/2]`, locking at `+-pi/2`.
     pub const fn is_proper(self) -> bool {
         same(self.axes[0], self.axes[2])
+    }
+
+    /// How far a middle angle (radians, in this sequence's range) is from gimbal lock:
+    /// `pi/2 - |b|` for Tait-Bryan, `min(|b|, pi - |b|)` for proper sequences; 0 at the lock.
+    /// "Near gimbal lock" everywhere in quatkit means this distance within a band (the log
+    /// tools' default is half a degree). Exact for angles from the conversion's range (the
+    /// differences of floats within a factor 2 of each other are exact).
+    ///
+    /// ```
+    /// use quat_core::EulerSeq;
+    /// let d = EulerSeq::INTRINSIC_ZYX.lock_distance(89.9f64.to_radians());
+    /// assert!((d.to_degrees() - 0.1).abs() < 1e-12);
+    /// let d = EulerSeq::INTRINSIC_ZXZ.lock_distance(179.0f64.to_radians());
+    /// assert!((d.to_degrees() - 1.0).abs() < 1e-12);
+    /// ```
+    pub fn lock_distance<T: Real>(self, middle: T) -> T {
+        let b = middle.abs();
+        if self.is_proper() {
+            b.min(T::PI - b)
+        } else {
+            T::FRAC_PI_2 - b
+        }
     }
 
     /// The same rotations written the other way: intrinsic `(I, J, K)` with `[a, b, c]` is

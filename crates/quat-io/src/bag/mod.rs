@@ -51,26 +51,15 @@ pub struct Conn {
 /// Called for each message: its connection, the bag time (ns) and the serialised bytes.
 pub type Visit<'a> = dyn FnMut(&Conn, i64, &[u8]) -> Result<()> + 'a;
 
-/// Where a row's time comes from.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub enum Stamp {
-    /// `header.stamp` (the default).
-    #[default]
-    Header,
-    /// The time the recorder received the message.
-    Bag,
-}
-
-impl Stamp {
-    /// `"header"` or `"bag"`.
-    pub fn parse(s: &str) -> Result<Self> {
-        match s {
-            "header" => Ok(Stamp::Header),
-            "bag" => Ok(Stamp::Bag),
-            _ => Err(Error::Usage(format!(
-                "--stamp must be header or bag, not {s:?}"
-            ))),
-        }
+quat_core::vocab! {
+    /// Where a row's time comes from: `"header"` or `"bag"`.
+    #[derive(Default)]
+    pub enum Stamp("stamp", "stamp source") {
+        /// `header.stamp` (the default).
+        #[default]
+        Header = "header",
+        /// The time the recorder received the message.
+        Bag = "bag",
     }
 }
 
@@ -84,6 +73,21 @@ pub struct BagOptions {
     pub tf: Option<(String, String)>,
     /// Header or bag time.
     pub stamp: Stamp,
+}
+
+/// `"PARENT:CHILD"` as the `tf` of [`BagOptions`]: two frame names, neither empty.
+///
+/// ```
+/// assert_eq!(quat_io::bag::parse_tf("map:base_link").unwrap(), ("map".into(), "base_link".into()));
+/// assert!(quat_io::bag::parse_tf("map").is_err());
+/// ```
+pub fn parse_tf(s: &str) -> Result<(String, String)> {
+    match s.split_once(':') {
+        Some((a, b)) if !a.is_empty() && !b.is_empty() => Ok((a.to_owned(), b.to_owned())),
+        _ => Err(Error::Usage(format!(
+            "`tf` must be PARENT:CHILD, not {s:?}"
+        ))),
+    }
 }
 
 /// One topic of a bag.
@@ -226,7 +230,7 @@ fn only_topic(path: &str) -> Result<String> {
                 .map(|t| (t.topic.clone(), t.typ.clone()))
                 .collect();
             Err(Error::Usage(format!(
-                "{path}: give --topic (or --tf PARENT:CHILD); {}",
+                "{path}: give `topic` (or `tf` PARENT:CHILD); {}",
                 listing(&seen)
             )))
         }
@@ -265,7 +269,7 @@ fn read_topic(path: &str, opts: &BagOptions) -> Result<Rows> {
         let kind = match Kind::of(&c.typ) {
             Some(Kind::TfMessage) => {
                 return Err(Error::Usage(format!(
-                    "{path}: {topic} holds tf2_msgs/TFMessage: choose a transform with --tf \
+                    "{path}: {topic} holds tf2_msgs/TFMessage: choose a transform with `tf` \
                      PARENT:CHILD"
                 )))
             }
@@ -307,7 +311,7 @@ fn read_topic(path: &str, opts: &BagOptions) -> Result<Rows> {
 fn read_tf(path: &str, opts: &BagOptions, parent: &str, child: &str) -> Result<Rows> {
     if parent == child {
         return Err(Error::Usage(format!(
-            "--tf {parent}:{child}: parent and child are the same frame"
+            "`tf` {parent}:{child}: parent and child are the same frame"
         )));
     }
     let dynamic = opts.topic.as_deref().unwrap_or("/tf");

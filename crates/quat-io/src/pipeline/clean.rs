@@ -53,7 +53,7 @@ pub(crate) fn invalid(c: &mut Chunk, policy: Invalid, path: &str, s: &mut Summar
             Err(Error::line(
                 path,
                 c.line[k],
-                "invalid quaternion (NaN, inf or all zero): choose --invalid drop|nan",
+                "invalid quaternion (NaN, inf or all zero): choose `invalid` drop|nan",
             ))
         }
         Invalid::Drop => {
@@ -181,14 +181,14 @@ impl Stamps {
                 return Err(Error::line(
                     path,
                     c.line[k],
-                    msg(": give --unsorted drop|keep"),
+                    msg(": give `unsorted` drop|keep"),
                 ))
             }
             Unsorted::Keep if rules.increasing => {
                 return Err(Error::line(
                     path,
                     c.line[k],
-                    msg(": resampling needs increasing time: give --unsorted drop"),
+                    msg(": resampling needs increasing time: give `unsorted` drop"),
                 ))
             }
             Unsorted::Keep => {}
@@ -224,12 +224,12 @@ impl Stamps {
             Duplicates::Error => Err(Error::line(
                 path,
                 c.line[k],
-                msg(": choose --duplicates first|last|mean|keep"),
+                msg(": choose `duplicates` first|last|mean|keep"),
             )),
             Duplicates::Keep if rules.increasing => Err(Error::line(
                 path,
                 c.line[k],
-                msg(": resampling needs distinct stamps: give --duplicates first|last|mean"),
+                msg(": resampling needs distinct stamps: give `duplicates` first|last|mean"),
             )),
             _ => Ok(()),
         }

@@ -6,6 +6,7 @@ use super::Summary;
 use crate::chunk::Chunk;
 use crate::conventions::{conjugate_rows, conjugated};
 use crate::format::Format;
+use crate::info::{near_gimbal_lock, GIMBAL_BAND_DEG};
 use crate::repr::Repr;
 use crate::writer::{Layout, LogWriter};
 use crate::Result;
@@ -147,9 +148,13 @@ impl OutStage {
                     }
                     Repr::Euler { seq, deg, unwrap } => {
                         let mut e = vec![[0.0; 3]; n];
-                        let locked =
-                            batch::quat_to_euler(q, Order::Wxyz, seq, &mut e, None).unwrap_or(0);
-                        s.gimbal += locked as u64;
+                        // The kernel's own flag is the exact lock; the summary counts the rows
+                        // near it, as `info` does.
+                        let _ = batch::quat_to_euler(q, Order::Wxyz, seq, &mut e, None);
+                        s.gimbal += e
+                            .iter()
+                            .filter(|a| near_gimbal_lock(seq, a[1], GIMBAL_BAND_DEG))
+                            .count() as u64;
                         let mut v: Vec<f64> = e.concat();
                         if deg {
                             v.iter_mut().for_each(|x| *x *= DEG);

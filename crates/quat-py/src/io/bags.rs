@@ -2,8 +2,8 @@
 //! runs over them through `io_convert_arrays`.
 
 use super::files::chunk_dict;
-use super::py_err;
-use pyo3::exceptions::PyValueError;
+use crate::args::Choice;
+use crate::error::py_err;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 use quat_io::bag::{self, BagOptions, Stamp};
@@ -29,29 +29,18 @@ fn io_bag_topics<'py>(py: Python<'py>, path: &str) -> PyResult<Bound<'py, PyList
 /// One topic (or, with `tf="PARENT:CHILD"`, one transform of the tf tree) of a bag, decoded in
 /// Rust: a dict of `t` (int64 ns), `q` ((n, 4) w x y z) and `p` ((n, 3), when the type has it).
 #[pyfunction]
-#[pyo3(signature = (path, topic=None, tf=None, stamp="header"))]
+#[pyo3(signature = (path, topic=None, tf=None, stamp=Choice(Stamp::Header)))]
 fn io_bag_read<'py>(
     py: Python<'py>,
     path: &str,
     topic: Option<String>,
     tf: Option<&str>,
-    stamp: &str,
+    stamp: Choice<Stamp>,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let tf = match tf {
-        Some(s) => match s.split_once(':') {
-            Some((a, b)) if !a.is_empty() && !b.is_empty() => Some((a.to_owned(), b.to_owned())),
-            _ => {
-                return Err(PyValueError::new_err(format!(
-                    "--tf must be PARENT:CHILD, not {s:?}"
-                )))
-            }
-        },
-        None => None,
-    };
     let opts = BagOptions {
         topic,
-        tf,
-        stamp: Stamp::parse(stamp).map_err(py_err)?,
+        tf: tf.map(bag::parse_tf).transpose().map_err(py_err)?,
+        stamp: stamp.0,
     };
     let c = py.detach(|| bag::read(path, &opts)).map_err(py_err)?;
     chunk_dict(py, c)

@@ -1,12 +1,13 @@
 //! Reading and writing log files from Python: a block iterator and an atomic writer.
 
 use super::options::{format_of, read_options, Opts};
-use super::py_err;
+use crate::args::Choice;
+use crate::error::py_err;
 use numpy::{PyArray1, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2, PyUntypedArrayMethods};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
-use quat_io::{Chunk, Error, Layout, LogWriter, Reader, Repr, Rot, TimeUnit};
+use quat_io::{Chunk, Error, Format, Layout, LogWriter, Reader, Repr, Rot, TimeUnit};
 
 /// A chunk as a dict of numpy arrays, moved without copying.
 pub(super) fn chunk_dict<'py>(py: Python<'py>, c: Chunk) -> PyResult<Bound<'py, PyDict>> {
@@ -179,25 +180,21 @@ impl Writer {
 /// Creates a writer for format `fmt` at `path` (None or "-": stdout); csv takes `columns` (the
 /// names, time first) and `time_unit`; kitti takes `times` (the stamps file).
 #[pyfunction]
-#[pyo3(signature = (path, fmt, times=None, columns=None, time_unit="s"))]
+#[pyo3(signature = (path, fmt, times=None, columns=None, time_unit=Choice(TimeUnit::S)))]
 pub(super) fn io_writer(
     path: Option<&str>,
-    fmt: &str,
+    fmt: Choice<Format>,
     times: Option<&str>,
     columns: Option<Vec<String>>,
-    time_unit: &str,
+    time_unit: Choice<TimeUnit>,
 ) -> PyResult<Writer> {
-    let f = format_of(fmt)?;
+    let f = fmt.0;
     let layout = match Layout::of(f) {
         Some(l) => l,
         None => Layout::Csv {
             names: columns
                 .ok_or_else(|| PyValueError::new_err("the csv writer needs column names"))?,
-            unit: TimeUnit::parse(time_unit).ok_or_else(|| {
-                PyValueError::new_err(format!(
-                    "time_unit must be s, ms, us or ns, not {time_unit:?}"
-                ))
-            })?,
+            unit: time_unit.0,
         },
     };
     let w = LogWriter::create(path, layout, times).map_err(py_err)?;
@@ -206,23 +203,17 @@ pub(super) fn io_writer(
 
 /// One decimal time string in `unit` -> exact int64 nanoseconds.
 #[pyfunction]
-pub(super) fn parse_time(text: &str, unit: &str) -> PyResult<i64> {
-    let u = TimeUnit::parse(unit).ok_or_else(|| {
-        PyValueError::new_err(format!("unit must be s, ms, us or ns, not {unit:?}"))
-    })?;
-    quat_io::time::parse_ns(text.trim().as_bytes(), u)
+pub(super) fn parse_time(text: &str, unit: Choice<TimeUnit>) -> PyResult<i64> {
+    quat_io::time::parse_ns(text.trim().as_bytes(), unit.0)
         .map_err(|e| PyValueError::new_err(format!("time {text:?} {e}")))
 }
 
 /// int64 nanoseconds -> the shortest exact decimal in `unit`.
 #[pyfunction]
-pub(super) fn format_time(ns: i64, unit: &str) -> PyResult<String> {
-    let u = TimeUnit::parse(unit).ok_or_else(|| {
-        PyValueError::new_err(format!("unit must be s, ms, us or ns, not {unit:?}"))
-    })?;
+pub(super) fn format_time(ns: i64, unit: Choice<TimeUnit>) -> String {
     let mut s = Vec::new();
-    quat_io::time::write_ns(ns, u, &mut s);
-    Ok(String::from_utf8_lossy(&s).into_owned())
+    quat_io::time::write_ns(ns, unit.0, &mut s);
+    String::from_utf8_lossy(&s).into_owned()
 }
 
 /// The csv column map `t=COL,w=COL,...` as `(key, column)` pairs, by quat-io's grammar.

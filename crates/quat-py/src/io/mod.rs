@@ -6,10 +6,10 @@
 //! so Ctrl-C (or an exception in the callback) stops the conversion and removes the partial
 //! output.
 
+use crate::args::EulerSeqArg;
+use crate::error::{py_err, LogFormatError};
 use numpy::{PyReadonlyArray1, PyReadonlyArray2, PyUntypedArrayMethods};
-use pyo3::exceptions::{
-    PyFileNotFoundError, PyIsADirectoryError, PyOSError, PyPermissionError, PyValueError,
-};
+use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use quat_io::info::{self, Info};
@@ -23,31 +23,8 @@ mod options;
 
 use options::{convert_options, format_of, input_meaning, read_options, Opts};
 
-pyo3::create_exception!(
-    _quatkit,
-    LogFormatError,
-    PyValueError,
-    "A malformed input line (the message names file:line) or an inconsistent input."
-);
-
 /// Rows per chunk for in-memory logs.
 const ARRAY_CHUNK: usize = 1 << 18;
-
-/// The one mapping of quat-io errors to Python exceptions.
-fn py_err(e: Error) -> PyErr {
-    let msg = e.to_string();
-    match e {
-        Error::Line { .. } | Error::Input { .. } => LogFormatError::new_err(msg),
-        Error::Usage(_) => PyValueError::new_err(msg),
-        Error::Io { source, .. } => match source.kind() {
-            std::io::ErrorKind::NotFound => PyFileNotFoundError::new_err(msg),
-            std::io::ErrorKind::PermissionDenied => PyPermissionError::new_err(msg),
-            std::io::ErrorKind::IsADirectory => PyIsADirectoryError::new_err(msg),
-            _ => PyOSError::new_err(msg),
-        },
-        Error::Stopped => pyo3::exceptions::PyKeyboardInterrupt::new_err("stopped"),
-    }
-}
 
 /// The progress callback, with the GIL, keeping the first Python exception for the caller.
 struct Callback<'a> {
@@ -233,7 +210,7 @@ fn info_dict<'py>(py: Python<'py>, i: &Info) -> PyResult<Bound<'py, PyDict>> {
 
 /// `quatkit info`'s statistics of the log at `path`.
 #[pyfunction]
-#[pyo3(signature = (path, fmt, opts, gimbal_deg=0.5, gap_ns=None))]
+#[pyo3(signature = (path, fmt, opts, gimbal_deg=info::GIMBAL_BAND_DEG, gap_ns=None))]
 fn io_info<'py>(
     py: Python<'py>,
     path: &str,
@@ -253,7 +230,7 @@ fn io_info<'py>(
 
 /// `quatkit info`'s statistics of an in-memory log.
 #[pyfunction]
-#[pyo3(signature = (t, q, reset, opts, gimbal_deg=0.5, gap_ns=None))]
+#[pyo3(signature = (t, q, reset, opts, gimbal_deg=info::GIMBAL_BAND_DEG, gap_ns=None))]
 fn io_info_arrays<'py>(
     py: Python<'py>,
     t: PyReadonlyArray1<'py, i64>,
@@ -272,10 +249,29 @@ fn io_info_arrays<'py>(
     info_dict(py, &r.map_err(py_err)?)
 }
 
+/// Whether each middle angle (radians) of `seq` is near gimbal lock: quat-io's one definition
+/// ([`info::near_gimbal_lock`]), for the rows `quatkit plot` marks.
+#[pyfunction]
+fn gimbal_mask<'py>(
+    py: Python<'py>,
+    middle: PyReadonlyArray1<'py, f64>,
+    seq: EulerSeqArg,
+    band_deg: f64,
+) -> PyResult<Bound<'py, numpy::PyArray1<bool>>> {
+    let m: Vec<bool> = middle
+        .as_slice()?
+        .iter()
+        .map(|&b| info::near_gimbal_lock(seq.0, b, band_deg))
+        .collect();
+    Ok(numpy::PyArray1::from_vec(py, m))
+}
+
 /// Registers the io functions and classes.
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("LogFormatError", m.py().get_type::<LogFormatError>())?;
     m.add("REPR_GRAMMAR", quat_io::GRAMMAR)?;
+    m.add("GIMBAL_BAND_DEG", info::GIMBAL_BAND_DEG)?;
+    m.add_function(wrap_pyfunction!(gimbal_mask, m)?)?;
     m.add_class::<files::Chunks>()?;
     m.add_class::<files::Writer>()?;
     m.add_function(wrap_pyfunction!(io_convert, m)?)?;

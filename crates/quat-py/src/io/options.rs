@@ -1,8 +1,10 @@
-//! The options dict of `quatkit convert` and `quatkit.io` (the command line's names) parsed
-//! into quat-io's types, each option once.
+//! The options dict of `quatkit convert` and `quatkit.io` (the command line's names) read into
+//! quat-io's types, each option once. The spellings are the vocabularies' own ([`Vocab`]) and
+//! the rules between options are quat-io's (`Resample::from_request`, `ConvertOptions::check`):
+//! nothing here decides what an option may be.
 
-use super::py_err;
-use crate::conversion::{MethodArg, OrderArg};
+use crate::args::must_be;
+use crate::error::py_err;
 use numpy::PyReadonlyArray1;
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
@@ -10,11 +12,10 @@ use pyo3::types::PyDict;
 use quat_core::batch::{Order, ResampleMethod};
 use quat_io::conventions::{Convention, Direction, Frames};
 use quat_io::pipeline::{
-    ConvertOptions, Duplicates, GapPolicy, Invalid, Meaning, Output, Resample, Signs, Target,
-    Unsorted,
+    ConvertOptions, Duplicates, GapPolicy, Invalid, Meaning, Output, Resample, Signs, Unsorted,
 };
 use quat_io::table::{Delim, OnError};
-use quat_io::{Format, ReadOptions, Repr, TimeUnit};
+use quat_io::{Format, ReadOptions, Repr, TimeUnit, Vocab};
 
 /// Typed access to the options dict: absent and `None` are the same.
 pub(super) struct Opts<'a, 'py>(pub(super) &'a Bound<'py, PyDict>);
@@ -31,54 +32,33 @@ impl<'py> Opts<'_, 'py> {
         self.get::<String>(key)
     }
 
-    /// A string option mapped through `parse`, with `default` when absent.
-    fn choice<T>(
-        &self,
-        key: &str,
-        default: T,
-        parse: impl Fn(&str) -> Option<T>,
-        valid: &str,
-    ) -> PyResult<T> {
-        match self.str(key)? {
-            None => Ok(default),
-            Some(s) => parse(&s).ok_or_else(|| {
-                PyValueError::new_err(format!("{key} must be one of {valid}, not {s:?}"))
-            }),
-        }
+    /// A vocabulary option ([`Vocab`]); an unknown spelling is a `ValueError` under the
+    /// option's key.
+    fn opt_choice<T: Vocab>(&self, key: &str) -> PyResult<Option<T>> {
+        self.str(key)?
+            .map(|s| {
+                T::parse(&s)
+                    .map_err(|_| PyValueError::new_err(format!("{}, got {s:?}", must_be::<T>(key))))
+            })
+            .transpose()
+    }
+
+    /// The same, with `default` when absent.
+    fn choice<T: Vocab>(&self, key: &str, default: T) -> PyResult<T> {
+        Ok(self.opt_choice(key)?.unwrap_or(default))
     }
 }
 
 pub(super) fn read_options(o: &Opts, format: Format) -> PyResult<ReadOptions> {
     let mut r = ReadOptions::new(format);
-    r.order = o.get::<OrderArg>("in_order")?.map(|a| a.0);
+    r.order = o.opt_choice::<Order>("in_order")?;
     r.times = o.str("times")?;
     r.columns = o.str("columns")?;
-    r.time_unit = match o.str("time_unit")? {
-        Some(s) => Some(TimeUnit::parse(&s).ok_or_else(|| {
-            PyValueError::new_err(format!("time_unit must be s, ms, us or ns, not {s:?}"))
-        })?),
-        None => None,
-    };
+    r.time_unit = o.opt_choice::<TimeUnit>("time_unit")?;
     if let Some(sep) = o.str("sep")? {
-        r.delim = match sep.as_bytes() {
-            [b] if *b != b'\n' && *b != b'"' => Delim::Byte(*b),
-            _ => {
-                return Err(PyValueError::new_err(format!(
-                    "sep must be one character, not {sep:?}"
-                )))
-            }
-        };
+        r.delim = Delim::parse(&sep).map_err(py_err)?;
     }
-    r.on_error = o.choice(
-        "on_error",
-        OnError::Error,
-        |s| match s {
-            "error" => Some(OnError::Error),
-            "skip" => Some(OnError::Skip),
-            _ => None,
-        },
-        "error, skip",
-    )?;
+    r.on_error = o.choice("on_error", OnError::Error)?;
     if let Some(b) = o.get::<usize>("block_bytes")? {
         r.block_bytes = b;
     }
@@ -86,14 +66,8 @@ pub(super) fn read_options(o: &Opts, format: Format) -> PyResult<ReadOptions> {
 }
 
 fn meaning(o: &Opts, side: &str, default_frames: Option<&str>) -> PyResult<Meaning> {
-    let convention = match o.str(&format!("{side}_convention"))? {
-        Some(s) => Convention::parse(&s).map_err(py_err)?,
-        None => Convention::Hamilton,
-    };
-    let direction = match o.str(&format!("{side}_direction"))? {
-        Some(s) => Direction::parse(&s).map_err(py_err)?,
-        None => Direction::BodyToWorld,
-    };
+    let convention = o.choice(&format!("{side}_convention"), Convention::Hamilton)?;
+    let direction = o.choice(&format!("{side}_direction"), Direction::BodyToWorld)?;
     let frames = match o
         .str(&format!("frame_{side}"))?
         .as_deref()
@@ -110,7 +84,7 @@ fn meaning(o: &Opts, side: &str, default_frames: Option<&str>) -> PyResult<Meani
 }
 
 pub(super) fn format_of(name: &str) -> PyResult<Format> {
-    Format::parse(name).map_err(py_err)
+    Format::parse(name).map_err(|e| py_err(e.into()))
 }
 
 /// The input format's defaults for the meaning of its quaternions (PX4: NED/FRD).
@@ -131,112 +105,32 @@ pub(super) fn convert_options(
         Some(s) => Repr::parse(&s).map_err(PyValueError::new_err)?,
         None => Repr::Quat(Order::Wxyz),
     };
-    let time_unit = o.choice(
-        "out_time_unit",
-        TimeUnit::S,
-        TimeUnit::parse,
-        "s, ms, us, ns",
-    )?;
     let output = Output {
         path: o.str("output")?,
         format: to,
         times: o.str("times_out")?,
         repr,
-        time_unit,
+        time_unit: o.choice("out_time_unit", TimeUnit::S)?,
         meaning: meaning(o, "out", None)?,
     };
-    let signs = o.choice(
-        "signs",
-        Signs::Keep,
-        |s| match s {
-            "keep" => Some(Signs::Keep),
-            "unflip" => Some(Signs::Unflip),
-            "canonical" => Some(Signs::Canonical),
-            _ => None,
-        },
-        "keep, unflip, canonical",
-    )?;
-    let method = o
-        .get::<MethodArg>("method")?
-        .map_or(ResampleMethod::Slerp, |m| m.0);
-    let gaps = o.choice(
-        "gap_policy",
-        GapPolicy::Split,
-        |s| match s {
-            "split" => Some(GapPolicy::Split),
-            "nan" => Some(GapPolicy::Nan),
-            _ => None,
-        },
-        "split, nan",
-    )?;
-    let max_gap = match o.str("max_gap")? {
-        Some(s) => Some(
-            quat_io::time::parse_ns(s.trim().as_bytes(), TimeUnit::S)
-                .map_err(|e| PyValueError::new_err(format!("--max-gap {s:?} {e} (seconds)")))?,
-        ),
-        None => None,
-    };
-    let target = match (o.str("resample")?, o.get::<PyReadonlyArray1<i64>>("at")?) {
-        (Some(_), Some(_)) => {
-            return Err(PyValueError::new_err(
-                "--resample and --at are exclusive: give one",
-            ))
-        }
-        (Some(rate), None) => Some(Target::rate(&rate).map_err(py_err)?),
-        (None, Some(at)) => Some(Target::Times(at.as_slice()?.to_vec())),
-        (None, None) => None,
-    };
-    if max_gap.is_some() && target.is_none() {
-        return Err(PyValueError::new_err(
-            "--max-gap applies to resampling: give --resample RATE or --at FILE",
-        ));
-    }
+    let at = o.get::<PyReadonlyArray1<i64>>("at")?;
+    let resample = Resample::from_request(
+        o.str("resample")?.as_deref(),
+        at.map(|a| a.as_slice().map(|s| s.to_vec())).transpose()?,
+        o.choice("method", ResampleMethod::Slerp)?,
+        o.str("max_gap")?.as_deref(),
+        o.choice("gap_policy", GapPolicy::Split)?,
+    )
+    .map_err(py_err)?;
     Ok(ConvertOptions {
         read: read_options(o, input)?,
         input: input_meaning(o, input_frames)?,
         output,
-        invalid: o.choice(
-            "invalid",
-            Invalid::Error,
-            |s| match s {
-                "error" => Some(Invalid::Error),
-                "drop" => Some(Invalid::Drop),
-                "nan" => Some(Invalid::Nan),
-                _ => None,
-            },
-            "error, drop, nan",
-        )?,
-        duplicates: o.choice(
-            "duplicates",
-            Duplicates::Keep,
-            |s| match s {
-                "keep" => Some(Duplicates::Keep),
-                "error" => Some(Duplicates::Error),
-                "first" => Some(Duplicates::First),
-                "last" => Some(Duplicates::Last),
-                "mean" => Some(Duplicates::Mean),
-                _ => None,
-            },
-            "keep, error, first, last, mean",
-        )?,
-        unsorted: o.choice(
-            "unsorted",
-            Unsorted::Keep,
-            |s| match s {
-                "keep" => Some(Unsorted::Keep),
-                "error" => Some(Unsorted::Error),
-                "drop" => Some(Unsorted::Drop),
-                _ => None,
-            },
-            "keep, error, drop",
-        )?,
+        invalid: o.choice("invalid", Invalid::Error)?,
+        duplicates: o.choice("duplicates", Duplicates::Keep)?,
+        unsorted: o.choice("unsorted", Unsorted::Keep)?,
         renormalize: o.get::<f64>("renormalize")?,
-        signs,
-        resample: target.map(|target| Resample {
-            target,
-            method,
-            max_gap,
-            gaps,
-        }),
+        signs: o.choice("signs", Signs::Keep)?,
+        resample,
     })
 }

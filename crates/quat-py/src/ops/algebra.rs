@@ -6,12 +6,12 @@ use quat_core::batch::{self, Order};
 use quat_core::Quat;
 
 use super::{map, map2, one_row, single, One};
+use crate::args::Choice;
 use crate::arrays::{by_dtype, dtype, one_row, read, Arr, Float};
-use crate::conversion::OrderArg;
 
 /// `out = p * q` row by row (Hamilton product), all three in `order`.
 #[pyfunction]
-pub fn compose(py: Python<'_>, p: &Arr, q: &Arr, out: &Arr, order: OrderArg) -> PyResult<()> {
+pub fn compose(py: Python<'_>, p: &Arr, q: &Arr, out: &Arr, order: Choice<Order>) -> PyResult<()> {
     let o = order.0;
     let (p, q) = ((p, "p"), (q, "q"));
     by_dtype!(dtype(p.0, "p")?, T => map2::<T, 4, 4, 4>(py, p, q, out, |p, q, r| batch::compose(p, o, q, o, r, o)))
@@ -42,7 +42,7 @@ pub fn compose_one(
     p: &Arr,
     q: &Arr,
     out: &Arr,
-    order: OrderArg,
+    order: Choice<Order>,
     p_first: bool,
 ) -> PyResult<()> {
     by_dtype!(dtype(q, "q")?, T => compose_one_t::<T>(py, (p, q, out), order.0, p_first))
@@ -50,7 +50,7 @@ pub fn compose_one(
 
 /// `out[i] = q[i] v[i] q[i]*`.
 #[pyfunction]
-pub fn rotate(py: Python<'_>, q: &Arr, v: &Arr, out: &Arr, order: OrderArg) -> PyResult<()> {
+pub fn rotate(py: Python<'_>, q: &Arr, v: &Arr, out: &Arr, order: Choice<Order>) -> PyResult<()> {
     let o = order.0;
     let (q, v) = ((q, "q"), (v, "v"));
     by_dtype!(dtype(q.0, "q")?, T => map2::<T, 4, 3, 3>(py, q, v, out, |q, v, r| batch::rotate(q, o, v, r)))
@@ -67,13 +67,19 @@ fn rotate_by_one_t<T: Float>(
 
 /// `out[i] = R v[i]` for one quaternion `q` of shape `(4,)`.
 #[pyfunction]
-pub fn rotate_by_one(py: Python<'_>, q: &Arr, v: &Arr, out: &Arr, order: OrderArg) -> PyResult<()> {
+pub fn rotate_by_one(
+    py: Python<'_>,
+    q: &Arr,
+    v: &Arr,
+    out: &Arr,
+    order: Choice<Order>,
+) -> PyResult<()> {
     by_dtype!(dtype(v, "v")?, T => rotate_by_one_t::<T>(py, (q, v, out), order.0))
 }
 
 /// [`compose`] of one float64 or float32 pair.
 #[pyfunction]
-pub fn one_multiply<'py>(py: Python<'py>, p: &Arr, q: &Arr, order: OrderArg) -> One<'py> {
+pub fn one_multiply<'py>(py: Python<'py>, p: &Arr, q: &Arr, order: Choice<Order>) -> One<'py> {
     let o = order.0;
     one_row!((p: 4, q: 4), |T| single::<T, 4>(py, &[4], |r| {
         batch::compose(&[p], o, &[q], o, r, o)
@@ -82,7 +88,7 @@ pub fn one_multiply<'py>(py: Python<'py>, p: &Arr, q: &Arr, order: OrderArg) -> 
 
 /// [`rotate`] of one quaternion and vector, both float64 or both float32.
 #[pyfunction]
-pub fn one_rotate<'py>(py: Python<'py>, q: &Arr, v: &Arr, order: OrderArg) -> One<'py> {
+pub fn one_rotate<'py>(py: Python<'py>, q: &Arr, v: &Arr, order: Choice<Order>) -> One<'py> {
     one_row!((q: 4, v: 3), |T| single::<T, 3>(py, &[3], |r| {
         batch::rotate(&[q], order.0, &[v], r)
     }))

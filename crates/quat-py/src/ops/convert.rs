@@ -6,8 +6,8 @@ use quat_core::batch::{self, Order};
 use quat_core::{EulerSeq, Real};
 
 use super::{map, map2, new_array, one_row, single, with_rows, One};
+use crate::args::{Choice, EulerSeqArg, MatrixMode};
 use crate::arrays::{by_dtype, dtype, flat_mut, read, rows, rows_mut, write, Arr, Float};
-use crate::conversion::{EulerSeqArg, MatrixMode, OrderArg};
 use crate::error::batch_err;
 use crate::par;
 
@@ -33,7 +33,7 @@ pub fn quat_to_euler(
     py: Python<'_>,
     q: &Arr,
     out: &Arr,
-    order: OrderArg,
+    order: Choice<Order>,
     seq: EulerSeqArg,
     gimbal: Option<&Arr>,
 ) -> PyResult<usize> {
@@ -48,7 +48,7 @@ pub fn euler_to_quat(
     py: Python<'_>,
     angles: &Arr,
     out: &Arr,
-    order: OrderArg,
+    order: Choice<Order>,
     seq: EulerSeqArg,
 ) -> PyResult<()> {
     let (o, s, a) = (order.0, seq.0, (angles, "angles"));
@@ -60,7 +60,7 @@ pub fn euler_to_quat(
 pub fn one_euler<'py>(
     py: Python<'py>,
     angles: &Arr,
-    order: OrderArg,
+    order: Choice<Order>,
     seq: EulerSeqArg,
 ) -> One<'py> {
     one_row!((angles: 3), |T| single::<T, 4>(py, &[4], |r| {
@@ -75,7 +75,7 @@ pub fn one_euler<'py>(
 pub fn one_as_euler<'py>(
     py: Python<'py>,
     q: &Arr,
-    order: OrderArg,
+    order: Choice<Order>,
     seq: EulerSeqArg,
 ) -> PyResult<Option<Arr<'py>>> {
     let angles = one_row!((q: 4), |T| {
@@ -147,11 +147,11 @@ pub fn matrix_to_quat(
     py: Python<'_>,
     m: &Arr,
     out: &Arr,
-    order: OrderArg,
-    mode: MatrixMode,
+    order: Choice<Order>,
+    mode: Choice<MatrixMode>,
     tol: f64,
 ) -> PyResult<(usize, i64)> {
-    by_dtype!(dtype(m, "m")?, T => matrix_to_quat_t::<T>(py, (m, out), order.0, mode, T::from_f64(tol)))
+    by_dtype!(dtype(m, "m")?, T => matrix_to_quat_t::<T>(py, (m, out), order.0, mode.0, T::from_f64(tol)))
 }
 
 /// [`matrix_to_quat`] `"checked"` of one float64 or float32 matrix, within `tols.0` (float64)
@@ -160,7 +160,7 @@ pub fn matrix_to_quat(
 pub fn one_from_matrix<'py>(
     py: Python<'py>,
     m: &Arr,
-    order: OrderArg,
+    order: Choice<Order>,
     tols: (f64, f32),
 ) -> One<'py> {
     let (t64, t32) = tols;
@@ -205,7 +205,13 @@ fn validity_t<T: Float>(
 
 /// `out[i]` = whether `q[i]` is a finite unit quaternion within `tol`; returns the invalid count.
 #[pyfunction]
-pub fn validity(py: Python<'_>, q: &Arr, out: &Arr, order: OrderArg, tol: f64) -> PyResult<usize> {
+pub fn validity(
+    py: Python<'_>,
+    q: &Arr,
+    out: &Arr,
+    order: Choice<Order>,
+    tol: f64,
+) -> PyResult<usize> {
     let mut ma = write::<bool, 1>(out, "out")?;
     let mask = flat_mut(&mut ma);
     by_dtype!(dtype(q, "q")?, T => validity_t::<T>(py, q, mask, order.0, T::from_f64(tol)))
@@ -233,7 +239,7 @@ pub fn quat_to_axis_angle(
     q: &Arr,
     axis_out: &Arr,
     angle_out: &Arr,
-    order: OrderArg,
+    order: Choice<Order>,
 ) -> PyResult<()> {
     by_dtype!(dtype(q, "q")?, T => quat_to_axis_angle_t::<T>(py, (q, axis_out, angle_out), order.0))
 }
@@ -245,7 +251,7 @@ pub fn axis_angle_to_quat(
     axis: &Arr,
     angle: &Arr,
     out: &Arr,
-    order: OrderArg,
+    order: Choice<Order>,
 ) -> PyResult<()> {
     let (o, a, t) = (order.0, (axis, "axis"), (angle, "angle"));
     by_dtype!(dtype(axis, "axis")?, T => map2::<T, 3, 1, 4>(py, a, t, out, |a, t, r| batch::axis_angle_to_quat(a, t.as_flattened(), r, o)))

@@ -5,8 +5,8 @@ use quat_core::batch::{self, Order};
 use quat_core::Real;
 
 use super::{map2, one_row, single, One};
+use crate::args::Choice;
 use crate::arrays::{by_dtype, dtype, flat, read, rows, rows_mut, write, Arr, Float};
-use crate::conversion::OrderArg;
 use crate::par;
 
 fn slerp_t<T: Float>(
@@ -41,7 +41,7 @@ pub fn slerp(
     b: &Arr,
     t: &Arr,
     out: &Arr,
-    order: OrderArg,
+    order: Choice<Order>,
 ) -> PyResult<()> {
     by_dtype!(dtype(a, "a")?, T => slerp_t::<T>(py, (a, b, t, out), order.0))
 }
@@ -49,7 +49,7 @@ pub fn slerp(
 /// [`slerp`] of one float64 or float32 pair at one fraction `t` (rounded to the pair's dtype,
 /// as in [`slerp`]).
 #[pyfunction]
-pub fn one_slerp<'py>(py: Python<'py>, a: &Arr, b: &Arr, t: f64, order: OrderArg) -> One<'py> {
+pub fn one_slerp<'py>(py: Python<'py>, a: &Arr, b: &Arr, t: f64, order: Choice<Order>) -> One<'py> {
     let o = order.0;
     one_row!((a: 4, b: 4), |T| single::<T, 4>(py, &[4], |r| {
         batch::slerp_scalar_t(&[a], o, &[b], o, T::from_f64(t), r, o)

@@ -4,11 +4,11 @@
 //! the same kernel expression, so a single row has the bits of the batch call on that row.
 
 use pyo3::prelude::*;
-use quat_core::batch;
+use quat_core::batch::{self, Order};
 
 use super::{map, one_row, single, One};
+use crate::args::Choice;
 use crate::arrays::{by_dtype, dtype, Arr};
-use crate::conversion::OrderArg;
 
 /// `fn name(x: A -> B) [, one_name [shape]] = |x, order, out| kernel;` (`B = 1`: one value per
 /// row, any output shape).
@@ -24,7 +24,7 @@ macro_rules! row_maps {
             py: Python<'_>,
             $x: &Arr,
             out: &Arr,
-            order: OrderArg,
+            order: Choice<Order>,
         ) -> PyResult<()> {
             let $o = order.0;
             let x = ($x, stringify!($x));
@@ -36,7 +36,7 @@ macro_rules! row_maps {
             pub fn $one<'py>(
                 py: Python<'py>,
                 $x: &Arr,
-                order: OrderArg,
+                order: Choice<Order>,
             ) -> One<'py> {
                 let $o = order.0;
                 one_row!(($x: $a), |T| {

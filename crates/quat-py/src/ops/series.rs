@@ -7,8 +7,8 @@ use quat_core::batch::{self, Order, ResampleMethod, UnflipState};
 use quat_core::Quat;
 
 use super::with_rows;
+use crate::args::Choice;
 use crate::arrays::{by_dtype, dtype, flat, read, Arr, Float};
-use crate::conversion::{MethodArg, OrderArg};
 use crate::par;
 
 type Arrays<'a, 'py> = (&'a Arr<'py>, &'a Arr<'py>, &'a Arr<'py>, &'a Arr<'py>);
@@ -47,8 +47,8 @@ pub fn resample(
     q: &Arr,
     new_times: &Arr,
     out: &Arr,
-    order: OrderArg,
-    method: MethodArg,
+    order: Choice<Order>,
+    method: Choice<ResampleMethod>,
 ) -> PyResult<usize> {
     let arrays = (times, q, new_times, out);
     by_dtype!(dtype(q, "q")?, T => resample_t::<T>(py, arrays, order.0, method.0))
@@ -80,7 +80,7 @@ pub fn unflip(
     py: Python<'_>,
     q: &Arr,
     out: &Arr,
-    order: OrderArg,
+    order: Choice<Order>,
     state: State,
 ) -> PyResult<(usize, State)> {
     by_dtype!(dtype(q, "q")?, T => unflip_t::<T>(py, (q, out), order.0, state))

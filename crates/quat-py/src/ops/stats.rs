@@ -5,8 +5,8 @@ use pyo3::prelude::*;
 use quat_core::batch::{self, Order};
 
 use super::map2;
+use crate::args::Choice;
 use crate::arrays::{by_dtype, dtype, flat, read, rows, rows_mut, write, Arr, Float};
-use crate::conversion::OrderArg;
 use crate::par;
 
 fn mean_t<T: Float>(
@@ -47,7 +47,7 @@ pub fn mean(
     py: Python<'_>,
     q: &Arr,
     out: &Arr,
-    order: OrderArg,
+    order: Choice<Order>,
     weights: Option<&Arr>,
 ) -> PyResult<bool> {
     by_dtype!(dtype(q, "q")?, T => mean_t::<T>(py, (q, out, weights), order.0))
@@ -55,7 +55,13 @@ pub fn mean(
 
 /// `out[i]` = the angle between the rotations `p[i]` and `q[i]`, one value per row.
 #[pyfunction]
-pub fn angle_between(py: Python<'_>, p: &Arr, q: &Arr, out: &Arr, order: OrderArg) -> PyResult<()> {
+pub fn angle_between(
+    py: Python<'_>,
+    p: &Arr,
+    q: &Arr,
+    out: &Arr,
+    order: Choice<Order>,
+) -> PyResult<()> {
     let (o, p, q) = (order.0, (p, "p"), (q, "q"));
     by_dtype!(dtype(p.0, "p")?, T => map2::<T, 4, 4, 1>(py, p, q, out, |p, q, r| batch::angle_between(p, o, q, o, r.as_flattened_mut())))
 }
