@@ -42,8 +42,9 @@
 #![cfg_attr(not(feature = "std"), no_std)]
 #![cfg_attr(docsrs, feature(doc_cfg))]
 #![deny(missing_docs)]
-// Unsafe code is allowed in two places only: the bytemuck `Pod` impls (`interop::bytemuck`) and
-// the calls into the kernels compiled for the detected instruction set (`batch::dispatch`).
+// Unsafe code is allowed in three places only: the bytemuck `Pod` impls (`interop::bytemuck`),
+// the calls into the kernels compiled for the detected instruction set (`batch::dispatch`), and
+// the FMA instruction in the code compiled for it (`vmath::VMath::fused` and its callers).
 #![deny(unsafe_code)]
 #![forbid(unsafe_op_in_unsafe_fn)]
 
@@ -64,6 +65,7 @@ mod real;
 mod rigid;
 pub mod stats;
 pub mod vec3;
+mod vmath;
 
 pub use convert::euler::{Axis, EulerSeq, EulerSeqError, Frame};
 pub use convert::matrix::{rotation_matrix_from_axis_angle, rotation_matrix_from_rotvec};

@@ -23,7 +23,7 @@ mod sealed {
 /// ```
 pub trait Real:
     sealed::Sealed
-    + crate::batch::vmath::VMath
+    + crate::vmath::VMath
     + Copy
     + Default
     + Debug

@@ -73,7 +73,7 @@ order_kernel! {
 /// transposed within 128-bit lanes (`to_soa::<T, 4>`): all whole groups for f32 on AVX2 (`avx2`:
 /// the AVX2 copy, not the AVX-512 one), else none. There LLVM's own loop runs 8 rows wide and
 /// de-interleaves the 16-byte rows with lane-crossing shuffles, slower than the baseline path
-/// (compose 3.5 against 2.6 ns per row; the 4-row groups take 2.5). f64 rows fill a 256-bit
+/// (the 4-row groups are faster than both). f64 rows fill a 256-bit
 /// register and AVX-512 permutes across lanes cheaply: their own loops are the faster.
 #[inline(always)]
 fn in_lane_rows<T: Real>(len: usize, avx2: bool) -> usize {

@@ -5,11 +5,12 @@
 //! holds a non-finite row, a norm outside the safe range or a row at gimbal lock falls back to the
 //! scalar function for that group, so every row meets the scalar bounds.
 
+use super::groups::{E2Q_LANES, EULER_GROUP};
 use super::soa::{row, to_soa, Soa};
-use super::vmath::VMath;
-use super::{kernel, same_len, BatchError, Order, LANES, MAX_GROUP_ROWS};
+use super::{kernel, same_len, BatchError, Order};
 use crate::convert::euler::{cyclic, third_axis, wrap, Axis, EulerPlan};
 use crate::exact::{sum_of_squares, two_sum};
+use crate::vmath::VMath;
 use crate::{EulerSeq, Frame, Quat, Real};
 
 /// Index of an axis in a `[w, x, y, z]` row.
@@ -20,13 +21,6 @@ const fn slot(a: Axis) -> usize {
         Axis::Z => 3,
     }
 }
-
-/// Rows per lane group of `quat_to_euler`: twice [`LANES`]. Measured on AVX2 at N = 4096 with
-/// this body: 16 rows 19.2 ns per row in f64 and 8.5 in f32, 32 rows 17.7 and 7.5; 8 and 4 rows
-/// slower, 64 no faster. (The earlier middle angle, with two accurate lengths, gained nothing
-/// from 32 rows.)
-const GROUP: usize = 2 * LANES;
-const _: () = assert!(MAX_GROUP_ROWS.is_multiple_of(GROUP));
 
 /// One lane group in component arrays (structure of arrays, so that the lane loop vectorises):
 /// the Bernardes & Viollet decomposition of `Quat::try_to_euler`, branch-free, from the permuted
@@ -46,14 +40,14 @@ const _: () = assert!(MAX_GROUP_ROWS.is_multiple_of(GROUP));
 #[inline(always)]
 fn group<T: Real, const PROPER: bool, const FMA: bool>(
     e: T,
-    abcd: &[[T; GROUP]; 4],
-    out: &mut [[T; GROUP]; 3],
-    locked: &mut [bool; GROUP],
+    abcd: &[[T; EULER_GROUP]; 4],
+    out: &mut [[T; EULER_GROUP]; 3],
+    locked: &mut [bool; EULER_GROUP],
 ) {
     // The lock test on squares: (eps/2)^2, doubled so that a row near the threshold is flagged
     // and redone by the scalar function, which decides it.
     let tol2 = T::EPSILON * T::EPSILON * T::HALF;
-    for l in 0..GROUP {
+    for l in 0..EULER_GROUP {
         let (a, b, c, d) = (abcd[0][l], abcd[1][l], abcd[2][l], abcd[3][l]);
         let (ab2, ab2_lo) = sum_of_squares::<T, FMA>(a, b);
         let (cd2, cd2_lo) = sum_of_squares::<T, FMA>(c, d);
@@ -83,10 +77,10 @@ fn group<T: Real, const PROPER: bool, const FMA: bool>(
 /// The permuted components `(a, b, c, d)` of the plan, from a lane group in component arrays:
 /// the plan's axes pick whole arrays, so the loop is plain vector arithmetic.
 #[inline(always)]
-fn permuted<T: Real>(p: &EulerPlan, s: &Soa<T, GROUP>, abcd: &mut [[T; GROUP]; 4]) {
+fn permuted<T: Real>(p: &EulerPlan, s: &Soa<T, EULER_GROUP>, abcd: &mut [[T; EULER_GROUP]; 4]) {
     let e = if p.positive { T::ONE } else { -T::ONE };
     let (w, qi, qj, qk) = (&s[0], &s[slot(p.i)], &s[slot(p.j)], &s[slot(p.k)]);
-    for l in 0..GROUP {
+    for l in 0..EULER_GROUP {
         let k = e * qk[l];
         let (a, b, c, d) = if p.proper {
             (w[l], qi[l], qj[l], k)
@@ -101,17 +95,17 @@ fn permuted<T: Real>(p: &EulerPlan, s: &Soa<T, GROUP>, abcd: &mut [[T; GROUP]; 4
 /// every group (fresh arrays per group cost three memsets of 0.75 to 1 KB, 6% of the f64 kernel's
 /// time; a call shorter than a group makes none).
 struct Scratch<T> {
-    rows: Soa<T, GROUP>,
-    abcd: [[T; GROUP]; 4],
-    angles: [[T; GROUP]; 3],
+    rows: Soa<T, EULER_GROUP>,
+    abcd: [[T; EULER_GROUP]; 4],
+    angles: [[T; EULER_GROUP]; 3],
 }
 
 impl<T: Real> Scratch<T> {
     fn new() -> Self {
         Scratch {
-            rows: [[T::ZERO; GROUP]; 4],
-            abcd: [[T::ZERO; GROUP]; 4],
-            angles: [[T::ZERO; GROUP]; 3],
+            rows: [[T::ZERO; EULER_GROUP]; 4],
+            abcd: [[T::ZERO; EULER_GROUP]; 4],
+            angles: [[T::ZERO; EULER_GROUP]; 3],
         }
     }
 }
@@ -125,12 +119,12 @@ fn fast_group<T: Real, const FMA: bool>(
     rows: &[[T; 4]],
     out: &mut [[T; 3]],
     w: &mut Scratch<T>,
-    locked: &mut [bool; GROUP],
+    locked: &mut [bool; EULER_GROUP],
 ) -> bool {
     to_soa(rows, order, &mut w.rows);
     // A plain loop: `Iterator::fold` here stayed a call, compiled without the kernel's features.
     let mut ok = true;
-    for l in 0..GROUP {
+    for l in 0..EULER_GROUP {
         ok &= in_fast_range(&row(&w.rows, l));
     }
     if !ok {
@@ -144,7 +138,7 @@ fn fast_group<T: Real, const FMA: bool>(
         group::<T, false, FMA>(e, &w.abcd, &mut w.angles, locked);
     }
     let ang = &w.angles;
-    for (l, o) in out.iter_mut().enumerate().take(GROUP) {
+    for (l, o) in out.iter_mut().enumerate().take(EULER_GROUP) {
         *o = if p.intrinsic {
             [ang[2][l], ang[1][l], ang[0][l]]
         } else {
@@ -183,11 +177,11 @@ kernel! {
         }
         let plan = EulerPlan::new(seq);
         let mut scratch = None;
-        let mut flags = [false; GROUP];
+        let mut flags = [false; EULER_GROUP];
         let mut locked = 0usize;
         let mut gimbal = gimbal;
-        for (n, (qc, oc)) in q.chunks(GROUP).zip(out.chunks_mut(GROUP)).enumerate() {
-            let fast = qc.len() == GROUP && {
+        for (n, (qc, oc)) in q.chunks(EULER_GROUP).zip(out.chunks_mut(EULER_GROUP)).enumerate() {
+            let fast = qc.len() == EULER_GROUP && {
                 let w = scratch.get_or_insert_with(Scratch::new);
                 fast_group::<T, FMA>(&plan, order, qc, oc, w, &mut flags)
             };
@@ -199,16 +193,12 @@ kernel! {
             let flags = &flags[..qc.len()];
             locked += flags.iter().filter(|&&f| f).count();
             if let Some(g) = gimbal.as_deref_mut() {
-                g[n * GROUP..n * GROUP + qc.len()].copy_from_slice(flags);
+                g[n * EULER_GROUP..n * EULER_GROUP + qc.len()].copy_from_slice(flags);
             }
         }
         Ok(locked)
     }
 }
-
-/// Rows per group of `euler_to_quat`: its f64 working arrays for 16 rows outgrow the registers
-/// (measured: 8 rows 12.7 ns per row, 16 rows 20.3 ns, AVX-512 f64).
-const E2Q_LANES: usize = 8;
 
 /// `(s, c)` of half the angles of one lane group (in intrinsic order), in f64, component arrays.
 #[inline(always)]

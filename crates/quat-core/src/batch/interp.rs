@@ -12,9 +12,10 @@
 //! so large that `t alpha` leaves the range of `v_sin_cos`) falls back to the scalar
 //! [`crate::Quat::slerp`] for that group.
 
+use super::groups::GROUP;
 use super::soa::{from_soa, row, to_soa, Soa};
-use super::vmath::madd;
-use super::{kernel, same_len, BatchError, Order, LANES};
+use super::{kernel, same_len, BatchError, Order};
+use crate::vmath::madd;
 use crate::Real;
 
 /// True when the fast body computes slerp of these inputs as the scalar path does: `|a|^2` and
@@ -64,8 +65,7 @@ pub(super) fn fast_body<T: Real, const FMA: bool>(
 /// independent iterations, so that the out-of-order core overlaps the rows' long dependency
 /// chains (square root, division, polynomials). One loop body per row, on the rows as stored,
 /// was 1.4x slower (f32, AVX2); the flip's sign, the two lengths and the half angle in one loop
-/// took 8% longer than in three, whose shorter chains let more rows overlap (N = 4096, AVX2:
-/// f64 14.2 -> 13.1 ns per row, f32 8.0 -> 7.4; baseline f64 32.7 -> 28.6). `UNIT`: every `t`
+/// took 8% longer than in three, whose shorter chains let more rows overlap. `UNIT`: every `t`
 /// is in `[0, 1]`; the angles' range then picks the polynomials ([`Trig`]).
 #[inline(always)]
 pub(super) fn slerp_group<T: Real, const FMA: bool, const UNIT: bool>(
@@ -90,8 +90,8 @@ pub(super) fn slerp_group<T: Real, const FMA: bool, const UNIT: bool>(
             np += (bc + a[c][l]) * (bc + a[c][l]);
         }
         // alpha/2 = atan(|b - a| / |b + a|) with the ratio as y / x: one square root instead
-        // of two (f64 AVX2: 12.3 -> 12.0 ns per row), and no less accurate (the band maxima
-        // within 0.2 eps of the two roots', at 100,000 cases per band).
+        // of two (faster), and no less accurate (the band maxima within 0.2 eps of the two
+        // roots', at 100,000 cases per band).
         (y[l], x[l]) = ((nm * np).sqrt(), np);
     }
     // The ratio within `TINY_RATIO` in every row (flags or-ed as integers, as in `fast_body`).
@@ -166,16 +166,14 @@ trait Trig {
 /// Any `t` (an extrapolating group): angles up to `TRIG_LIMIT`, by `v_sin_cos`.
 struct Any;
 
-/// Every `t` in `[0, 1]`: all three angles in `[0, pi/2]`, by `v_sin_small` (N = 4096, AVX2:
-/// f64 18.4 -> 15.3 ns per row, f32 9.4 -> 7.5, band maxima unchanged at 100,000 cases per band).
+/// Every `t` in `[0, 1]`: all three angles in `[0, pi/2]`, by `v_sin_small` (about half the
+/// work of `v_sin_cos`; band maxima unchanged at 100,000 cases per band).
 struct Unit;
 
 /// Every `t` in `[0, 1]` and every ratio `y / x` at most `TINY_RATIO` (1/16: rotations up to
 /// 0.25 rad apart, the steps of any smooth log): angles up to 1/8, by the Taylor polynomials
-/// `v_atan_ratio_tiny` and `v_sin_tiny`, with no reduction and one polynomial per sine.
-/// N = 4096, pairs about 0.05 rad apart: AVX2 f64 11.1 -> 7.6 ns per row, f32 6.2 -> 4.0,
-/// baseline f64 25.7 -> 14.7; resample of a smooth log f64 19.1 -> 16.5; band maxima unchanged
-/// at 100,000 cases per band.
+/// `v_atan_ratio_tiny` and `v_sin_tiny`, with no reduction and one polynomial per sine; band
+/// maxima unchanged at 100,000 cases per band.
 struct Tiny;
 
 impl Trig for Any {
@@ -202,10 +200,6 @@ impl Trig for Tiny {
         x.v_sin_tiny::<FMA>()
     }
 }
-
-/// Rows per fallback group of the slerp loops: several vectors' worth, so that the long
-/// polynomial dependency chains of independent vectors overlap.
-pub(super) const GROUP: usize = 2 * LANES;
 
 /// The `t` of each row of a slerp: one per row (a slice) or one for all.
 trait SlerpT<T>: Copy {

@@ -17,6 +17,7 @@
 mod algebra;
 mod dispatch;
 mod euler;
+mod groups;
 mod interp;
 mod matrix;
 mod mrp;
@@ -26,7 +27,6 @@ mod series;
 mod soa;
 mod stats;
 mod valid;
-pub(crate) mod vmath;
 
 pub use algebra::{
     angle, angle_between, canonical, compose, compose_one, conjugate, inverse, normalize, rotate,
@@ -37,6 +37,7 @@ pub use dispatch::force_path;
 pub(crate) use dispatch::kernel;
 pub use dispatch::{active_path, best_path, SimdPath, UnsupportedPath};
 pub use euler::{euler_to_quat, quat_to_euler};
+pub use groups::MAX_GROUP_ROWS;
 pub use interp::{slerp, slerp_scalar_t};
 pub use matrix::{matrix_to_quat, matrix_to_quat_checked, matrix_to_quat_nearest, quat_to_matrix};
 pub use mrp::{mrp_to_quat, quat_to_mrp};
@@ -47,19 +48,6 @@ pub use valid::{matrix_validity, validity};
 
 use crate::{Quat, Real};
 use core::fmt;
-
-/// Rows per lane group: kernels with a fallback decide per group of this many rows whether the
-/// branch-free path applies. 16 rows fill a 512-bit register with f32 lanes; measured against 8,
-/// it is as fast or faster for every kernel but `euler_to_quat` (which keeps 8), e.g. quat ->
-/// rotvec on AVX2 21 -> 9 ns and quat -> Euler f32 on AVX-512 14.6 -> 10.9 ns per row.
-pub(crate) const LANES: usize = 16;
-
-/// The largest lane group of any kernel, in rows; every kernel's group divides it. A caller that
-/// splits a batch only at multiples of it gives every kernel the groups of one whole call, so the
-/// bits do not depend on the split.
-pub const MAX_GROUP_ROWS: usize = interp::GROUP;
-const _: () =
-    assert!(MAX_GROUP_ROWS.is_multiple_of(LANES) && MAX_GROUP_ROWS.is_multiple_of(interp::GROUP));
 
 /// The storage order of the four components of a quaternion row.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]

@@ -7,8 +7,7 @@
 //! beyond `TRIG_LIMIT`, is redone by the scalar function.
 //!
 //! quat -> rotvec reads its rows into component arrays first ([`to_soa`]) and takes the path's
-//! FMA: read as rows of four f64, its body stayed scalar on every path (N = 4096: AVX2 10.0 ns
-//! per row, baseline 26.3; now 7.1 and 15.6; f32 AVX2 4.9 -> 3.8). quat -> axis-angle, with the
+//! FMA: read as rows of four f64, its body stayed scalar on every path. quat -> axis-angle, with the
 //! same body, gained nothing from component arrays (its f64 rows as fast on AVX2, slower on the
 //! baseline), and stays on rows.
 //!
@@ -16,7 +15,7 @@
 //! their polynomials use the crate's compile-time choice, `HW_FMA`. On two threads at a million
 //! rows they already run at the memory floor (about 0.9x a copy of the bytes they read and write).
 
-use super::interp::GROUP;
+use super::groups::GROUP;
 use super::rows::{normal_norm2, order_kernel, rows_kernel, RowKernel};
 use super::soa::{row, to_soa, Soa};
 use super::{kernel, same_len, BatchError, Order};

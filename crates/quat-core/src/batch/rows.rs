@@ -8,7 +8,8 @@
 //! inlined into each instruction-set copy of the calling kernel (a closure is compiled apart
 //! from the `target_feature` function that creates it, which measured 5x slower on AVX-512).
 
-use super::{Order, LANES};
+use super::groups::LANES;
+use super::Order;
 use crate::{Quat, Real};
 
 /// The per-row work of a compute-then-redo batch kernel on rows of `T`.

@@ -5,9 +5,10 @@
 //! differences and order matter), or `f64` in any unit ([`resample_f64_times`], for float
 //! seconds, hours or microseconds, interpolated in f64 without rounding to a grid).
 
-use super::interp::{fast_body, slerp_group, GROUP};
+use super::groups::{GROUP, LANES};
+use super::interp::{fast_body, slerp_group};
 use super::soa::{from_soa, row, Soa};
-use super::{kernel, same_len, BatchError, Order, LANES};
+use super::{kernel, same_len, BatchError, Order};
 use crate::{Quat, Real};
 
 /// How [`resample`] interpolates between the two keyframes around a query time.
@@ -119,12 +120,11 @@ const WINDOW: usize = 2 * BLOCK;
 /// queries vary, as with jittered or random times. So with `COUNT`, in blocks of [`BLOCK`]
 /// queries whose keys lie within the next [`WINDOW`] keys, each index is `j` plus the number of
 /// those keys at or before `s` (they are sorted): a fixed-length count that vectorises, with no
-/// branch. N = 1e6 keys and queries, AVX2, f64 rows: random float times 31.5 -> 23.6 ns per
-/// row, random int64 times 28.1 -> 22.3, a regular grid (whose steps the branch predictor
-/// learns) 21.5 -> 22.8. Denser keys take the walk, whose long steps make the one exit cheap,
+/// branch: faster for random times, about even for a regular grid (whose steps the branch
+/// predictor learns). Denser keys take the walk, whose long steps make the one exit cheap,
 /// and so do the last queries, within [`WINDOW`] keys of the end. `COUNT` is for the paths that
 /// compare 64-bit lanes (AVX2, NEON); on SSE2, which has no 64-bit integer compare, the count of
-/// int64 times was the slower (a grid 36 -> 48 ns per row).
+/// int64 times was the slower.
 #[inline(always)]
 fn locate<S: Time, const COUNT: bool>(
     times: &[S],

@@ -2,7 +2,7 @@
 //! of the batch kernels are plain vector operations, with one transposition on the way in and one
 //! on the way out instead of shuffles at every step.
 
-use super::interp::GROUP;
+use super::groups::GROUP;
 use super::Order;
 use crate::Real;
 

@@ -3,6 +3,7 @@
 //! the accuracy report.
 #![allow(dead_code)]
 
+pub mod batch_rows;
 pub mod hmat;
 // quat-testkit's source, through a link, so that the published crate's tests build (Cargo.toml);
 // a test that uses none of its case grid leaves that re-export unused.
