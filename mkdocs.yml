@@ -45,6 +45,8 @@ plugins:
           # stands in for it.
           paths: [python]
           options:
+            # Sphinx roles as code (linked where they resolve), doctest blocks as code.
+            extensions: [docs/hooks/rst_markup.py]
             docstring_style: numpy
             # Off because a paragraph inside a Parameters section reads as a parameter (unflip's
             # "NaN or zero rows ..."); on, they also catch parameters missing from a signature.

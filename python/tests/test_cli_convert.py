@@ -1,6 +1,5 @@
 """quatkit CLI: exact round trips, conventions, policies, bad input -- checked against scipy."""
 
-import glob
 import os
 import subprocess
 import sys
@@ -9,6 +8,7 @@ import numpy as np
 import pytest
 from scipy.spatial.transform import Rotation as Rot
 from scipy.spatial.transform import Slerp
+from ulog_samples import ULOGS
 
 import quatkit as qk
 import quatkit.io as qio
@@ -22,8 +22,6 @@ if not all(hasattr(qk, f) for f in ("from_matrix", "as_matrix", "unflip", "resam
 
 EPS = np.finfo(np.float64).eps
 SAMPLE = qio.sample_path()
-SHARED_ULOG = os.path.join(os.path.dirname(__file__), "..", "..", "..", "shared", "data", "ulog")
-ULOGS = sorted(glob.glob(os.path.join(SHARED_ULOG, "*.ulg")))
 
 
 def run(*argv):
@@ -477,7 +475,6 @@ def test_plot(tmp_path):
     assert out.stat().st_mode & 0o777 == 0o644  # the usual permissions, not mkstemp's 0600
 
 
-@pytest.mark.skipif(not ULOGS, reason="the PX4 sample ULog files are not on this machine")
 @pytest.mark.parametrize("path", ULOGS, ids=os.path.basename)
 def test_ulog_to_euler_against_scipy(path, tmp_path):
     pyulog = pytest.importorskip("pyulog")

@@ -1,15 +1,12 @@
 """quatkit.io: exact parsing and formatting, every format, bad input (over the Rust quat-io)."""
 
-import glob
 import os
 
 import numpy as np
 import pytest
+from ulog_samples import ULOGS
 
 import quatkit.io as qio
-
-SHARED_ULOG = os.path.join(os.path.dirname(__file__), "..", "..", "..", "shared", "data", "ulog")
-ULOGS = sorted(glob.glob(os.path.join(SHARED_ULOG, "*.ulg")))
 
 
 def synth(n=1000, seed=0):
@@ -216,7 +213,6 @@ def test_px4_csv(tmp_path):
     np.testing.assert_array_equal(back.q, log.q)
 
 
-@pytest.mark.skipif(not ULOGS, reason="the PX4 sample ULog files are not on this machine")
 @pytest.mark.parametrize("path", ULOGS, ids=os.path.basename)
 def test_ulog_matches_pyulog(path, tmp_path):
     pyulog = pytest.importorskip("pyulog")
@@ -239,8 +235,6 @@ def test_ulog_matches_pyulog(path, tmp_path):
 
 
 def test_ulog_bad_topic():
-    if not ULOGS:
-        pytest.skip("the PX4 sample ULog files are not on this machine")
     pytest.importorskip("pyulog")
     with pytest.raises(qio.LogFormatError, match="no topic"):
         qio.read(ULOGS[0], "ulog", topic="no_such_topic")

@@ -18,11 +18,25 @@ the third angle there; quat-core's is a few eps, so round trips stay within a fe
 ``approx_equal`` of rotations a tiny angle apart (an exact relative angle, not the angle of a
 rounded product).
 
+It follows scipy 1.18's API. Method by method, 1.18 differs from 1.17 in:
+
+* ``RigidTransform * Rotation`` and ``Rotation * RigidTransform``: the rotation is promoted to a
+  transform of zero translation (1.17 raised ``TypeError``); the shapes broadcast as for two
+  transforms.
+* ``Rotation[...]`` and ``RigidTransform[...]`` subscript in annotations (``__class_getitem__``).
+* ``approx_equal`` of two single rotations returns a numpy bool (1.17: an array of shape (1,));
+  here it is the numpy bool of 1.18.
+* ``Rotation.__getitem__`` is documented to take index arrays (1.17 took them too, as this
+  module does).
+
+Every other constructor, method, property and signature is the same in both.
+
 scipy's own test files for these classes (``test_rotation.py``, ``test_rotation_groups.py``,
-``test_rotation_spline.py``, ``test_rigid_transform.py`` of the installed scipy 1.17) run
-against this module in quatkit's test suite with only their import changed. Excluded are the five
-tests of scipy's private code: ``test_cython_backend_selection`` (which of scipy's two internal
-backends an object uses), ``test_normalize_dual_quaternion`` (a private helper of scipy's rigid
+``test_rotation_spline.py``, ``test_rigid_transform.py``) run against this module in quatkit's
+test suite with only their import changed: those of scipy 1.17 on the default Python, those of
+scipy 1.18 on Python 3.12 (scipy 1.18 needs 3.12 or newer). Excluded are the five tests of
+scipy's private code: ``test_cython_backend_selection`` (which of scipy's two internal backends
+an object uses), ``test_normalize_dual_quaternion`` (a private helper of scipy's rigid
 transforms) and ``test_angular_rate_to_rotvec_conversions``, ``test_angular_rate_nonlinear_term``
 and ``test_create_block_3_diagonal_matrix`` (private helpers of scipy's spline).
 """

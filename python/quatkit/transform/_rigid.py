@@ -9,6 +9,7 @@ quaternion -> matrix); the SE(3) maths (exponential coordinates, dual quaternion
 
 from __future__ import annotations
 
+from types import GenericAlias
 from typing import Any, Callable, Iterator, Optional, Tuple
 
 import numpy as np
@@ -101,6 +102,8 @@ class RigidTransform:
     """
 
     __slots__ = ("_matrix",)
+    # `RigidTransform[...]` in annotations, as in scipy 1.18 (no type parameter is checked).
+    __class_getitem__ = classmethod(GenericAlias)
 
     def __init__(self, matrix: Any, normalize: bool = True, copy: bool = True):
         m = qu.floats(matrix)
@@ -228,8 +231,11 @@ class RigidTransform:
 
     def __mul__(self, other: Any) -> "RigidTransform":
         """``self * other``: ``other`` applies first; ``R = R1 R2``, ``t = R1 t2 + t1``. The
-        shapes broadcast; the rotation blocks are made orthonormal again."""
-        if not isinstance(other, RigidTransform):
+        shapes broadcast; the rotation blocks are made orthonormal again. A ``Rotation`` is
+        promoted to a transform of zero translation (as in scipy 1.18)."""
+        if isinstance(other, Rotation):
+            other = RigidTransform.from_rotation(other)
+        elif not isinstance(other, RigidTransform):
             return NotImplemented
         a, b = self._matrix, other._matrix
         try:
@@ -237,6 +243,13 @@ class RigidTransform:
         except ValueError:
             raise _broadcast_error(a.shape[:-2], b.shape[:-2]) from None
         return RigidTransform._raw(_orthonormalized(np.matmul(a, b)))
+
+    def __rmul__(self, other: Any) -> "RigidTransform":
+        """``rotation * self``: the rotation, promoted to a transform of zero translation,
+        applies second (``Rotation.__mul__`` declines a transform, so Python lands here)."""
+        if isinstance(other, Rotation):
+            return RigidTransform.from_rotation(other) * self
+        return NotImplemented
 
     def __pow__(self, n: Any) -> "RigidTransform":
         """``T^n = exp(n log T)`` for any real ``n`` (one formula for integers and fractions);

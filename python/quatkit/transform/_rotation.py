@@ -11,6 +11,7 @@ angles near gimbal lock).
 from __future__ import annotations
 
 import warnings
+from types import GenericAlias
 from typing import Any, Iterator, Optional, Tuple
 
 import numpy as np
@@ -57,6 +58,8 @@ class Rotation:
     """
 
     __slots__ = ("_quat",)
+    # `Rotation[...]` in annotations, as in scipy 1.18 (no type parameter is checked).
+    __class_getitem__ = classmethod(GenericAlias)
 
     def __init__(
         self, quat: Any, normalize: bool = True, copy: bool = True, scalar_first: bool = False
