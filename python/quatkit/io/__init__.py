@@ -4,7 +4,9 @@ Formats: ``tum``, ``euroc``, ``kitti`` (+ a times file), ``px4`` (ulog2csv ``veh
 ``ulog`` (through pyulog, the optional ``quatkit[ulog]``), ``csv`` (any header, columns mapped by
 name), ``rosbag`` (ROS 1 bags, ROS 2 bags and MCAP files, decoded in Rust: :func:`read_rosbag`,
 :func:`write_rosbag`, :func:`topics`) and ``parquet`` (pyarrow, the optional ``quatkit[parquet]``:
-:func:`read_parquet`, :func:`write_parquet`).
+:func:`read_parquet`, :func:`write_parquet`). A :class:`Log` becomes an Arrow, polars or pandas
+table without copying its buffers (:meth:`Log.to_arrow`, :func:`from_arrow`, :func:`read_many`:
+:mod:`quatkit.io.frames`).
 
 Times are int64 nanoseconds end to end, parsed from their decimal text without a float round trip
 and written back as the shortest exact decimal; floats are parsed correctly rounded and written as
@@ -37,6 +39,7 @@ from .formats import (
     read,
     write,
 )
+from .frames import from_arrow, from_pandas, from_polars, read_many
 from .parquet import read_parquet, write_parquet
 
 
@@ -58,10 +61,14 @@ __all__ = [
     "collect",
     "format_time_scalar",
     "format_times",
+    "from_arrow",
+    "from_pandas",
+    "from_polars",
     "iter_chunks",
     "parse_columns",
     "parse_time_scalar",
     "read",
+    "read_many",
     "read_parquet",
     "read_rosbag",
     "sample_path",

@@ -118,9 +118,30 @@ class Log:
     p: Optional[np.ndarray] = None
     reset: Optional[np.ndarray] = None
     skipped: int = 0
+    # The conventions (``convention``, ``direction``, ``frames``, ...), as a Parquet file's
+    # metadata holds them; None: quatkit's own (Hamilton, body->world).
+    meta: Optional[dict] = None
 
     def __len__(self):
         return len(self.t)
+
+    def to_arrow(self, *, flat: bool = False, **conventions):
+        """A ``pyarrow.Table`` over this Log's buffers (:func:`quatkit.io.frames.to_arrow`)."""
+        from .frames import to_arrow
+
+        return to_arrow(self, flat=flat, **conventions)
+
+    def to_polars(self, *, flat: bool = False, **conventions):
+        """A ``polars.DataFrame`` over this Log's buffers (:func:`quatkit.io.frames.to_polars`)."""
+        from .frames import to_polars
+
+        return to_polars(self, flat=flat, **conventions)
+
+    def to_pandas(self, **conventions):
+        """A ``pandas.DataFrame`` of flat columns (:func:`quatkit.io.frames.to_pandas`)."""
+        from .frames import to_pandas
+
+        return to_pandas(self, **conventions)
 
 
 def _cat(chunks: List[Chunk], name):

@@ -23,8 +23,7 @@ import numpy as np
 
 from .. import _quatkit as _rs
 from .formats import Log, LogFormatError
-
-META_KEY = b"quatkit"
+from .frames import META_KEY, from_arrow
 
 
 def _pa():
@@ -93,24 +92,6 @@ def write_parquet(
     return len(t)
 
 
-def _to_quat(rep: str, v: np.ndarray) -> np.ndarray:
-    import quatkit as qk
-
-    kind, *flags = rep.split(":")
-    deg = "deg" in flags
-    if kind == "quat":
-        return v if not flags or flags[0] == "wxyz" else v[:, [3, 0, 1, 2]]
-    if kind == "matrix":
-        return qk.from_matrix(v.reshape(-1, 3, 3))
-    if kind == "rotvec":
-        return qk.from_rotvec(v, deg)
-    if kind == "mrp":
-        return qk.from_mrp(v)
-    if kind == "euler":
-        return qk.from_euler(v, flags[0], deg)
-    raise LogFormatError(f"a Parquet log in representation {rep!r} cannot be read back")
-
-
 def read_parquet_meta(path) -> Tuple[Log, dict]:
     """(the log as :func:`read_parquet` gives it, the conventions stored in the file)."""
     pa = _pa()
@@ -124,24 +105,16 @@ def read_parquet_meta(path) -> Tuple[Log, dict]:
     except (OSError, pa.ArrowException) as e:
         why = str(e).split(". ")[-2] if ". " in str(e) else str(e)
         raise LogFormatError(f"{path}: not a readable Parquet file ({why})") from None
-    raw = (table.schema.metadata or {}).get(META_KEY)
-    meta = json.loads(raw) if raw else {"repr": "quat:wxyz"}
-    rep = meta.get("repr", "quat:wxyz")
-    names = _rs.repr_columns(rep)
-    missing = [c for c in ["t", *names] if c not in table.column_names]
-    if missing:
-        raise LogFormatError(
-            f"{path}: no column {', '.join(missing)} (columns: {', '.join(table.column_names)})"
-        )
-    t = table.column("t").to_numpy().astype(np.int64, copy=False)
-    v = np.stack([table.column(c).to_numpy().astype(np.float64) for c in names], axis=1)
-    p = None
-    if all(c in table.column_names for c in ("px", "py", "pz")):
-        p = np.stack([table.column(c).to_numpy().astype(np.float64) for c in ("px", "py", "pz")], 1)
-    q = np.ascontiguousarray(_to_quat(rep, v), np.float64)
-    return Log(t=t, q=q, p=p), meta
+    log = from_arrow(table, where=path)
+    if log.q is None:
+        import quatkit as qk
+
+        log.q = qk.from_matrix(log.R.reshape(-1, 3, 3))
+    return log, log.meta
 
 
 def read_parquet(path) -> Log:
-    """A Parquet log: ``Log(t=int64 ns, q=(n, 4) w x y z, p=(n, 3) or None)``."""
+    """A Parquet log: ``Log(t=int64 ns, q=(n, 4) w x y z, p=(n, 3) or None)``, its conventions
+    in ``Log.meta``. Either layout of :mod:`quatkit.io.frames` reads (the flat columns this
+    module writes, or ``Log.to_arrow``'s lists)."""
     return read_parquet_meta(path)[0]
