@@ -19,6 +19,7 @@ nav:
   - Home: index.md
   - Conventions: conventions.md
   - Python API: python.md
+  - Arrays from other libraries: arrays.md
   - Dataframes: dataframes.md
   - Command line: cli.md
   - Rust API: rust.md

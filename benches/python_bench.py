@@ -347,7 +347,12 @@ def main():
       "or dtype work, the GIL kept) and returns its dtype; a list, mixed dtypes or a strided input "
       "takes the general path (a few µs). Axis-angle has no fast path.")
     text = "\n".join(lines) + "\n"
-    report.write_with_section(args.out, text, report.transform_section(report.read_text(args.out)))
+    old = report.read_text(args.out)
+    report.write_with_section(args.out, text, report.transform_section(old))
+    interop = report.transform_section(old, report.INTEROP_BEGIN, report.INTEROP_END)
+    if interop:
+        marks = (report.INTEROP_BEGIN, report.INTEROP_END)
+        report.write_with_section(args.out, report.read_text(args.out), interop, *marks)
     print(text)
 
 

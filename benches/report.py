@@ -44,23 +44,29 @@ def figure(x: Optional[float], missing: str = "n/a") -> str:
     return f"{x:.2f}"
 
 
-#: PYTHON_RESULTS.md is written by two scripts: python_bench.py writes the file, and
-#: transform_bench.py its section between these lines, which python_bench.py keeps.
+#: PYTHON_RESULTS.md is written by three scripts: python_bench.py writes the file, and
+#: transform_bench.py and interop_bench.py their sections between these lines, which
+#: python_bench.py keeps.
 TRANSFORM_BEGIN = "<!-- quatkit.transform: begin (written by benches/transform_bench.py) -->"
 TRANSFORM_END = "<!-- quatkit.transform: end -->"
+INTEROP_BEGIN = "<!-- torch tensors: begin (written by benches/interop_bench.py) -->"
+INTEROP_END = "<!-- torch tensors: end -->"
 
 
-def transform_section(text: str) -> str:
-    """The quatkit.transform section of a results file's text (with its marker lines), or ""."""
-    if TRANSFORM_BEGIN in text and TRANSFORM_END in text:
-        return text[text.index(TRANSFORM_BEGIN) : text.index(TRANSFORM_END) + len(TRANSFORM_END)]
+def transform_section(text: str, begin: str = TRANSFORM_BEGIN, end: str = TRANSFORM_END) -> str:
+    """The section of a results file's text between ``begin`` and ``end`` (with its marker
+    lines; the quatkit.transform section by default), or ""."""
+    if begin in text and end in text:
+        return text[text.index(begin) : text.index(end) + len(end)]
     return ""
 
 
-def write_with_section(path: str, text: str, section: str) -> None:
-    """Write ``text`` to ``path`` with ``section`` in place of its own transform section (at the
-    end when it has none)."""
-    old = transform_section(text)
+def write_with_section(
+    path: str, text: str, section: str, begin: str = TRANSFORM_BEGIN, end: str = TRANSFORM_END
+) -> None:
+    """Write ``text`` to ``path`` with ``section`` in place of its own section between ``begin``
+    and ``end`` (at the end when it has none)."""
+    old = transform_section(text, begin, end)
     if old:
         text = text.replace(old, section.rstrip("\n"))
     elif section:

@@ -58,6 +58,7 @@ array([90.,  0.,  0.])
 
 from __future__ import annotations
 
+from . import _xp
 from .algebra import angle, canonical, conjugate, inverse, multiply, normalize, rotate
 from .construct import identity, is_valid, random
 from .conversions import (
@@ -78,6 +79,21 @@ from .interp import UnflipState, resample, slerp, unflip
 from .representations import convert
 from .stats import angle_between, mean
 from .threads import get_num_threads, set_num_threads
+
+# Arrays of other libraries (torch, JAX, array-api-strict: anything with __dlpack__, on the CPU)
+# in, the same kind out, through DLPack views (_xp.py); numpy calls go straight through.
+(angle, canonical, conjugate, inverse, multiply, normalize, rotate, is_valid) = map(
+    _xp.kinded, (angle, canonical, conjugate, inverse, multiply, normalize, rotate, is_valid)
+)
+(as_axis_angle, as_euler, as_matrix, as_mrp, as_rotvec) = map(
+    _xp.kinded, (as_axis_angle, as_euler, as_matrix, as_mrp, as_rotvec)
+)
+(from_axis_angle, from_euler, from_matrix, from_mrp, from_rotvec) = map(
+    _xp.kinded, (from_axis_angle, from_euler, from_matrix, from_mrp, from_rotvec)
+)
+(resample, slerp, unflip, convert, angle_between, mean) = map(
+    _xp.kinded, (resample, slerp, unflip, convert, angle_between, mean)
+)
 
 
 def __getattr__(name: str):

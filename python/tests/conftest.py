@@ -1,5 +1,7 @@
 """Shared helpers: scipy as the oracle, quaternion comparisons up to sign."""
 
+import os
+
 import numpy as np
 import pytest
 from scipy.spatial.transform import Rotation
@@ -63,8 +65,15 @@ def dtype(request):
     return np.dtype(request.param)
 
 
-@pytest.fixture
-def xp():
-    """The array namespace of scipy's array-API tests (scipy_suite.py): numpy, the one
-    quatkit takes."""
-    return np
+if os.environ.get("SCIPY_ARRAY_API"):
+    # scipy's own fixture (its backends, chosen as scipy's suite chooses them, e.g.
+    # SCIPY_ARRAY_API='["array_api_strict", "torch"]', its skip marks and its checks that a
+    # result is of the test's kind), for scipy's tests run against quatkit (scipy_suite.py).
+    from scipy.conftest import xp  # noqa: F401
+else:
+
+    @pytest.fixture
+    def xp():
+        """The array namespace of scipy's array-API tests (scipy_suite.py): numpy, unless
+        SCIPY_ARRAY_API names others."""
+        return np

@@ -10,8 +10,10 @@ exception types and messages are scipy's.
 Two things around them are this project's:
 
 * scipy's array-API test machinery reads a table of scipy's own functions' capabilities;
-  ``make_xp_test_case`` and ``make_xp_pytest_marks`` are replaced by versions that add no marks,
-  and the ``xp`` fixture (``conftest.py``) is numpy, the one namespace quatkit takes.
+  ``make_xp_test_case`` and ``make_xp_pytest_marks`` read it for scipy's functions of the same
+  names. The ``xp`` fixture (``conftest.py``) is numpy, or, with ``SCIPY_ARRAY_API`` set,
+  scipy's own fixture over the backends it names (``SCIPY_ARRAY_API='["array_api_strict",
+  "torch"]'``), so the tests run on torch and array-api-strict arrays as scipy's own run does.
 * ``EXCLUDED``: the tests that test scipy's private backends or helpers rather than the public
   classes are marked skipped, each with the reason.
 """
@@ -56,15 +58,47 @@ EXCLUDED: Dict[str, Dict[str, str]] = {
         "_create_block_3_diagonal_matrix",
     },
 }
+# With SCIPY_ARRAY_API, on the other backends: the tests that check the kind of the private
+# attribute ``_quat``, where scipy keeps the caller's arrays; quatkit keeps numpy there and
+# converts at the boundary (each public result is of the caller's kind, as the other tests check).
+EXCLUDED_XP: Dict[str, Dict[str, str]] = {
+    "test_rotation.py": {
+        "test_from_mrp_single_nd_input": "checks the kind of the private attribute _quat",
+        "test_pow": "checks the kind of the private attribute _quat",
+    },
+}
+
+
+def _scipy_twins(funcs):
+    """scipy's functions of the same names as quatkit's (``Rotation.from_quat`` ...)."""
+    import scipy.spatial.transform as sst
+
+    twins = []
+    for f in funcs:
+        owner, _, name = f.__qualname__.partition(".")
+        twin = getattr(sst, owner, None)
+        twin = getattr(twin, name, None) if name else twin
+        if twin is not None:  # a private helper of scipy's has no entry in the table
+            twins.append(twin)
+    return twins
 
 
 def make_xp_test_case(*funcs, **kwargs):
-    """scipy's decorator reads scipy's capability table; quatkit has one namespace, numpy."""
-    return lambda f: f
+    """scipy's decorator over scipy's capability table: the marks scipy's own run gets for the
+    same functions (none without SCIPY_ARRAY_API, where the xp fixture is numpy)."""
+    if not os.environ.get("SCIPY_ARRAY_API"):
+        return lambda f: f
+    from scipy._lib._array_api import make_xp_test_case as scipys
+
+    return scipys(*_scipy_twins(funcs), **kwargs)
 
 
 def make_xp_pytest_marks(*funcs, **kwargs):
-    return []
+    if not os.environ.get("SCIPY_ARRAY_API"):
+        return []
+    from scipy._lib._array_api import make_xp_pytest_marks as scipys
+
+    return scipys(*_scipy_twins(funcs), **kwargs)
 
 
 def load(name: str) -> dict:
@@ -77,4 +111,10 @@ def load(name: str) -> dict:
     exec(compile(source, path, "exec"), namespace)
     for test, reason in EXCLUDED.get(name, {}).items():
         namespace[test] = pytest.mark.skip(reason=f"excluded: {reason}")(namespace[test])
+    if os.environ.get("SCIPY_ARRAY_API"):
+        for test, reason in EXCLUDED_XP.get(name, {}).items():
+            why = f"excluded on other kinds than numpy: {reason}"
+            for backend in ("array_api_strict", "torch", "jax.numpy"):
+                mark = pytest.mark.skip_xp_backends(backend, reason=why)
+                namespace[test] = mark(namespace[test])
     return {k: v for k, v in namespace.items() if not k.startswith("__")}

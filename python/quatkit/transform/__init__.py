@@ -9,7 +9,10 @@ gimbal lock) and raise the same exceptions with the same messages. Differences:
   float64 gives float64. A float32 ``Rotation`` computes in float32 with the kernels' float32
   bounds (a few float32 eps), except the mean, align_vectors and Davenport angles, which work in
   float64 and round the result.
-* Only numpy arrays: no other array-API namespaces (torch, jax, cupy).
+* Arrays of other libraries on the CPU (torch, JAX, array-api-strict: anything with
+  ``__dlpack__``) are taken as DLPack views and the results are of the input's kind, float32
+  kept, as scipy does under ``SCIPY_ARRAY_API=1`` (``quatkit._xp``); arrays on an accelerator
+  are refused, naming the device.
 
 Calls on one rotation take the compiled single-row path of each kernel (about a microsecond);
 arrays go through the batch kernels (SIMD, all cores from 65536 rows). More accurate than scipy
@@ -27,9 +30,13 @@ transforms) and ``test_angular_rate_to_rotvec_conversions``, ``test_angular_rate
 and ``test_create_block_3_diagonal_matrix`` (private helpers of scipy's spline).
 """
 
+from .._xp import kinded_class
 from ._rigid import RigidTransform
 from ._rotation import Rotation
 from ._slerp import Slerp
 from ._spline import RotationSpline
+
+for _cls in (Rotation, RigidTransform, Slerp, RotationSpline):
+    kinded_class(_cls)
 
 __all__ = ["RigidTransform", "Rotation", "RotationSpline", "Slerp"]

@@ -140,11 +140,13 @@ class Rotation:
     def from_euler(seq: str, angles: Any, degrees: bool = False) -> "Rotation":
         """From Euler angles: ``seq`` of 1 to 3 axes, lowercase extrinsic, uppercase
         intrinsic; ``angles`` of shape (..., len(seq)) (or a scalar for one axis)."""
-        a = qu.floats(angles)
         if seq in _SEQ3 and not degrees:
-            one = _rs.one_euler(a, qu.ORDER, seq)
+            # The compiled single-row call takes only a float ndarray of shape (3,) (None for
+            # anything else), so it goes first: no conversion to pay on one rotation.
+            one = _rs.one_euler(angles, qu.ORDER, seq)
             if one is not None:
                 return Rotation._raw(one)
+        a = qu.floats(angles)
         seq = _euler_seq(seq, max_len=3)
         n = len(seq)
         a = np.atleast_1d(a)
