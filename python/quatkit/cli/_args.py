@@ -202,6 +202,16 @@ def build_parser() -> argparse.ArgumentParser:
         choices=["mcap", "sqlite3"],
         help="rosbag output not ending in .bag: a ROS 2 bag folder in mcap (default) or sqlite3",
     )
+    c.add_argument(
+        "--as-tf",
+        action="store_true",
+        help="mcap output: foxglove.FrameTransform messages (default foxglove.PoseInFrame)",
+    )
+    c.add_argument(
+        "--frame-ids",
+        metavar="PARENT:CHILD",
+        help="mcap output: the frame ids of the messages (default world:body)",
+    )
     c.add_argument("--times-out", help="kitti output: the times file (default OUT with _times.txt)")
     c.add_argument(
         "--repr", default="quat", help="csv output representation (see below; default quat)"

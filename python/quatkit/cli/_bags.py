@@ -1,11 +1,12 @@
-"""Bags and Parquet in ``quatkit convert`` and ``info``: whole logs read into arrays, and
-outputs written from the pipeline's result.
+"""Bags, Parquet and Foxglove MCAP in ``quatkit convert`` and ``info``: whole logs read into
+arrays, and outputs written from the pipeline's result.
 
 Outputs: the Rust pipeline writes its result to a temporary EuRoC file (int64 ns, w x y z,
 positions, every number the shortest decimal that reads back to the same bits, so the hand-off
-is lossless), which is read back and stored as a bag or as Parquet; for a Parquet output in
-another representation a second run writes that representation as a temporary CSV (time in
-ns), read with pyarrow. The temporary files live beside the output and are removed.
+is lossless), which is read back and stored as a bag, as Parquet or as Foxglove's messages;
+for a Parquet output in another representation a second run writes that representation as a
+temporary CSV (time in ns), read with pyarrow. The temporary files live beside the output and
+are removed.
 """
 
 from __future__ import annotations
@@ -16,16 +17,19 @@ import tempfile
 from .. import _quatkit as _rs
 from ..io.bags import read_rosbag, topics, write_rosbag
 from ..io.formats import Log, read
+from ..io.foxglove import read_foxglove, write_foxglove
 from ..io.parquet import read_parquet_meta, write_parquet
 from ._common import CliError
 
-LOADED = ("rosbag", "parquet")
+LOADED = ("rosbag", "parquet", "mcap")
 
 
 def load(args, src: str):
     """(the log, the meaning options it implies) of a bag or Parquet input."""
     if src == "rosbag":
         return read_rosbag(args.input, args.topic, args.tf, args.stamp), {}
+    if src == "mcap":
+        return read_foxglove(args.input, args.topic), {}
     log, meta = read_parquet_meta(args.input)
     implied = dict(
         in_convention=meta.get("convention"),
@@ -65,6 +69,14 @@ def write_output(args, opts: dict, rep: str, run) -> dict:
         if args.dst == "rosbag":
             write_rosbag(args.output, log, storage=args.bag_storage)
             return s
+        if args.dst == "mcap":
+            parent, _, child = (args.frame_ids or "world:body").partition(":")
+            if not parent or not child:
+                raise CliError(f"--frame-ids takes PARENT:CHILD, not {args.frame_ids!r}")
+            write_foxglove(
+                args.output, log, frame_id=parent, child_frame_id=child, as_tf=args.as_tf
+            )
+            return s
         meta = dict(
             convention=opts.get("out_convention") or "hamilton",
             direction=opts.get("out_direction") or "body->world",
@@ -91,6 +103,8 @@ def at_stamps(args, fmt: str):
     """The stamps of ``--at`` in a bag or Parquet file."""
     if fmt == "rosbag":
         return read_rosbag(args.at, args.topic, args.tf, args.stamp).t
+    if fmt == "mcap":
+        return read_foxglove(args.at, args.topic).t
     return read_parquet_meta(args.at)[0].t
 
 

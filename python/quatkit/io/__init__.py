@@ -1,7 +1,9 @@
 """Reading and writing orientation logs exactly, in bounded memory (over the Rust crate quat-io).
 
 Formats: ``tum``, ``euroc``, ``kitti`` (+ a times file), ``px4`` (ulog2csv ``vehicle_attitude``),
-``ulog`` (through pyulog, the optional ``quatkit[ulog]``), ``csv`` (any header, columns mapped by
+``ulog`` (through pyulog, the optional ``quatkit[ulog]``), ``mcap`` (Foxglove's PoseInFrame and
+FrameTransform schemas, the optional ``quatkit[foxglove]``: :func:`read_foxglove`,
+:func:`write_foxglove`), ``csv`` (any header, columns mapped by
 name), ``rosbag`` (ROS 1 bags, ROS 2 bags and MCAP files, decoded in Rust: :func:`read_rosbag`,
 :func:`write_rosbag`, :func:`topics`) and ``parquet`` (pyarrow, the optional ``quatkit[parquet]``:
 :func:`read_parquet`, :func:`write_parquet`). A :class:`Log` becomes an Arrow, polars or pandas
@@ -39,6 +41,7 @@ from .formats import (
     read,
     write,
 )
+from .foxglove import read_foxglove, write_foxglove
 from .frames import from_arrow, from_pandas, from_polars, read_many
 from .parquet import read_parquet, write_parquet
 
@@ -68,12 +71,14 @@ __all__ = [
     "parse_columns",
     "parse_time_scalar",
     "read",
+    "read_foxglove",
     "read_many",
     "read_parquet",
     "read_rosbag",
     "sample_path",
     "topics",
     "write",
+    "write_foxglove",
     "write_parquet",
     "write_rosbag",
 ]

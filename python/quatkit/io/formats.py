@@ -21,7 +21,7 @@ LogFormatError = _rs.LogFormatError
 # as its value times 10**digits, an int64 count of nanoseconds.
 TIME_DIGITS = {"s": 9, "ms": 6, "us": 3, "ns": 0}
 _UNIT_OF_DIGITS = {d: u for u, d in TIME_DIGITS.items()}
-FORMATS = ("tum", "euroc", "kitti", "px4", "ulog", "csv", "rosbag", "parquet")
+FORMATS = ("tum", "euroc", "kitti", "px4", "ulog", "csv", "rosbag", "parquet", "mcap")
 
 # What each format's numbers mean (printed by the CLI).
 FORMAT_DEFAULTS: Dict[str, Dict[str, str]] = {
@@ -64,6 +64,12 @@ FORMAT_DEFAULTS: Dict[str, Dict[str, str]] = {
         "convention": "as its metadata says",
         "direction": "as its metadata says",
         "time": "t int64 ns",
+    },
+    "mcap": {
+        "order": "xyzw (foxglove.Quaternion)",
+        "convention": "hamilton",
+        "direction": "body->world (foxglove.PoseInFrame, FrameTransform child->parent)",
+        "time": "timestamp ns",
     },
 }
 
@@ -241,19 +247,23 @@ def _iter_ulog(path, topic="vehicle_attitude", instance=0, chunk_rows=1 << 20):
         )
 
 
-def iter_chunks(
-    path: str, fmt: str, *, topic="vehicle_attitude", instance=0, **opts
-) -> Iterator[Chunk]:
+def iter_chunks(path: str, fmt: str, *, topic=None, instance=0, **opts) -> Iterator[Chunk]:
     """Stream a log in chunks of bounded size (one block of about 8 MiB of text each).
 
     Options: ``times`` (KITTI), ``columns``, ``time_unit``, ``sep`` (csv), ``on_error``
     ("error" or "skip"), ``block_bytes``, ``order`` (the stored order when it is not the format's),
-    ``topic`` and ``instance`` (ULog).
+    ``topic`` and ``instance`` (ULog; ``topic`` also for ``mcap``, Foxglove's schemas: read
+    whole, one chunk).
     """
     if fmt not in FORMATS:
         raise ValueError(f"unknown format {fmt!r}; formats: {', '.join(FORMATS)}")
     if fmt == "ulog":
         return _iter_ulog(path, topic, instance)
+    if fmt == "mcap":
+        from .foxglove import read_foxglove
+
+        log = read_foxglove(path, topic)
+        return iter([Chunk(t=log.t, q=log.q, p=log.p, first_line=1)])
     return (_chunk(d) for d in _rs.io_chunks(path, fmt, read_options(**opts)))
 
 

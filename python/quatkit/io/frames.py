@@ -246,6 +246,11 @@ def _read_meta(path: str, fmt: Optional[str], **opts):
         raise ValueError(f"the format of {path} is ambiguous: give fmt")
     if fmt == "parquet":
         return read_parquet_meta(path)
+    if fmt == "mcap":
+        from .foxglove import read_foxglove
+
+        log = read_foxglove(path, opts.get("topic"))
+        return log, dict(DEFAULT_META, frames=None)
     # The readers return every format's rotation as Hamilton body->world.
     return read(path, fmt, **opts), dict(DEFAULT_META, frames=FORMAT_DEFAULTS[fmt].get("frame"))
 
