@@ -1,4 +1,4 @@
-"""``quatkit`` command line: convert, check and plot orientation logs, exactly, at any size.
+"""``quatkit`` command line: convert, check, plot and view orientation logs, exactly, at any size.
 
 Python parses the arguments and presents the results; each file is one call into the Rust
 pipeline (quat-io), which reads, converts and writes it block by block.
@@ -32,11 +32,12 @@ def main(argv: Optional[List[str]] = None) -> int:
     from .convert import convert
     from .info import info
     from .plot import plot
+    from .view import view
 
     # SIGTERM stops a conversion like Ctrl-C: the partial output is removed, not left behind.
     previous = signal.signal(signal.SIGTERM, _terminate)
     try:
-        return {"convert": convert, "info": info, "plot": plot}[args.cmd](args)
+        return {"convert": convert, "info": info, "plot": plot, "view": view}[args.cmd](args)
     except _Terminated:
         err("terminated; no output written")
         return 143

@@ -64,6 +64,13 @@ examples:
 (needs matplotlib: pip install 'quatkit[plot]')
 """
 
+EPILOG_VIEW = """\
+examples:
+  quatkit view run.tum --from tum           # opens Rerun's viewer, or writes run.rrd
+  quatkit view run.bag --topic /pose -o run.rrd --stride 50
+(needs rerun-sdk: pip install 'quatkit[rerun]')
+"""
+
 
 #: The input options of every command, after ``--from`` and ``--times``: the flag, its help,
 #: and ``add_argument``'s other keywords.
@@ -212,6 +219,12 @@ def build_parser() -> argparse.ArgumentParser:
         metavar="PARENT:CHILD",
         help="mcap output: the frame ids of the messages (default world:body)",
     )
+    c.add_argument(
+        "--stride",
+        type=int,
+        metavar="N",
+        help="rerun output: orientation axes every N rows (default: about 100 along the path)",
+    )
     c.add_argument("--times-out", help="kitti output: the times file (default OUT with _times.txt)")
     c.add_argument(
         "--repr", default="quat", help="csv output representation (see below; default quat)"
@@ -293,4 +306,14 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--euler", default="ZYX", help="Euler sequence (default ZYX: yaw, pitch, roll)")
     p.add_argument("--gap", **_GAP)
     p.add_argument("--gimbal-deg", type=float, default=0.5, help="gimbal band (degrees)")
+
+    v = _command(
+        sub,
+        "view",
+        "the trajectory in Rerun's 3D viewer (rerun-sdk), or its .rrd and how to open it",
+        EPILOG_VIEW,
+    )
+    v.add_argument("-o", "--output", help="the recording (default: the input's name with .rrd)")
+    v.add_argument("--stride", type=int, metavar="N", help="orientation axes every N rows")
+    v.add_argument("--no-viewer", action="store_true", help="write the recording only")
     return ap

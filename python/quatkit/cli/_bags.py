@@ -19,9 +19,10 @@ from ..io.bags import read_rosbag, topics, write_rosbag
 from ..io.formats import Log, read
 from ..io.foxglove import read_foxglove, write_foxglove
 from ..io.parquet import read_parquet_meta, write_parquet
+from ..io.rrd import read_rerun, write_rerun
 from ._common import CliError
 
-LOADED = ("rosbag", "parquet", "mcap")
+LOADED = ("rosbag", "parquet", "mcap", "rerun")
 
 
 def load(args, src: str):
@@ -30,6 +31,8 @@ def load(args, src: str):
         return read_rosbag(args.input, args.topic, args.tf, args.stamp), {}
     if src == "mcap":
         return read_foxglove(args.input, args.topic), {}
+    if src == "rerun":
+        return read_rerun(args.input), {}
     log, meta = read_parquet_meta(args.input)
     implied = dict(
         in_convention=meta.get("convention"),
@@ -77,6 +80,9 @@ def write_output(args, opts: dict, rep: str, run) -> dict:
                 args.output, log, frame_id=parent, child_frame_id=child, as_tf=args.as_tf
             )
             return s
+        if args.dst == "rerun":
+            write_rerun(args.output, log, stride=args.stride)
+            return s
         meta = dict(
             convention=opts.get("out_convention") or "hamilton",
             direction=opts.get("out_direction") or "body->world",
@@ -105,6 +111,8 @@ def at_stamps(args, fmt: str):
         return read_rosbag(args.at, args.topic, args.tf, args.stamp).t
     if fmt == "mcap":
         return read_foxglove(args.at, args.topic).t
+    if fmt == "rerun":
+        return read_rerun(args.at).t
     return read_parquet_meta(args.at)[0].t
 
 

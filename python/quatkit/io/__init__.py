@@ -3,7 +3,8 @@
 Formats: ``tum``, ``euroc``, ``kitti`` (+ a times file), ``px4`` (ulog2csv ``vehicle_attitude``),
 ``ulog`` (through pyulog, the optional ``quatkit[ulog]``), ``mcap`` (Foxglove's PoseInFrame and
 FrameTransform schemas, the optional ``quatkit[foxglove]``: :func:`read_foxglove`,
-:func:`write_foxglove`), ``csv`` (any header, columns mapped by
+:func:`write_foxglove`), ``rerun`` (Rerun ``.rrd`` recordings, to look at in 3D, the optional
+``quatkit[rerun]``: :func:`write_rerun`, :func:`read_rerun`), ``csv`` (any header, columns mapped by
 name), ``rosbag`` (ROS 1 bags, ROS 2 bags and MCAP files, decoded in Rust: :func:`read_rosbag`,
 :func:`write_rosbag`, :func:`topics`) and ``parquet`` (pyarrow, the optional ``quatkit[parquet]``:
 :func:`read_parquet`, :func:`write_parquet`). A :class:`Log` becomes an Arrow, polars or pandas
@@ -44,6 +45,7 @@ from .formats import (
 from .foxglove import read_foxglove, write_foxglove
 from .frames import from_arrow, from_pandas, from_polars, read_many
 from .parquet import read_parquet, write_parquet
+from .rrd import read_rerun, write_rerun
 
 
 def sample_path() -> str:
@@ -74,11 +76,13 @@ __all__ = [
     "read_foxglove",
     "read_many",
     "read_parquet",
+    "read_rerun",
     "read_rosbag",
     "sample_path",
     "topics",
     "write",
     "write_foxglove",
     "write_parquet",
+    "write_rerun",
     "write_rosbag",
 ]

@@ -21,7 +21,7 @@ LogFormatError = _rs.LogFormatError
 # as its value times 10**digits, an int64 count of nanoseconds.
 TIME_DIGITS = {"s": 9, "ms": 6, "us": 3, "ns": 0}
 _UNIT_OF_DIGITS = {d: u for u, d in TIME_DIGITS.items()}
-FORMATS = ("tum", "euroc", "kitti", "px4", "ulog", "csv", "rosbag", "parquet", "mcap")
+FORMATS = ("tum", "euroc", "kitti", "px4", "ulog", "csv", "rosbag", "parquet", "mcap", "rerun")
 
 # What each format's numbers mean (printed by the CLI).
 FORMAT_DEFAULTS: Dict[str, Dict[str, str]] = {
@@ -70,6 +70,12 @@ FORMAT_DEFAULTS: Dict[str, Dict[str, str]] = {
         "convention": "hamilton",
         "direction": "body->world (foxglove.PoseInFrame, FrameTransform child->parent)",
         "time": "timestamp ns",
+    },
+    "rerun": {
+        "order": "xyzw (Transform3D quaternion, float32)",
+        "convention": "hamilton",
+        "direction": "body->world",
+        "time": "timeline time, timestamp[ns]",
     },
 }
 
@@ -263,6 +269,11 @@ def iter_chunks(path: str, fmt: str, *, topic=None, instance=0, **opts) -> Itera
         from .foxglove import read_foxglove
 
         log = read_foxglove(path, topic)
+        return iter([Chunk(t=log.t, q=log.q, p=log.p, first_line=1)])
+    if fmt == "rerun":
+        from .rrd import read_rerun
+
+        log = read_rerun(path)
         return iter([Chunk(t=log.t, q=log.q, p=log.p, first_line=1)])
     return (_chunk(d) for d in _rs.io_chunks(path, fmt, read_options(**opts)))
 
