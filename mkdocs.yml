@@ -21,6 +21,7 @@ nav:
   - Python API: python.md
   - Arrays from other libraries: arrays.md
   - Dataframes: dataframes.md
+  - Viewing logs: viewing.md
   - Command line: cli.md
   - Rust API: rust.md
   - Accuracy: accuracy.md

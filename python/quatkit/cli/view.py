@@ -50,6 +50,9 @@ def view(args) -> int:
     if exe and not args.no_viewer:
         subprocess.Popen([exe, out], start_new_session=True)
         print(f"quatkit: wrote {out}; opened it in the Rerun viewer", file=sys.stderr)
+    elif args.no_viewer:
+        msg = f"quatkit: wrote {out} ({len(log)} rows); open it with `rerun {out}`"
+        print(msg, file=sys.stderr)
     else:
         print(
             f"quatkit: wrote {out} ({len(log)} rows); no viewer here (no display, or no `rerun`): "

@@ -65,7 +65,7 @@ def write_rerun(
     scalars: Optional[Dict[str, np.ndarray]] = None,
 ) -> int:
     """Writes ``log`` as a Rerun recording at ``path`` (see the module's text), atomically;
-    returns the rows. ``axis_length`` defaults to 2% of the path's extent (1 without
+    returns the rows. ``axis_length`` defaults to 5% of the path's extent (1 without
     positions)."""
     rr = _rr()
     import quatkit as qk
@@ -77,7 +77,7 @@ def write_rerun(
     if stride < 1:
         raise ValueError(f"stride must be at least 1, not {stride}")
     extent = float(np.ptp(p, axis=0).max()) if n else 0.0
-    length = axis_length or (0.02 * extent if extent > 0 else 1.0)
+    length = axis_length or (0.05 * extent if extent > 0 else 1.0)
     xyzw = q[:, [1, 2, 3, 0]]
     path = os.fspath(path)
     tmp = f"{path}.quatkit-tmp"
