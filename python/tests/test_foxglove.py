@@ -94,3 +94,15 @@ def test_errors_are_one_line(tmp_path, capsys):
     argv = ["convert", str(src), "--from", "euroc", "--to", "mcap", "--frame-ids", "x"]
     assert main(argv + ["-o", str(tmp_path / "o.mcap")]) == 2
     assert "--frame-ids takes PARENT:CHILD" in capsys.readouterr().err
+
+
+def test_fleet_writes_one_mcap_per_input(tmp_path):
+    logs = [_log(seed=s) for s in (5, 6)]
+    for k, log in enumerate(logs):
+        qio.write(str(tmp_path / f"{k}.csv"), "euroc", log)
+    ins = [str(tmp_path / f"{k}.csv") for k in range(2)]
+    out = tmp_path / "out"
+    argv = ["convert", *ins, "--from", "euroc", "--to", "mcap", "--out-dir", str(out), "-q"]
+    assert main(argv) == 0
+    for k, log in enumerate(logs):
+        assert np.array_equal(qio.read_foxglove(out / f"{k}.mcap").q, log.q)

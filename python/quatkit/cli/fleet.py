@@ -34,6 +34,8 @@ EXTENSIONS = {
     "csv": "csv",
     "rosbag": "bag",
     "parquet": "parquet",
+    "mcap": "mcap",
+    "rerun": "rrd",
 }
 # The options that do not change an output's bytes, left out of the run's fingerprint.
 _NOT_CONVERSION = {
