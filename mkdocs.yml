@@ -19,6 +19,9 @@ nav:
   - Home: index.md
   - Conventions: conventions.md
   - Python API: python.md
+  - Arrays from other libraries: arrays.md
+  - Dataframes: dataframes.md
+  - Viewing logs: viewing.md
   - Command line: cli.md
   - Rust API: rust.md
   - Accuracy: accuracy.md

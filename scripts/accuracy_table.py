@@ -3,6 +3,7 @@
 
 Usage: python3 scripts/accuracy_table.py   (runs the cargo command below; no other dependency)
 """
+
 import collections
 import datetime
 import platform
@@ -11,8 +12,19 @@ import subprocess
 import sys
 from pathlib import Path
 
-CMD = ["cargo", "test", "--release", "-p", "quat-core", "--test", "accuracy", "--",
-       "--nocapture", "--test-threads", "1"]
+CMD = [
+    "cargo",
+    "test",
+    "--release",
+    "-p",
+    "quat-core",
+    "--test",
+    "accuracy",
+    "--",
+    "--nocapture",
+    "--test-threads",
+    "1",
+]
 ROW = re.compile(r"ACCURACY\t([^\t]+)\t([^\t]+)\t(f32|f64)\t(\d+)\t([0-9.]+)\t([0-9.e+-]+)")
 
 

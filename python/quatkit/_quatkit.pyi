@@ -25,7 +25,9 @@ _I = NDArray[np.int64]
 _Order = Literal["wxyz", "xyzw"]
 _Method = Literal["slerp", "nlerp", "nearest"]
 _MatrixMode = Literal["checked", "nearest"]
-_LogFormat = Literal["tum", "euroc", "kitti", "px4", "ulog", "csv", "rosbag", "parquet"]
+_LogFormat = Literal[
+    "tum", "euroc", "kitti", "px4", "ulog", "csv", "rosbag", "parquet", "mcap", "rerun"
+]
 _TextFormat = Literal["tum", "euroc", "kitti", "px4", "csv"]
 _TimeUnit = Literal["s", "ms", "us", "ns"]
 _Convention = Literal["hamilton", "jpl"]

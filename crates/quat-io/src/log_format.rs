@@ -3,8 +3,8 @@
 //! the guess from a file name are made from.
 //!
 //! quat-io reads and writes the text formats ([`Format`]) and reads the bags ([`crate::bag`]);
-//! the Python layer decodes ULog (pyulog) and Parquet (pyarrow) and writes bags and Parquet, on
-//! the same facts.
+//! the Python layer decodes ULog (pyulog) and Parquet (pyarrow), reads and writes Foxglove MCAP
+//! (mcap) and Rerun recordings (rerun-sdk), and writes bags and Parquet, on the same facts.
 //!
 //! ```
 //! use quat_io::{LogFormat, Vocab};
@@ -36,6 +36,11 @@ quat_core::vocab! {
         Rosbag = "rosbag",
         /// Apache Parquet with quatkit's schema and metadata.
         Parquet = "parquet",
+        /// An MCAP file of Foxglove's well-known schemas (`foxglove.PoseInFrame`,
+        /// `foxglove.FrameTransform`), for Foxglove's 3D panel.
+        Mcap = "mcap",
+        /// A Rerun recording (`.rrd`): the path, orientation axes and scalars on a timeline.
+        Rerun = "rerun",
     }
 }
 
@@ -63,7 +68,11 @@ impl LogFormat {
             LogFormat::Kitti => Some(Format::Kitti),
             LogFormat::Px4 => Some(Format::Px4),
             LogFormat::Csv => Some(Format::Csv),
-            LogFormat::Ulog | LogFormat::Rosbag | LogFormat::Parquet => None,
+            LogFormat::Ulog
+            | LogFormat::Rosbag
+            | LogFormat::Parquet
+            | LogFormat::Mcap
+            | LogFormat::Rerun => None,
         }
     }
 
@@ -81,6 +90,8 @@ impl LogFormat {
             LogFormat::Ulog => "ulg",
             LogFormat::Rosbag => "bag",
             LogFormat::Parquet => "parquet",
+            LogFormat::Mcap => "mcap",
+            LogFormat::Rerun => "rrd",
         }
     }
 
@@ -95,6 +106,8 @@ impl LogFormat {
             Some(LogFormat::Parquet)
         } else if ends(&[".ulg"]) {
             Some(LogFormat::Ulog)
+        } else if ends(&[".rrd"]) {
+            Some(LogFormat::Rerun)
         } else if ends(&[".tum"]) {
             Some(LogFormat::Tum)
         } else {
@@ -135,6 +148,15 @@ impl LogFormat {
                 frames: None,
                 time: "t int64 ns",
             },
+            LogFormat::Mcap => Facts {
+                direction: "body->world (PoseInFrame; FrameTransform child->parent)",
+                ..hamilton("xyzw (foxglove.Quaternion)", None, "timestamp ns")
+            },
+            LogFormat::Rerun => hamilton(
+                "xyzw (Transform3D quaternion, float32)",
+                None,
+                "timeline time, timestamp[ns]",
+            ),
         }
     }
 }

@@ -1,4 +1,4 @@
-"""``quatkit`` command line: convert, check and plot orientation logs, exactly, at any size.
+"""``quatkit`` command line: convert, check, plot and view orientation logs, exactly, at any size.
 
 Python parses the arguments and presents the results; each file is one call into the Rust
 pipeline (quat-io), which reads, converts and writes it block by block.
@@ -35,6 +35,10 @@ def _command(args):
         from .info import info
 
         return info
+    if args.cmd == "view":
+        from .view import view
+
+        return view
     from .plot import plot
 
     return plot

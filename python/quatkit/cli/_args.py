@@ -60,6 +60,13 @@ examples:
 (needs matplotlib: pip install 'quatkit[plot]')
 """
 
+EPILOG_VIEW = """\
+examples:
+  quatkit view run.tum --from tum           # opens Rerun's viewer, or writes run.rrd
+  quatkit view run.bag --topic /pose -o run.rrd --stride 50
+(needs rerun-sdk: pip install 'quatkit[rerun]')
+"""
+
 
 #: The input options of every command, after ``--from`` and ``--times``: the flag, its help,
 #: and ``add_argument``'s other keywords.
@@ -221,6 +228,22 @@ def build_parser() -> argparse.ArgumentParser:
         choices=["mcap", "sqlite3"],
         help="rosbag output not ending in .bag: a ROS 2 bag folder in mcap (default) or sqlite3",
     )
+    c.add_argument(
+        "--as-tf",
+        action="store_true",
+        help="mcap output: foxglove.FrameTransform messages (default foxglove.PoseInFrame)",
+    )
+    c.add_argument(
+        "--frame-ids",
+        metavar="PARENT:CHILD",
+        help="mcap output: the frame ids of the messages (default world:body)",
+    )
+    c.add_argument(
+        "--stride",
+        type=int,
+        metavar="N",
+        help="rerun output: orientation axes every N rows (default: about 100 along the path)",
+    )
     c.add_argument("--times-out", help="kitti output: the times file (default OUT with _times.txt)")
     c.add_argument(
         "--repr", default="quat", help="csv output representation (see below; default quat)"
@@ -313,4 +336,13 @@ def build_parser() -> argparse.ArgumentParser:
         default=_rs.GIMBAL_BAND_DEG,
         help=f"gimbal band (degrees, default {_rs.GIMBAL_BAND_DEG:g})",
     )
+    v = _command(
+        sub,
+        "view",
+        "the trajectory in Rerun's 3D viewer (rerun-sdk), or its .rrd and how to open it",
+        EPILOG_VIEW,
+    )
+    v.add_argument("-o", "--output", help="the recording (default: the input's name with .rrd)")
+    v.add_argument("--stride", type=int, metavar="N", help="orientation axes every N rows")
+    v.add_argument("--no-viewer", action="store_true", help="write the recording only")
     return ap

@@ -85,9 +85,30 @@ class Log:
     p: Optional[np.ndarray] = None
     reset: Optional[np.ndarray] = None
     skipped: int = 0
+    # The conventions (``convention``, ``direction``, ``frames``, ...), as a Parquet file's
+    # metadata holds them; None: quatkit's own (Hamilton, body->world).
+    meta: Optional[dict] = None
 
     def __len__(self):
         return len(self.t)
+
+    def to_arrow(self, *, flat: bool = False, **conventions):
+        """A ``pyarrow.Table`` over this Log's buffers (:func:`quatkit.io.frames.to_arrow`)."""
+        from .frames import to_arrow
+
+        return to_arrow(self, flat=flat, **conventions)
+
+    def to_polars(self, *, flat: bool = False, **conventions):
+        """A ``polars.DataFrame`` over this Log's buffers (:func:`quatkit.io.frames.to_polars`)."""
+        from .frames import to_polars
+
+        return to_polars(self, flat=flat, **conventions)
+
+    def to_pandas(self, **conventions):
+        """A ``pandas.DataFrame`` of flat columns (:func:`quatkit.io.frames.to_pandas`)."""
+        from .frames import to_pandas
+
+        return to_pandas(self, **conventions)
 
 
 def _cat(chunks: List[Chunk], name):
@@ -187,19 +208,28 @@ def _iter_ulog(path, topic="vehicle_attitude", instance=0, chunk_rows=1 << 20):
         )
 
 
-def iter_chunks(
-    path: str, fmt: str, *, topic="vehicle_attitude", instance=0, **opts
-) -> Iterator[Chunk]:
+def iter_chunks(path: str, fmt: str, *, topic=None, instance=0, **opts) -> Iterator[Chunk]:
     """Stream a log in chunks of bounded size (one block of about 8 MiB of text each).
 
     Options: ``times`` (KITTI), ``columns``, ``time_unit``, ``sep`` (csv), ``on_error``
     ("error" or "skip"), ``block_bytes``, ``order`` (the stored order when it is not the format's),
-    ``topic`` and ``instance`` (ULog).
+    ``topic`` and ``instance`` (ULog; ``topic`` also for ``mcap``, Foxglove's schemas: read
+    whole, one chunk).
     """
     if fmt not in FORMATS:
         raise ValueError(f"unknown format {fmt!r}; formats: {', '.join(FORMATS)}")
     if fmt == "ulog":
         return _iter_ulog(path, topic, instance)
+    if fmt == "mcap":
+        from .foxglove import read_foxglove
+
+        log = read_foxglove(path, topic)
+        return iter([Chunk(t=log.t, q=log.q, p=log.p, first_line=1)])
+    if fmt == "rerun":
+        from .rrd import read_rerun
+
+        log = read_rerun(path)
+        return iter([Chunk(t=log.t, q=log.q, p=log.p, first_line=1)])
     return (_chunk(d) for d in _rs.io_chunks(path, fmt, read_options(**opts)))
 
 
