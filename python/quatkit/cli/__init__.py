@@ -29,6 +29,7 @@ def main(argv: Optional[List[str]] = None) -> int:
     if args.cmd is None:
         ap.print_help()
         return 2
+    from .compare import compare
     from .convert import convert
     from .info import info
     from .plot import plot
@@ -36,7 +37,7 @@ def main(argv: Optional[List[str]] = None) -> int:
     # SIGTERM stops a conversion like Ctrl-C: the partial output is removed, not left behind.
     previous = signal.signal(signal.SIGTERM, _terminate)
     try:
-        return {"convert": convert, "info": info, "plot": plot}[args.cmd](args)
+        return {"convert": convert, "info": info, "plot": plot, "compare": compare}[args.cmd](args)
     except _Terminated:
         err("terminated; no output written")
         return 143

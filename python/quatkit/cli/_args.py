@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 
 from ..io.formats import FORMATS, TIME_DIGITS
+from .compare import add_parser as add_compare_parser
 from .fleet import add_arguments as add_fleet_arguments
 
 CONVENTIONS = ("hamilton", "jpl")
@@ -283,4 +284,5 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--euler", default="ZYX", help="Euler sequence (default ZYX: yaw, pitch, roll)")
     p.add_argument("--gap", **_GAP)
     p.add_argument("--gimbal-deg", type=float, default=0.5, help="gimbal band (degrees)")
+    add_compare_parser(sub)
     return ap

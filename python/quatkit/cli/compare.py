@@ -1,0 +1,281 @@
+"""``quatkit compare REF EST [EST...]``: how far each estimate is from the reference.
+
+Python reads the arguments and each input (the readers of ``convert``), hands each pair to one
+Rust call (association, alignment, APE, RPE, segments) and prints the table; the outputs
+(``--json``, ``--errors``, ``--plot``) are written only when every estimate has been measured,
+each one atomically, so bad input writes nothing.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+from typing import List, Tuple
+
+import numpy as np
+
+from .. import compare as qc
+from ..io.formats import FORMATS, TIME_DIGITS, collect, iter_chunks
+from ._common import CliError, Progress, guess_format, note
+
+EPILOG = """\
+examples:
+  # evo_ape/evo_rpe's defaults side by side: nearest stamps within 10 ms, se3 alignment
+  quatkit compare groundtruth.txt estimate.txt --from tum --sync nearest
+  # several estimates, one row each; monocular: sim3
+  quatkit compare gt.tum orb.tum dso.tum --align sim3
+  # KITTI poses without stamps: by index, with the leaderboard's segment metric
+  quatkit compare 00_gt.txt 00_est.txt --from kitti --sync index --segments
+  # a ground-truth CSV against a bag topic, the clock offset found from the rotation
+  quatkit compare gt.csv run.bag --ref-from euroc --est-topic /odom --estimate-offset
+  # RPE over 1 m of path, the whole result as JSON, per-pose errors and a figure
+  quatkit compare gt.tum est.tum --delta 1 --delta-unit m --json r.json --errors e.csv \\
+      --plot r.png
+
+association (--sync): interpolate (default) takes the reference at each estimate stamp (slerp,
+linear position; not across gaps wider than --max-gap); nearest takes the closest reference
+stamp within --max-diff (evo's rule, on exact int64 ns); index pairs row i with row i.
+alignment (--align) moves the estimate onto the reference: se3 (default; Horn), sim3 (with
+scale; Umeyama), yaw (rotation about z + translation: VIO), origin (first poses), none.
+APE: per pair, the position distance (m) and rotation angle (deg) after alignment. RPE: per
+pose pair delta apart, the error of the relative motion, (Q_i^-1 Q_j)^-1 (P_i^-1 P_j).
+"""
+
+#: The input options, per side: the flag (without ``--``), its help and add_argument's keywords.
+_SIDE = (
+    ("from", "input format (default: from the extension)", dict(choices=FORMATS, dest="src")),
+    ("times", "KITTI: the times file (seconds, one per line)", {}),
+    ("topic", "rosbag: topic (default: the only one of a decoded type)", {}),
+    ("tf", "rosbag: the transform PARENT<-CHILD through the tf tree", dict(metavar="P:C")),
+    (
+        "stamp",
+        "rosbag: header.stamp (default) or the bag's receive time",
+        dict(choices=["header", "bag"]),
+    ),
+    ("columns", "csv: t=COL,w=COL,x=COL,y=COL,z=COL,px=COL,py=COL,pz=COL", {}),
+    ("time-unit", "csv: unit of the time column", dict(choices=list(TIME_DIGITS))),
+    ("sep", "csv: delimiter (default ,)", {}),
+    ("in-order", "override the format's quaternion order", dict(choices=["wxyz", "xyzw"])),
+    (
+        "in-convention",
+        "quaternion convention (default hamilton)",
+        dict(choices=["hamilton", "jpl"]),
+    ),
+    (
+        "in-direction",
+        "direction (default body->world)",
+        dict(choices=["body->world", "world->body"]),
+    ),
+    ("on-error", "a malformed line: error (default) or skip it", dict(choices=["error", "skip"])),
+    ("block-bytes", "bytes read per block (default 8 MiB)", dict(type=int, metavar="N")),
+)
+
+
+def _dest(flag: str) -> str:
+    return flag.replace("-", "_")
+
+
+def add_parser(sub) -> argparse.ArgumentParser:
+    """The ``compare`` subcommand on the ``quatkit`` parser's subparsers."""
+    c = sub.add_parser(
+        "compare",
+        help="APE, RPE and KITTI segments of estimates against a reference trajectory",
+        epilog=EPILOG,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    c.add_argument("ref", metavar="REF", help="the reference (ground truth)")
+    c.add_argument("est", metavar="EST", nargs="+", help="the estimates")
+    g = c.add_argument_group("inputs (--X for both sides, --ref-X / --est-X for one)")
+    for flag, help, kw in _SIDE:
+        dest = kw.get("dest", _dest(flag))
+        extra = {k: v for k, v in kw.items() if k != "dest"}
+        g.add_argument(f"--{flag}", dest=dest, help=help, **extra)
+        for side in ("ref", "est"):
+            g.add_argument(
+                f"--{side}-{flag}", dest=f"{side}_{dest}", help=argparse.SUPPRESS, **extra
+            )
+    a = c.add_argument_group("association")
+    a.add_argument("--sync", choices=qc.SYNCS, default="interpolate", help="default interpolate")
+    a.add_argument(
+        "--max-diff",
+        type=float,
+        default=0.01,
+        metavar="SECONDS",
+        help="nearest: the largest |dt| (default 0.01)",
+    )
+    a.add_argument(
+        "--max-gap",
+        type=float,
+        metavar="SECONDS",
+        help="interpolate: never across a wider gap of the reference",
+    )
+    a.add_argument(
+        "--offset",
+        type=float,
+        default=0.0,
+        metavar="SECONDS",
+        help="added to the estimate's stamps",
+    )
+    a.add_argument(
+        "--estimate-offset",
+        action="store_true",
+        help="find the clock offset from the angular speeds and use it",
+    )
+    al = c.add_argument_group("alignment")
+    al.add_argument("--align", choices=qc.MODELS, default="se3", help="default se3")
+    al.add_argument("--align-first", type=int, metavar="N", help="fit on the first N pairs only")
+    al.add_argument("--align-window", metavar="START:END", help="fit on the pairs START..END-1")
+    m = c.add_argument_group("metrics")
+    m.add_argument("--delta", type=float, default=1, help="RPE step (default 1)")
+    m.add_argument(
+        "--delta-unit",
+        choices=sorted(qc.DELTA_UNITS),
+        default="f",
+        help="f frames (default), m metres, deg (evo: d), rad (evo: r), s seconds",
+    )
+    m.add_argument(
+        "--delta-tol",
+        type=float,
+        default=0.1,
+        help="--all-pairs: relative tolerance of delta (default 0.1)",
+    )
+    m.add_argument(
+        "--all-pairs", action="store_true", help="RPE from every pose, not consecutive pairs"
+    )
+    m.add_argument("--segments", action="store_true", help="the KITTI segment metric (100..800 m)")
+    o = c.add_argument_group("outputs")
+    o.add_argument("--json", metavar="FILE", help="the whole result, with its options")
+    o.add_argument(
+        "--errors", metavar="FILE", help="per-pose errors with int64 stamps (.csv or .parquet)"
+    )
+    o.add_argument(
+        "--plot", metavar="FILE", help="trajectories coloured by error, errors over time"
+    )
+    o.add_argument("--quiet", "-q", action="store_true", help="no notes or progress on stderr")
+    return c
+
+
+def _side(args, side: str, name: str):
+    v = getattr(args, f"{side}_{name}")
+    return getattr(args, name) if v is None else v
+
+
+def _read(args, path: str, side: str, progress: Progress):
+    """One input as a quatkit.compare Trajectory (Hamilton, body -> world, w x y z)."""
+    s = {
+        name: _side(args, side, name)
+        for name in (_dest(f) if f != "from" else "src" for f, _, _ in _SIDE)
+    }
+    fmt = s["src"] or guess_format(path)
+    if fmt is None:
+        raise CliError(
+            f"the format of {path} is ambiguous: give --{side}-from ({'|'.join(FORMATS)})"
+        )
+    if fmt == "ulog":
+        raise CliError(f"{path}: a ULog attitude topic has no positions; compare needs poses")
+    if fmt == "rosbag":
+        from ..io.bags import read_rosbag
+
+        log = read_rosbag(path, s["topic"], s["tf"], s["stamp"] or "header")
+    elif fmt == "parquet":
+        from ..io.parquet import read_parquet
+
+        log = read_parquet(path)
+    else:
+        opts = dict(
+            times=s["times"],
+            columns=s["columns"],
+            time_unit=s["time_unit"],
+            sep=s["sep"] or ",",
+            on_error=s["on_error"] or "error",
+            block_bytes=s["block_bytes"],
+            order=s["in_order"],
+        )
+        chunks, rows = [], 0
+        for ch in iter_chunks(path, fmt, **opts):
+            chunks.append(ch)
+            rows += len(ch)
+            progress.show(f"{os.path.basename(path)}: {rows:,} rows")
+        log = collect(chunks)
+    if log.p is None:
+        raise CliError(f"{path}: the log has no positions; compare needs poses")
+    if not len(log):
+        raise CliError(f"{path}: no rows")
+    traj = qc.trajectory(log)
+    jpl, inverse = s["in_convention"] == "jpl", s["in_direction"] == "world->body"
+    if jpl or inverse:
+        import quatkit as qk
+
+        # JPL and world->body each conjugate the rotation (together they cancel); a
+        # world->body pose also holds -R^T p instead of the body's position p.
+        q = qk.conjugate(traj.q) if jpl != inverse else traj.q
+        p = -qk.rotate(q, traj.p) if inverse else traj.p
+        traj = qc.Trajectory(traj.t, np.ascontiguousarray(p), np.ascontiguousarray(q))
+    return traj
+
+
+def _window(text):
+    if text is None:
+        return None
+    try:
+        a, b = text.split(":")
+        return int(a), int(b)
+    except ValueError:
+        raise CliError(f"--align-window must be START:END (pair indices), got {text!r}") from None
+
+
+def _pairs(progress: Progress, name: str):
+    return lambda done: progress.show(f"{name}: {done:,} pairs")
+
+
+def run(args) -> Tuple[List[qc.Comparison], qc.Trajectory]:
+    """Every estimate measured against the reference (nothing written)."""
+    progress = Progress(not args.quiet)
+    try:
+        ref = _read(args, args.ref, "ref", progress)
+        results = []
+        for path in args.est:
+            est = _read(args, path, "est", progress)
+            results.append(
+                qc.compare(
+                    ref,
+                    est,
+                    sync=args.sync,
+                    max_diff=args.max_diff,
+                    max_gap=args.max_gap,
+                    offset=args.offset,
+                    estimate_offset=args.estimate_offset,
+                    align=args.align,
+                    align_first=args.align_first,
+                    align_window=_window(args.align_window),
+                    delta=args.delta,
+                    delta_unit=args.delta_unit,
+                    all_pairs=args.all_pairs,
+                    delta_tol=args.delta_tol,
+                    segments=args.segments,
+                    progress=_pairs(progress, os.path.basename(path)),
+                )
+            )
+    except ValueError as e:
+        raise CliError(_named(e, args)) from None
+    finally:
+        progress.done()
+    return results, ref
+
+
+def _named(e: ValueError, args) -> str:
+    msg = str(e)
+    return msg if len(args.est) == 1 else f"{msg} (estimates: {', '.join(args.est)})"
+
+
+def compare(args) -> int:
+    from . import compare_out as out
+
+    if args.align_first is not None and args.align_window is not None:
+        raise CliError("--align-first and --align-window: give one")
+    results, ref = run(args)
+    print(out.table(args, results))
+    written = out.write_all(args, results, ref)
+    for path in written:
+        note(args, f"quatkit: wrote {path}")
+    return 0

@@ -1,0 +1,217 @@
+"""quatkit.compare against evo's own Python API on evo's own test data.
+
+Each pair is read by evo's readers and by quatkit's, associated the same way (nearest stamp
+within the same max diff; by index for KITTI), aligned the same way (se3, or sim3 for the
+monocular keyframes) and measured: every statistic of the APE and RPE (translation in m, angle
+in deg) must equal evo's to 1e-9 relative. The stamps matched must be the same ones: evo
+compares float seconds, quatkit int64 ns, and on these files both choose the same pairs (the
+test says so when not).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+evo = pytest.importorskip("evo", reason="evo (a test dependency) needs Python 3.11+")
+
+from evo.core import metrics, sync  # noqa: E402
+from evo.core.trajectory import PosePath3D  # noqa: E402
+from evo.tools import file_interface  # noqa: E402
+
+import quatkit.io as qio  # noqa: E402
+from quatkit import compare as qc  # noqa: E402
+
+from . import evo_data  # noqa: E402
+
+STATS = ("rmse", "mean", "median", "std", "min", "max", "sse")
+REL = 1e-9
+MAX_DIFF = 0.01  # evo's default, seconds
+
+#: name: (reference, estimate, format of the reference, alignment)
+PAIRS = {
+    "fr1_xyz_rgbdslam": (
+        "freiburg1_xyz-groundtruth.txt",
+        "freiburg1_xyz-rgbdslam.txt",
+        "tum",
+        "se3",
+    ),
+    "fr1_xyz_rgbdslam_drift": (
+        "freiburg1_xyz-groundtruth.txt",
+        "freiburg1_xyz-rgbdslam_drift.txt",
+        "tum",
+        "se3",
+    ),
+    "fr1_xyz_orb_kf_mono": (
+        "freiburg1_xyz-groundtruth.txt",
+        "freiburg1_xyz-ORB_kf_mono.txt",
+        "tum",
+        "sim3",
+    ),
+    "fr2_desk_orb": ("fr2_desk_groundtruth.txt", "fr2_desk_ORB.txt", "tum", "se3"),
+    "fr2_desk_orb_kf_mono": (
+        "fr2_desk_groundtruth.txt",
+        "fr2_desk_ORB_kf_mono.txt",
+        "tum",
+        "sim3",
+    ),
+    "euroc_v102": ("V102_groundtruth.csv", "V102.txt", "euroc", "se3"),
+    "kitti00_orb": ("KITTI_00_gt.txt", "KITTI_00_ORB.txt", "kitti", "se3"),
+    "kitti00_sptam": ("KITTI_00_gt.txt", "KITTI_00_SPTAM.txt", "kitti", "se3"),
+}
+
+
+def _evo_read(path, fmt):
+    if fmt == "tum":
+        return file_interface.read_tum_trajectory_file(path)
+    if fmt == "euroc":
+        return file_interface.read_euroc_csv_trajectory(path)
+    return file_interface.read_kitti_poses_file(path)
+
+
+def _evo_pair(ref_name, est_name, fmt):
+    """evo's two trajectories, associated as ``evo_ape`` does."""
+    ref = _evo_read(evo_data.path(ref_name), fmt)
+    est = _evo_read(evo_data.path(est_name), "kitti" if fmt == "kitti" else "tum")
+    if fmt != "kitti":
+        ref, est = sync.associate_trajectories(ref, est, max_diff=MAX_DIFF)
+    return ref, est
+
+
+def _evo_metrics(ref, est, model, delta=1, unit=metrics.Unit.frames):
+    """evo's APE and RPE statistics (translation m, angle deg) after aligning a copy of est."""
+    import copy
+
+    est = copy.deepcopy(est)
+    est.align(ref, correct_scale=model == "sim3")
+    out = {}
+    for name, rel in (
+        ("translation", metrics.PoseRelation.translation_part),
+        ("rotation", metrics.PoseRelation.rotation_angle_deg),
+    ):
+        ape = metrics.APE(rel)
+        ape.process_data((ref, est))
+        out[f"ape_{name}"] = ape.get_all_statistics()
+        rpe = metrics.RPE(rel, delta=delta, delta_unit=unit, all_pairs=False)
+        rpe.process_data((ref, est))
+        out[f"rpe_{name}"] = rpe.get_all_statistics()
+    return out
+
+
+def _same_poses(traj) -> PosePath3D:
+    """evo's path with quatkit's poses (positions and unit quaternions, w x y z)."""
+    return PosePath3D(positions_xyz=traj.p, orientations_quat_wxyz=traj.q)
+
+
+def _quatkit_read(name, fmt):
+    log = qio.read(evo_data.path(name), fmt)
+    return log
+
+
+def _ours(result):
+    return {
+        "ape_translation": result.ape.translation,
+        "ape_rotation": result.ape.rotation,
+        "rpe_translation": result.rpe.translation,
+        "rpe_rotation": result.rpe.rotation,
+    }
+
+
+def _check(ours, theirs, where):
+    for metric, stats in theirs.items():
+        mine = ours[metric]
+        for s in STATS:
+            a, b = getattr(mine, s), float(stats[s])
+            assert a == pytest.approx(b, rel=REL, abs=1e-300), f"{where}: {metric} {s}"
+
+
+@pytest.mark.parametrize("name", sorted(PAIRS))
+def test_statistics_equal_evo(name):
+    ref_name, est_name, fmt, model = PAIRS[name]
+    ref = _quatkit_read(ref_name, fmt)
+    est = _quatkit_read(est_name, "kitti" if fmt == "kitti" else "tum")
+    sync_method = "index" if fmt == "kitti" else "nearest"
+    r = qc.compare(ref, est, sync=sync_method, max_diff=MAX_DIFF, align=model, delta=1)
+
+    evo_ref, evo_est = _evo_pair(ref_name, est_name, fmt)
+    assert r.association.pairs == evo_ref.num_poses
+    if fmt != "kitti":
+        # the same stamps: evo's float seconds are within a rounding of quatkit's exact ones
+        np.testing.assert_allclose(r.association.est_t / 1e9, evo_est.timestamps, rtol=0, atol=1e-6)
+        np.testing.assert_allclose(r.association.ref_t / 1e9, evo_ref.timestamps, rtol=0, atol=1e-6)
+    if fmt == "kitti":
+        # evo keeps KITTI's matrices as they are written (rounded, not quite orthonormal); its
+        # rotation errors are then those of the matrices. Given quatkit's poses it must agree.
+        evo_ref, evo_est = _same_poses(r.association.ref), _same_poses(r.association.est)
+    _check(_ours(r), _evo_metrics(evo_ref, evo_est, model), name)
+
+
+@pytest.mark.parametrize("name", ["fr2_desk_orb", "euroc_v102"])
+@pytest.mark.parametrize("delta, unit", [(10, "f"), (0.5, "m"), (5.0, "deg")])
+def test_rpe_deltas_equal_evo(name, delta, unit):
+    ref_name, est_name, fmt, model = PAIRS[name]
+    ref, est = _quatkit_read(ref_name, fmt), _quatkit_read(est_name, "tum")
+    r = qc.compare(
+        ref, est, sync="nearest", max_diff=MAX_DIFF, align=model, delta=delta, delta_unit=unit
+    )
+    evo_unit = {"f": metrics.Unit.frames, "m": metrics.Unit.meters, "deg": metrics.Unit.degrees}
+    evo_ref, evo_est = _evo_pair(ref_name, est_name, fmt)
+    theirs = _evo_metrics(evo_ref, evo_est, model, delta, evo_unit[unit])
+    _check(_ours(r), {k: v for k, v in theirs.items() if k.startswith("rpe")}, name)
+
+
+@pytest.mark.parametrize("name", ["fr1_xyz_rgbdslam", "fr2_desk_orb_kf_mono"])
+def test_alignment_equals_evo(name):
+    ref_name, est_name, fmt, model = PAIRS[name]
+    ref, est = _quatkit_read(ref_name, fmt), _quatkit_read(est_name, "tum")
+    a = qc.compare(ref, est, sync="nearest", max_diff=MAX_DIFF, align=model).alignment
+    evo_ref, evo_est = _evo_pair(ref_name, est_name, fmt)
+    r, t, s = evo_est.align(evo_ref, correct_scale=model == "sim3")
+    m = a.transform.as_matrix()
+    np.testing.assert_allclose(m[:3, :3], r, rtol=0, atol=1e-9)
+    np.testing.assert_allclose(m[:3, 3], t, rtol=1e-9, atol=1e-9)
+    assert a.scale == pytest.approx(s, rel=REL)
+
+
+def test_align_first_n_equals_evo_n_to_align():
+    ref_name, est_name, fmt, model = PAIRS["fr2_desk_orb"]
+    ref, est = _quatkit_read(ref_name, fmt), _quatkit_read(est_name, "tum")
+    r = qc.compare(ref, est, sync="nearest", max_diff=MAX_DIFF, align="se3", align_first=200)
+    evo_ref, evo_est = _evo_pair(ref_name, est_name, fmt)
+    rot, t, _ = evo_est.align(evo_ref, n=200)
+    m = r.alignment.transform.as_matrix()
+    np.testing.assert_allclose(m[:3, :3], rot, rtol=0, atol=1e-9)
+    ape = metrics.APE(metrics.PoseRelation.translation_part)
+    ape.process_data((evo_ref, evo_est))
+    assert r.ape.translation.rmse == pytest.approx(ape.get_statistic(metrics.StatisticsType.rmse))
+
+
+def test_origin_alignment_equals_evo():
+    ref_name, est_name, fmt, _ = PAIRS["fr1_xyz_rgbdslam"]
+    ref, est = _quatkit_read(ref_name, fmt), _quatkit_read(est_name, "tum")
+    r = qc.compare(ref, est, sync="nearest", max_diff=MAX_DIFF, align="origin")
+    evo_ref, evo_est = _evo_pair(ref_name, est_name, fmt)
+    m = evo_est.align_origin(evo_ref)
+    np.testing.assert_allclose(r.alignment.transform.as_matrix(), m, rtol=0, atol=1e-9)
+    ape = metrics.APE(metrics.PoseRelation.translation_part)
+    ape.process_data((evo_ref, evo_est))
+    assert r.ape.translation.rmse == pytest.approx(
+        ape.get_statistic(metrics.StatisticsType.rmse), rel=REL
+    )
+
+
+def test_kitti_matrices_as_evo_reads_them_differ_only_by_their_rounding():
+    """evo's rotation errors from KITTI's rounded matrices, against quatkit's from unit
+    quaternions: the difference is the matrices' distance from a rotation (their 9 digits)."""
+    ref_name, est_name, fmt, model = PAIRS["kitti00_orb"]
+    ref, est = _quatkit_read(ref_name, fmt), _quatkit_read(est_name, "kitti")
+    r = qc.compare(ref, est, sync="index", align=model)
+    theirs = _evo_metrics(*_evo_pair(ref_name, est_name, fmt), model)
+    assert r.ape.translation.rmse == pytest.approx(theirs["ape_translation"]["rmse"], rel=REL)
+    off = [m for m in evo_data_matrices(est_name) if abs(np.linalg.det(m) - 1) > 0]
+    assert off, "the KITTI estimate's matrices are not exactly rotations"
+    assert r.ape.rotation.rmse == pytest.approx(theirs["ape_rotation"]["rmse"], rel=1e-5)
+
+
+def evo_data_matrices(name):
+    return [p[:3, :3] for p in file_interface.read_kitti_poses_file(evo_data.path(name)).poses_se3]
