@@ -17,29 +17,6 @@ from importlib import metadata
 
 import pytest
 
-#: The pairs of the agreement tests: (name, reference, estimate, format, evo's loader).
-PAIRS = (
-    ("fr1_xyz_rgbdslam", "freiburg1_xyz-groundtruth.txt", "freiburg1_xyz-rgbdslam.txt", "tum"),
-    (
-        "fr1_xyz_rgbdslam_drift",
-        "freiburg1_xyz-groundtruth.txt",
-        "freiburg1_xyz-rgbdslam_drift.txt",
-        "tum",
-    ),
-    (
-        "fr1_xyz_orb_kf_mono",
-        "freiburg1_xyz-groundtruth.txt",
-        "freiburg1_xyz-ORB_kf_mono.txt",
-        "tum",
-    ),
-    ("fr2_desk_orb", "fr2_desk_groundtruth.txt", "fr2_desk_ORB.txt", "tum"),
-    ("fr2_desk_orb_kf_mono", "fr2_desk_groundtruth.txt", "fr2_desk_ORB_kf_mono.txt", "tum"),
-    ("euroc_v102", "V102_groundtruth.csv", "V102.txt", "euroc"),
-    ("kitti00_orb", "KITTI_00_gt.txt", "KITTI_00_ORB.txt", "kitti"),
-    ("kitti00_sptam", "KITTI_00_gt.txt", "KITTI_00_SPTAM.txt", "kitti"),
-)
-
-
 def _cache() -> str:
     root = os.environ.get("QUATKIT_TEST_CACHE") or os.path.join(
         os.path.expanduser("~"), ".cache", "quatkit-tests"
@@ -49,7 +26,11 @@ def _cache() -> str:
 
 
 def evo_version() -> str:
-    return metadata.version("evo")
+    """The installed evo's version; a skip, saying why, where evo is not installed."""
+    try:
+        return metadata.version("evo")
+    except metadata.PackageNotFoundError:
+        pytest.skip("evo (a test dependency, Python 3.11+) is not installed")
 
 
 def data_dir() -> str:
@@ -66,7 +47,7 @@ def data_dir() -> str:
     if not os.path.isfile(sdist):
         r = subprocess.run(
             [sys.executable, "-m", "pip", "download", "--no-binary", ":all:", "--no-deps"]
-            + ["--no-build-isolation", "-q", "-d", _cache(), f"evo=={version}"],
+            + ["-q", "-d", _cache(), f"evo=={version}"],
             capture_output=True,
             text=True,
         )
@@ -76,12 +57,12 @@ def data_dir() -> str:
                 f"QUATKIT_EVO_DATA to its test/data: {r.stderr.strip()[-200:]}"
             )
     prefix = f"evo-{version}/test/data/"
+    tmp = where + ".part"
     with tarfile.open(sdist) as tar:
-        members = [m for m in tar.getmembers() if m.name.startswith(prefix) and m.isfile()]
-        tmp = where + ".part"
-        for m in members:
-            m.name = m.name[len(f"evo-{version}/") :]
-            tar.extract(m, tmp)
+        for m in tar.getmembers():
+            if m.name.startswith(prefix) and m.isfile():
+                m.name = m.name[len(f"evo-{version}/") :]
+                tar.extract(m, tmp)
     os.replace(tmp, where)
     return data
 

@@ -22,7 +22,7 @@ from evo.tools import file_interface  # noqa: E402
 import quatkit.io as qio  # noqa: E402
 from quatkit import compare as qc  # noqa: E402
 
-from . import evo_data  # noqa: E402
+import evo_data  # noqa: E402
 
 STATS = ("rmse", "mean", "median", "std", "min", "max", "sse")
 REL = 1e-9
