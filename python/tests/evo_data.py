@@ -17,6 +17,7 @@ from importlib import metadata
 
 import pytest
 
+
 def _cache() -> str:
     root = os.environ.get("QUATKIT_TEST_CACHE") or os.path.join(
         os.path.expanduser("~"), ".cache", "quatkit-tests"

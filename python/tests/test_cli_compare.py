@@ -7,6 +7,8 @@ import csv
 import json
 import os
 
+import evo_data
+import kitti_devkit
 import numpy as np
 import pytest
 from scipy.spatial.transform import Rotation as Rot
@@ -15,8 +17,6 @@ import quatkit as qk
 import quatkit.io as qio
 from quatkit import compare as qc
 from quatkit.cli import main
-import evo_data
-import kitti_devkit
 
 T0 = 1_305_031_102_175_304_000
 
@@ -54,7 +54,9 @@ def write(path, t, p, q):
 def pair(tmp_path):
     t, p, q = walk()
     ref = write(tmp_path / "ref.tum", t, p, q)
-    est = write(tmp_path / "est.tum", *moved(t, p, q, [0.1, -0.2, 0.7], [1.0, 2.0, -0.5], noise=0.01))
+    est = write(
+        tmp_path / "est.tum", *moved(t, p, q, [0.1, -0.2, 0.7], [1.0, 2.0, -0.5], noise=0.01)
+    )
     return ref, est
 
 
@@ -111,7 +113,9 @@ def test_errors_csv_has_exact_stamps(pair, tmp_path, capsys):
     t = np.array([int(r["t_ns"]) for r in rows], dtype=np.int64)
     np.testing.assert_array_equal(t, walk()[0])
     js = qc.compare(qio.read(ref, "tum"), qio.read(est, "tum"), sync="nearest")
-    np.testing.assert_array_equal([float(r["ape_translation_m"]) for r in rows], js.ape.translation_errors)
+    np.testing.assert_array_equal(
+        [float(r["ape_translation_m"]) for r in rows], js.ape.translation_errors
+    )
 
 
 def test_errors_parquet(pair, tmp_path):
@@ -141,7 +145,14 @@ def test_per_side_formats(pair, tmp_path, capsys):
 
 
 def outputs(tmp_path):
-    return ["--json", tmp_path / "o.json", "--errors", tmp_path / "o.csv", "--plot", tmp_path / "o.png"]
+    return [
+        "--json",
+        tmp_path / "o.json",
+        "--errors",
+        tmp_path / "o.csv",
+        "--plot",
+        tmp_path / "o.png",
+    ]
 
 
 def nothing_written(tmp_path):
@@ -200,12 +211,13 @@ def test_ulog_has_no_positions(pair, capsys):
     assert "positions" in e
 
 
-# ---- KITTI segments against the devkit ----------------------------------------------------------
+# ---- KITTI segments against the devkit -------------------------------------------------------
 
 
 def test_kitti_segments_equal_the_devkit():
-    gt = qio.read(evo_data.path("KITTI_00_gt.txt"), "kitti")
-    orb = qio.read(evo_data.path("KITTI_00_ORB.txt"), "kitti")
+    times = evo_data.path("KITTI_00_gt_times.txt")
+    gt = qio.read(evo_data.path("KITTI_00_gt.txt"), "kitti", times=times)
+    orb = qio.read(evo_data.path("KITTI_00_ORB.txt"), "kitti", times=times)
     ours = qc.compare(gt, orb, sync="index", align="none", segments=True).segments
     R = lambda log: np.asarray(log.R).reshape(-1, 3, 3)  # noqa: E731
     ref_poses = kitti_devkit.poses(gt.p, qk.as_matrix(qc.trajectory(gt).q))
@@ -230,11 +242,13 @@ def test_kitti_segments_equal_the_devkit():
 
 def test_kitti_cli_segments(capsys):
     gt, orb = evo_data.path("KITTI_00_gt.txt"), evo_data.path("KITTI_00_ORB.txt")
-    assert run("compare", gt, orb, "--from", "kitti", "--sync", "index", "--segments", "-q") == 0
+    times = evo_data.path("KITTI_00_gt_times.txt")
+    argv = ["--from", "kitti", "--times", times, "--sync", "index", "--segments", "-q"]
+    assert run("compare", gt, orb, *argv) == 0
     assert "KITTI segments" in capsys.readouterr().out
 
 
-# ---- the clock offset -----------------------------------------------------------------------------
+# ---- the clock offset ------------------------------------------------------------------------
 
 
 def test_offset_estimate_recovers_a_known_shift_of_a_real_log():

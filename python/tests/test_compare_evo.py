@@ -3,9 +3,11 @@
 Each pair is read by evo's readers and by quatkit's, associated the same way (nearest stamp
 within the same max diff; by index for KITTI), aligned the same way (se3, or sim3 for the
 monocular keyframes) and measured: every statistic of the APE and RPE (translation in m, angle
-in deg) must equal evo's to 1e-9 relative. The stamps matched must be the same ones: evo
-compares float seconds, quatkit int64 ns, and on these files both choose the same pairs (the
-test says so when not).
+in deg) must equal evo's to 1e-9 relative. The pairs are evo's but at one stamp of fr2/desk
+that lies exactly halfway between two reference stamps: evo's rule takes the earlier one, which
+quatkit does on exact int64 ns, while evo's float seconds round one side shorter and take the
+later one; the statistics are then compared on quatkit's pairs of evo's own poses. KITTI's
+matrices are compared as quatkit's rotations (see the last test for evo's reading of them).
 """
 
 from __future__ import annotations
@@ -15,14 +17,13 @@ import pytest
 
 evo = pytest.importorskip("evo", reason="evo (a test dependency) needs Python 3.11+")
 
+import evo_data  # noqa: E402
 from evo.core import metrics, sync  # noqa: E402
 from evo.core.trajectory import PosePath3D  # noqa: E402
 from evo.tools import file_interface  # noqa: E402
 
 import quatkit.io as qio  # noqa: E402
 from quatkit import compare as qc  # noqa: E402
-
-import evo_data  # noqa: E402
 
 STATS = ("rmse", "mean", "median", "std", "min", "max", "sse")
 REL = 1e-9
@@ -69,13 +70,34 @@ def _evo_read(path, fmt):
     return file_interface.read_kitti_poses_file(path)
 
 
+def _evo_full(ref_name, est_name, fmt):
+    """evo's two trajectories as its readers give them."""
+    ref = _evo_read(evo_data.path(ref_name), fmt)
+    return ref, _evo_read(evo_data.path(est_name), "kitti" if fmt == "kitti" else "tum")
+
+
 def _evo_pair(ref_name, est_name, fmt):
     """evo's two trajectories, associated as ``evo_ape`` does."""
-    ref = _evo_read(evo_data.path(ref_name), fmt)
-    est = _evo_read(evo_data.path(est_name), "kitti" if fmt == "kitti" else "tum")
+    ref, est = _evo_full(ref_name, est_name, fmt)
     if fmt != "kitti":
         ref, est = sync.associate_trajectories(ref, est, max_diff=MAX_DIFF)
     return ref, est
+
+
+def _evo_same_pairs(ref_name, est_name, fmt, association):
+    """evo's own poses (its readers') reduced to quatkit's pairs."""
+    ref, est = _evo_full(ref_name, est_name, fmt)
+    ref.reduce_to_ids(association.ref_index)
+    est.reduce_to_ids(association.est_index)
+    return ref, est
+
+
+def _exact_ties(association, ref_t):
+    """The pairs whose estimate stamp lies exactly halfway between two reference stamps."""
+    k = association.ref_index
+    d = association.est_t - ref_t[k]
+    after = np.minimum(k + 1, len(ref_t) - 1)
+    return (d > 0) & (ref_t[after] - association.est_t == d)
 
 
 def _evo_metrics(ref, est, model, delta=1, unit=metrics.Unit.frames):
@@ -104,8 +126,9 @@ def _same_poses(traj) -> PosePath3D:
 
 
 def _quatkit_read(name, fmt):
-    log = qio.read(evo_data.path(name), fmt)
-    return log
+    """quatkit's reading; KITTI poses take the ground truth's times file (the same rows)."""
+    times = evo_data.path("KITTI_00_gt_times.txt") if fmt == "kitti" else None
+    return qio.read(evo_data.path(name), fmt, times=times)
 
 
 def _ours(result):
@@ -132,17 +155,24 @@ def test_statistics_equal_evo(name):
     est = _quatkit_read(est_name, "kitti" if fmt == "kitti" else "tum")
     sync_method = "index" if fmt == "kitti" else "nearest"
     r = qc.compare(ref, est, sync=sync_method, max_diff=MAX_DIFF, align=model, delta=1)
+    a = r.association
 
     evo_ref, evo_est = _evo_pair(ref_name, est_name, fmt)
-    assert r.association.pairs == evo_ref.num_poses
+    assert a.pairs == evo_ref.num_poses
     if fmt != "kitti":
-        # the same stamps: evo's float seconds are within a rounding of quatkit's exact ones
-        np.testing.assert_allclose(r.association.est_t / 1e9, evo_est.timestamps, rtol=0, atol=1e-6)
-        np.testing.assert_allclose(r.association.ref_t / 1e9, evo_ref.timestamps, rtol=0, atol=1e-6)
-    if fmt == "kitti":
+        # The same pairs, but where the estimate's stamp is exactly halfway between two
+        # reference stamps: there evo's rule takes the earlier one, which quatkit does on the
+        # exact stamps, while evo's float seconds round one side shorter. fr2/desk has one.
+        np.testing.assert_allclose(a.est_t / 1e9, evo_est.timestamps, rtol=0, atol=1e-6)
+        other = np.abs(a.ref_t / 1e9 - evo_ref.timestamps) > 1e-6
+        ties = _exact_ties(a, ref.t)
+        assert np.array_equal(other, other & ties), f"{name}: pairs other than ties differ"
+        assert other.sum() == (1 if name.startswith("fr2_desk") else 0)
+        evo_ref, evo_est = _evo_same_pairs(ref_name, est_name, fmt, a)
+    else:
         # evo keeps KITTI's matrices as they are written (rounded, not quite orthonormal); its
         # rotation errors are then those of the matrices. Given quatkit's poses it must agree.
-        evo_ref, evo_est = _same_poses(r.association.ref), _same_poses(r.association.est)
+        evo_ref, evo_est = _same_poses(a.ref), _same_poses(a.est)
     _check(_ours(r), _evo_metrics(evo_ref, evo_est, model), name)
 
 
@@ -155,7 +185,7 @@ def test_rpe_deltas_equal_evo(name, delta, unit):
         ref, est, sync="nearest", max_diff=MAX_DIFF, align=model, delta=delta, delta_unit=unit
     )
     evo_unit = {"f": metrics.Unit.frames, "m": metrics.Unit.meters, "deg": metrics.Unit.degrees}
-    evo_ref, evo_est = _evo_pair(ref_name, est_name, fmt)
+    evo_ref, evo_est = _evo_same_pairs(ref_name, est_name, fmt, r.association)
     theirs = _evo_metrics(evo_ref, evo_est, model, delta, evo_unit[unit])
     _check(_ours(r), {k: v for k, v in theirs.items() if k.startswith("rpe")}, name)
 
@@ -164,8 +194,9 @@ def test_rpe_deltas_equal_evo(name, delta, unit):
 def test_alignment_equals_evo(name):
     ref_name, est_name, fmt, model = PAIRS[name]
     ref, est = _quatkit_read(ref_name, fmt), _quatkit_read(est_name, "tum")
-    a = qc.compare(ref, est, sync="nearest", max_diff=MAX_DIFF, align=model).alignment
-    evo_ref, evo_est = _evo_pair(ref_name, est_name, fmt)
+    c = qc.compare(ref, est, sync="nearest", max_diff=MAX_DIFF, align=model)
+    a = c.alignment
+    evo_ref, evo_est = _evo_same_pairs(ref_name, est_name, fmt, c.association)
     r, t, s = evo_est.align(evo_ref, correct_scale=model == "sim3")
     m = a.transform.as_matrix()
     np.testing.assert_allclose(m[:3, :3], r, rtol=0, atol=1e-9)
@@ -177,20 +208,22 @@ def test_align_first_n_equals_evo_n_to_align():
     ref_name, est_name, fmt, model = PAIRS["fr2_desk_orb"]
     ref, est = _quatkit_read(ref_name, fmt), _quatkit_read(est_name, "tum")
     r = qc.compare(ref, est, sync="nearest", max_diff=MAX_DIFF, align="se3", align_first=200)
-    evo_ref, evo_est = _evo_pair(ref_name, est_name, fmt)
+    evo_ref, evo_est = _evo_same_pairs(ref_name, est_name, fmt, r.association)
     rot, t, _ = evo_est.align(evo_ref, n=200)
     m = r.alignment.transform.as_matrix()
     np.testing.assert_allclose(m[:3, :3], rot, rtol=0, atol=1e-9)
     ape = metrics.APE(metrics.PoseRelation.translation_part)
     ape.process_data((evo_ref, evo_est))
-    assert r.ape.translation.rmse == pytest.approx(ape.get_statistic(metrics.StatisticsType.rmse))
+    assert r.ape.translation.rmse == pytest.approx(
+        ape.get_statistic(metrics.StatisticsType.rmse), rel=REL
+    )
 
 
 def test_origin_alignment_equals_evo():
     ref_name, est_name, fmt, _ = PAIRS["fr1_xyz_rgbdslam"]
     ref, est = _quatkit_read(ref_name, fmt), _quatkit_read(est_name, "tum")
     r = qc.compare(ref, est, sync="nearest", max_diff=MAX_DIFF, align="origin")
-    evo_ref, evo_est = _evo_pair(ref_name, est_name, fmt)
+    evo_ref, evo_est = _evo_same_pairs(ref_name, est_name, fmt, r.association)
     m = evo_est.align_origin(evo_ref)
     np.testing.assert_allclose(r.alignment.transform.as_matrix(), m, rtol=0, atol=1e-9)
     ape = metrics.APE(metrics.PoseRelation.translation_part)
@@ -200,18 +233,20 @@ def test_origin_alignment_equals_evo():
     )
 
 
-def test_kitti_matrices_as_evo_reads_them_differ_only_by_their_rounding():
-    """evo's rotation errors from KITTI's rounded matrices, against quatkit's from unit
-    quaternions: the difference is the matrices' distance from a rotation (their 9 digits)."""
+def test_kitti_as_evo_reads_it_differs_only_by_the_matrices_rounding():
+    """evo on KITTI's files as written: its poses are the rounded matrices, not quite
+    orthonormal (|R^T R - I| up to about 1e-7), and its RPE inverts them by transposing, so its
+    RPE translation differs from quatkit's (on rotations) by that much; the rest agrees."""
     ref_name, est_name, fmt, model = PAIRS["kitti00_orb"]
-    ref, est = _quatkit_read(ref_name, fmt), _quatkit_read(est_name, "kitti")
+    ref, est = _quatkit_read(ref_name, fmt), _quatkit_read(est_name, fmt)
     r = qc.compare(ref, est, sync="index", align=model)
     theirs = _evo_metrics(*_evo_pair(ref_name, est_name, fmt), model)
-    assert r.ape.translation.rmse == pytest.approx(theirs["ape_translation"]["rmse"], rel=REL)
-    off = [m for m in evo_data_matrices(est_name) if abs(np.linalg.det(m) - 1) > 0]
-    assert off, "the KITTI estimate's matrices are not exactly rotations"
-    assert r.ape.rotation.rmse == pytest.approx(theirs["ape_rotation"]["rmse"], rel=1e-5)
-
-
-def evo_data_matrices(name):
-    return [p[:3, :3] for p in file_interface.read_kitti_poses_file(evo_data.path(name)).poses_se3]
+    ours = _ours(r)
+    for metric in ("ape_translation", "ape_rotation", "rpe_rotation"):
+        assert ours[metric].rmse == pytest.approx(theirs[metric]["rmse"], rel=REL), metric
+    assert ours["rpe_translation"].rmse == pytest.approx(
+        theirs["rpe_translation"]["rmse"], rel=1e-6
+    )
+    m = np.array([p[:3, :3] for p in _evo_full(ref_name, est_name, fmt)[1].poses_se3])
+    off = np.abs(np.einsum("nji,njk->nik", m, m) - np.eye(3)).max()
+    assert 1e-8 < off < 1e-6
