@@ -52,6 +52,7 @@ compile_error!(
     "quat-core needs its math functions from `std` or `libm`: enable one of those features"
 );
 
+pub mod align;
 pub mod batch;
 mod convert;
 mod eigen;

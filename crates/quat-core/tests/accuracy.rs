@@ -6,6 +6,8 @@ mod common;
 
 #[path = "accuracy/algebra.rs"]
 mod algebra;
+#[path = "accuracy/align.rs"]
+mod align;
 #[path = "accuracy/euler.rs"]
 mod euler;
 #[path = "accuracy/interp.rs"]
