@@ -34,6 +34,15 @@ __all__ = [
     "angle_between",
     "axis_angle_to_quat",
     "canonical",
+    "compare_align",
+    "compare_apply_alignment",
+    "compare_ape",
+    "compare_associate",
+    "compare_estimate_offset",
+    "compare_read",
+    "compare_rpe",
+    "compare_run",
+    "compare_segments",
     "compose",
     "compose_one",
     "conjugate",
@@ -311,3 +320,65 @@ def io_bag_read(
 
 def parse_repr(s: str) -> Tuple[str, Optional[str], bool, bool]:
     """``(kind, order or Euler sequence, degrees, unwrap)`` of a representation string."""
+
+# ---- trajectory comparison (quat-io's compare): t int64 ns (n,), p (n, 3), q (n, 4) w x y z,
+# float64, C-contiguous; option dicts with times in ns. Each returns a dict of arrays and numbers.
+
+def compare_read(
+    path: str, fmt: str, opts: _Opts, progress: _Progress = None
+) -> Dict[str, Any]:
+    """A log file as a comparison trajectory (``t``, ``p``, ``q``: Hamilton body -> world)."""
+
+def compare_run(
+    ref_t: _I,
+    ref_p: _F,
+    ref_q: _F,
+    est_t: _I,
+    est_p: _F,
+    est_q: _F,
+    opts: _Opts,
+    ref_name: str = "reference",
+    est_name: str = "estimate",
+) -> Dict[str, Any]:
+    """The whole comparison: association, alignment, APE, RPE, segments, offset estimate."""
+
+def compare_associate(
+    ref_t: _I, ref_p: _F, ref_q: _F, est_t: _I, est_p: _F, est_q: _F, opts: _Opts
+) -> Dict[str, Any]:
+    """The paired trajectories and what the association left out."""
+
+def compare_align(ref_p: _F, ref_q: _F, est_p: _F, est_q: _F, opts: _Opts) -> Dict[str, Any]:
+    """The alignment of paired trajectories: rotation (w x y z), translation, scale, pairs."""
+
+def compare_apply_alignment(
+    t: _I,
+    p: _F,
+    q: _F,
+    rotation: Tuple[float, float, float, float],
+    translation: Tuple[float, float, float],
+    scale: float,
+) -> Dict[str, Any]:
+    """The poses moved by a similarity: ``t``, ``p``, ``q``."""
+
+def compare_ape(est_t: _I, ref_p: _F, ref_q: _F, est_p: _F, est_q: _F) -> Dict[str, Any]:
+    """The absolute errors of paired trajectories and their statistics."""
+
+def compare_rpe(
+    est_t: _I, ref_p: _F, ref_q: _F, est_p: _F, est_q: _F, opts: _Opts
+) -> Dict[str, Any]:
+    """The relative errors of paired trajectories and their statistics."""
+
+def compare_segments(ref_p: _F, ref_q: _F, est_p: _F, est_q: _F) -> Dict[str, Any]:
+    """The KITTI segment metric of paired trajectories."""
+
+def compare_estimate_offset(
+    ref_t: _I,
+    ref_p: _F,
+    ref_q: _F,
+    est_t: _I,
+    est_p: _F,
+    est_q: _F,
+    offset: int = 0,
+    max_offset: Optional[int] = None,
+) -> Dict[str, Any]:
+    """The clock offset (ns) from the angular speeds, its confidence and grid step."""

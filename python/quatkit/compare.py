@@ -48,7 +48,6 @@ SYNCS = ("nearest", "index", "interpolate")
 MODELS = ("none", "origin", "se3", "sim3", "yaw")
 #: ``delta_unit`` spellings: frames, metres, degrees, radians, seconds (evo's ``f m d r``).
 DELTA_UNITS = {"f": "f", "m": "m", "deg": "deg", "d": "deg", "rad": "rad", "r": "rad", "s": "s"}
-KITTI_LENGTHS = (100.0, 200.0, 300.0, 400.0, 500.0, 600.0, 700.0, 800.0)
 
 
 @dataclass(frozen=True)
@@ -79,28 +78,35 @@ class Statistics:
 
 @dataclass(frozen=True)
 class Association:
-    """The pairs: the reference (interpolated or picked) and the estimate at the same times.
+    """The pairs: ``ref`` and ``est`` have one row per pair, both stamped on the reference's
+    clock (the estimate's stamp plus the offset); for ``nearest`` the reference rows keep their
+    own stamps, for ``interpolate`` the reference is interpolated at the estimate's.
 
-    ``est_t`` are the estimate's own stamps, ``ref_t`` the reference stamps used (for
-    ``interpolate``, ``est_t + offset``); ``ref_index`` the reference rows picked (``-1`` when
-    interpolated); ``max_abs_dt`` the largest ``|ref_t - (est_t + offset)|`` in ns.
+    ``est_index`` is the estimate row of each pair, ``est_t`` its own stamp (before the
+    offset); ``max_abs_dt`` the largest ``|t_ref - (t_est + offset)|`` in ns (0 for index and
+    interpolate); ``in_gap`` the estimate stamps left out inside reference gaps wider than
+    ``max_gap``, ``unmatched`` those outside the reference or with no reference stamp within
+    ``max_diff``.
     """
 
     ref: Trajectory
     est: Trajectory
-    ref_t: np.ndarray
-    est_t: np.ndarray
-    ref_index: np.ndarray
     est_index: np.ndarray
+    est_t: np.ndarray
     sync: str
     offset_ns: int
     max_abs_dt: int
     in_gap: int
-    outside: int
+    unmatched: int
 
     @property
     def pairs(self) -> int:
-        return len(self.est_t)
+        return len(self.est_index)
+
+    @property
+    def ref_t(self) -> np.ndarray:
+        """The reference stamp of each pair."""
+        return self.ref.t
 
 
 @dataclass(frozen=True)
@@ -116,9 +122,9 @@ class Alignment:
         """The trajectory moved by the alignment (positions scaled, rotated, translated;
         orientations rotated)."""
         d = _rs.compare_apply_alignment(
-            _f64(traj.p, 3), _f64(traj.q, 4), self._rotation_wxyz(), self._t(), self.scale
+            traj.t, _f64(traj.p, 3), _f64(traj.q, 4), self._rotation_wxyz(), self._t(), self.scale
         )
-        return Trajectory(traj.t, d["p"], d["q"])
+        return _traj(d)
 
     def _rotation_wxyz(self) -> np.ndarray:
         return np.roll(self.transform.rotation.as_quat(), 1)
@@ -144,6 +150,7 @@ class RPE:
 
     i: np.ndarray
     j: np.ndarray
+    t: np.ndarray
     translation_errors: np.ndarray
     rotation_errors: np.ndarray
     translation: Statistics
@@ -163,6 +170,8 @@ class Segments:
     translation_by_length: np.ndarray
     rotation_by_length: np.ndarray
     count_by_length: np.ndarray
+    first: np.ndarray
+    last: np.ndarray
     translation: float
     rotation: float
     count: int
@@ -170,11 +179,13 @@ class Segments:
 
 @dataclass(frozen=True)
 class Offset:
-    """The estimated clock offset (add to the estimate's stamps) and its confidence (0 .. 1: the
-    normalised correlation of angular speed at the peak)."""
+    """The estimated clock offset (add it to the estimate's stamps), its confidence (the
+    normalised correlation of the angular speeds at the peak: near 1 for the same motion, near
+    0 for none) and the step of the grid the speeds were compared on."""
 
     offset_ns: int
     confidence: float
+    step_ns: int
 
 
 @dataclass(frozen=True)
@@ -198,7 +209,7 @@ class Comparison:
             "max_abs_dt_s": self.association.max_abs_dt / 1e9,
             "offset_s": self.association.offset_ns / 1e9,
             "in_gap": self.association.in_gap,
-            "outside": self.association.outside,
+            "unmatched": self.association.unmatched,
             "alignment": {
                 "model": a.model,
                 "rotation_wxyz": a._rotation_wxyz().tolist(),
@@ -308,42 +319,30 @@ def _unit(unit: str) -> str:
     return DELTA_UNITS[unit]
 
 
-def _stats(d: Dict[str, Any]) -> Statistics:
-    return Statistics(**{k: d[k] for k in Statistics.__dataclass_fields__})
-
-
-def _window(align_first, align_window) -> Optional[Tuple[int, int]]:
-    if align_first is not None and align_window is not None:
-        raise ValueError("give align_first or align_window, not both")
-    if align_first is not None:
-        if align_first < 1:
-            raise ValueError(f"align_first must be at least 1, got {align_first}")
-        return (0, int(align_first))
-    if align_window is not None:
-        a, b = (int(v) for v in align_window)
-        if not 0 <= a < b:
-            raise ValueError(f"align_window must be START:END with 0 <= START < END, got {a}:{b}")
-        return (a, b)
-    return None
-
-
 # ---- the functions ---------------------------------------------------------------------------
 
 
-def _association(d: Dict[str, Any], sync: str) -> Association:
+def _traj(d: Dict[str, Any]) -> Trajectory:
+    return Trajectory(d["t"], d["p"], d["q"])
+
+
+def _association(d: Dict[str, Any], sync: str, offset_ns: int) -> Association:
+    est = _traj(d["estimate"])
     return Association(
-        ref=Trajectory(d["ref_t"], d["ref_p"], d["ref_q"]),
-        est=Trajectory(d["est_t"], d["est_p"], d["est_q"]),
-        ref_t=d["ref_t"],
-        est_t=d["est_t"],
-        ref_index=d["ref_index"],
+        ref=_traj(d["reference"]),
+        est=est,
         est_index=d["est_index"],
+        est_t=est.t - offset_ns,
         sync=sync,
-        offset_ns=d["offset"],
-        max_abs_dt=d["max_abs_dt"],
-        in_gap=d["in_gap"],
-        outside=d["outside"],
+        offset_ns=offset_ns,
+        max_abs_dt=int(d["max_abs_dt"]),
+        in_gap=int(d["in_gap"]),
+        unmatched=int(d["unmatched"]),
     )
+
+
+def _args(r: Trajectory, e: Trajectory) -> tuple:
+    return (r.t, r.p, r.q, e.t, e.p, e.q)
 
 
 def associate(
@@ -358,16 +357,14 @@ def associate(
 ) -> Association:
     """Pairs the estimate's poses with the reference's (``sync``: nearest, index or interpolate;
     ``max_diff``, ``max_gap`` and ``offset`` in seconds; the offset is added to the estimate's
-    stamps). A pair count of zero, or no overlap in time, is a ``ValueError`` that says why."""
+    stamps). No time overlap, or no pair within ``max_diff``, is a ``ValueError`` that says so
+    (naming both time ranges, or the smallest ``|dt|`` found)."""
     r, e = trajectory(ref, order), trajectory(est, order)
+    off = _ns(offset) or 0
     opts = dict(
-        sync=_choice(sync, SYNCS, "sync"),
-        max_diff=_ns(max_diff),
-        max_gap=_ns(max_gap),
-        offset=_ns(offset) or 0,
+        sync=_choice(sync, SYNCS, "sync"), max_diff=_ns(max_diff), max_gap=_ns(max_gap), offset=off
     )
-    d = _rs.compare_associate(r.t, r.p, r.q, e.t, e.p, e.q, opts)
-    return _association(d, sync)
+    return _association(_rs.compare_associate(*_args(r, e), opts), sync, off)
 
 
 def _alignment(d: Dict[str, Any], model: str) -> Alignment:
@@ -383,6 +380,16 @@ def _alignment(d: Dict[str, Any], model: str) -> Alignment:
     )
 
 
+def _align_opts(model: str, align_first, align_window) -> Dict[str, Any]:
+    if align_first is not None and align_window is not None:
+        raise ValueError("give align_first or align_window, not both")
+    return dict(
+        align=_choice(model, MODELS, "align"),
+        align_first=None if align_first is None else int(align_first),
+        align_window=None if align_window is None else tuple(int(v) for v in align_window),
+    )
+
+
 def align(
     ref,
     est,
@@ -392,19 +399,22 @@ def align(
     align_window: Optional[Tuple[int, int]] = None,
     order: str = "wxyz",
 ) -> Alignment:
-    """The alignment of the associated ``est`` onto ``ref`` (same rows), fitted on all pairs,
-    the first ``align_first`` or the rows ``align_window = (start, end)``. Fewer than 3 pairs,
-    collinear positions (se3, sim3) or no extent (sim3) are a ``ValueError``."""
+    """The alignment of the paired ``est`` onto ``ref`` (row ``k`` with row ``k``), fitted on
+    all pairs, the first ``align_first`` or the rows ``align_window = (start, end)``. Fewer
+    than 3 pairs, collinear positions (se3, sim3), no extent (sim3) or no horizontal extent
+    (yaw) are a ``ValueError``."""
     r, e = trajectory(ref, order), trajectory(est, order)
-    d = _rs.compare_align(
-        r.p, r.q, e.p, e.q, _choice(model, MODELS, "model"), _window(align_first, align_window)
-    )
-    return _alignment(d, model)
+    opts = _align_opts(model, align_first, align_window)
+    return _alignment(_rs.compare_align(r.p, r.q, e.p, e.q, opts), model)
 
 
-def _ape(d: Dict[str, Any], t) -> APE:
+def _stats(d: Dict[str, Any]) -> Statistics:
+    return Statistics(**{k: d[k] for k in Statistics.__dataclass_fields__})
+
+
+def _ape(d: Dict[str, Any]) -> APE:
     return APE(
-        t=t,
+        t=d["t"],
         translation_errors=d["translation"],
         rotation_errors=d["rotation"],
         translation=_stats(d["translation_stats"]),
@@ -413,15 +423,16 @@ def _ape(d: Dict[str, Any], t) -> APE:
 
 
 def ape(ref, est, *, order: str = "wxyz") -> APE:
-    """The absolute errors of an associated (and aligned) pair of trajectories."""
+    """The absolute errors of paired (and aligned) trajectories, stamped as ``est``."""
     r, e = trajectory(ref, order), trajectory(est, order)
-    return _ape(_rs.compare_ape(r.p, r.q, e.p, e.q), e.t)
+    return _ape(_rs.compare_ape(e.t, r.p, r.q, e.p, e.q))
 
 
 def _rpe(d: Dict[str, Any], delta: float, unit: str, all_pairs: bool) -> RPE:
     return RPE(
         i=d["i"],
         j=d["j"],
+        t=d["t"],
         translation_errors=d["translation"],
         rotation_errors=d["rotation"],
         translation=_stats(d["translation_stats"]),
@@ -432,12 +443,15 @@ def _rpe(d: Dict[str, Any], delta: float, unit: str, all_pairs: bool) -> RPE:
     )
 
 
-def _delta(delta: float, unit: str) -> float:
-    if not delta > 0:
-        raise ValueError(f"delta must be positive, got {delta}")
-    if unit == "f" and float(delta) != int(delta):
-        raise ValueError(f"delta in frames must be a whole number, got {delta}")
-    return float(delta)
+def _rpe_opts(delta, delta_unit: str, all_pairs: bool, delta_tol: float) -> Dict[str, Any]:
+    unit = _unit(delta_unit)
+    if delta is not None:
+        if not delta > 0:
+            raise ValueError(f"delta must be positive, got {delta}")
+        if unit == "f" and float(delta) != int(delta):
+            raise ValueError(f"delta in frames must be a whole number, got {delta}")
+        delta = float(delta)
+    return dict(delta=delta, delta_unit=unit, all_pairs=bool(all_pairs), delta_tol=float(delta_tol))
 
 
 def rpe(
@@ -450,15 +464,15 @@ def rpe(
     delta_tol: float = 0.1,
     order: str = "wxyz",
 ) -> RPE:
-    """The relative errors over ``delta`` (``delta_unit``: ``f`` frames, ``m`` metres of path,
-    ``deg``/``rad`` of rotation, ``s`` seconds), pairs chosen on the estimate as evo does:
-    consecutive, or every pose with ``all_pairs`` (within ``delta_tol`` of ``delta``, relative)."""
+    """The relative errors of paired (and aligned) trajectories over ``delta``
+    (``delta_unit``: ``f`` frames, ``m`` metres of path, ``deg``/``rad`` of rotation, ``s``
+    seconds; evo's ``d`` and ``r`` too), the pairs chosen on the estimate as evo does:
+    consecutive, or from every pose with ``all_pairs`` (within ``delta_tol`` of ``delta``,
+    relative)."""
     r, e = trajectory(ref, order), trajectory(est, order)
-    unit = _unit(delta_unit)
-    d = _rs.compare_rpe(
-        e.t, r.p, r.q, e.p, e.q, _delta(delta, unit), unit, bool(all_pairs), float(delta_tol)
-    )
-    return _rpe(d, float(delta), unit, bool(all_pairs))
+    o = _rpe_opts(delta, delta_unit, all_pairs, delta_tol)
+    d = _rs.compare_rpe(e.t, r.p, r.q, e.p, e.q, o)
+    return _rpe(d, o["delta"], o["delta_unit"], o["all_pairs"])
 
 
 def _segments(d: Dict[str, Any]) -> Segments:
@@ -467,32 +481,53 @@ def _segments(d: Dict[str, Any]) -> Segments:
         translation_by_length=d["translation_by_length"],
         rotation_by_length=d["rotation_by_length"],
         count_by_length=d["count_by_length"],
+        first=d["first"],
+        last=d["last"],
         translation=float(d["translation"]),
         rotation=float(d["rotation"]),
         count=int(d["count"]),
     )
 
 
-def segments(
-    ref,
-    est,
-    *,
-    lengths: Sequence[float] = KITTI_LENGTHS,
-    step: int = 10,
-    order: str = "wxyz",
-) -> Segments:
-    """The KITTI odometry segment metric of an associated pair (see the module's docstring)."""
+def segments(ref, est, *, order: str = "wxyz") -> Segments:
+    """The KITTI odometry segment metric of paired (and aligned) trajectories: from every 10th
+    pose, segments of 100, 200, ..., 800 m of reference path."""
     r, e = trajectory(ref, order), trajectory(est, order)
-    lens = np.ascontiguousarray(lengths, dtype=np.float64)
-    return _segments(_rs.compare_segments(r.p, r.q, e.p, e.q, lens, int(step)))
+    return _segments(_rs.compare_segments(r.p, r.q, e.p, e.q))
 
 
-def estimate_offset(ref, est, *, order: str = "wxyz") -> Offset:
-    """The clock offset to add to the estimate's stamps, from the correlation of the angular
-    speeds of the two logs, refined below one sample."""
+def _offset(d: Dict[str, Any]) -> Offset:
+    return Offset(int(d["offset"]), float(d["confidence"]), int(d["step"]))
+
+
+def estimate_offset(
+    ref, est, *, offset: float = 0.0, max_offset: float = 5.0, order: str = "wxyz"
+) -> Offset:
+    """The clock offset to add to the estimate's stamps (beyond ``offset``), searched within
+    ``max_offset`` seconds, from the correlation of the two logs' angular speeds, refined below
+    one sample (the logs need not be aligned: a speed does not depend on the frame)."""
     r, e = trajectory(ref, order), trajectory(est, order)
-    d = _rs.compare_estimate_offset(r.t, r.q, e.t, e.q)
-    return Offset(int(d["offset"]), float(d["confidence"]))
+    return _offset(_rs.compare_estimate_offset(*_args(r, e), _ns(offset) or 0, _ns(max_offset)))
+
+
+def read(path: str, fmt: str, *, invalid: str = "error", progress=None, **opts) -> Trajectory:
+    """A log file as a comparison trajectory, read by quat-io (any text format ``convert``
+    reads, with its reader and meaning options: ``times``, ``columns``, ``in_order``,
+    ``in_convention``, ``in_direction``, ``frame_in``, ...): Hamilton, body -> world, w x y z,
+    sorted stamps; rows with a non-finite or zero value are an error or, with
+    ``invalid="drop"``, left out."""
+    o = dict(opts, invalid=invalid)
+    return _traj(_rs.compare_read(path, fmt, read_options_of(o), progress))
+
+
+def read_options_of(o: Dict[str, Any]) -> Dict[str, Any]:
+    from .io.formats import read_options
+
+    names = ("times", "columns", "time_unit", "sep", "on_error", "block_bytes", "order")
+    meaning = ("in_convention", "in_direction", "frame_in", "invalid")
+    r = read_options(**{k: o[k] for k in names if o.get(k) is not None})
+    r.update({k: o[k] for k in meaning if o.get(k) is not None})
+    return r
 
 
 def compare(
@@ -504,6 +539,7 @@ def compare(
     max_gap: Optional[float] = None,
     offset: float = 0.0,
     estimate_offset: bool = False,
+    max_offset: float = 5.0,
     align: str = "se3",
     align_first: Optional[int] = None,
     align_window: Optional[Tuple[int, int]] = None,
@@ -513,26 +549,22 @@ def compare(
     delta_tol: float = 0.1,
     segments: bool = False,
     order: str = "wxyz",
-    progress=None,
+    names: Tuple[str, str] = ("reference", "estimate"),
 ) -> Comparison:
-    """Associates, aligns and measures in one call (one pass in Rust): the APE, the RPE over
-    ``delta`` (``delta=None``: none) and, with ``segments=True``, the KITTI segments. With
-    ``estimate_offset=True`` the offset found replaces ``offset``."""
+    """Associates, aligns and measures in one call into Rust: the APE, the RPE over ``delta``
+    (``None``: no RPE) and, with ``segments=True``, the KITTI segments. With
+    ``estimate_offset=True`` the offset found (within ``max_offset`` seconds) is added to
+    ``offset``. ``names`` name the two trajectories in error messages."""
     r, e = trajectory(ref, order), trajectory(est, order)
-    unit = _unit(delta_unit)
-    options = dict(
+    options: Dict[str, Any] = dict(
         sync=_choice(sync, SYNCS, "sync"),
         max_diff=max_diff,
         max_gap=max_gap,
         offset=offset,
         estimate_offset=bool(estimate_offset),
-        align=_choice(align, MODELS, "align"),
-        align_first=align_first,
-        align_window=list(align_window) if align_window is not None else None,
-        delta=None if delta is None else _delta(delta, unit),
-        delta_unit=unit,
-        all_pairs=bool(all_pairs),
-        delta_tol=float(delta_tol),
+        max_offset=max_offset,
+        **_align_opts(align, align_first, align_window),
+        **_rpe_opts(delta, delta_unit, all_pairs, delta_tol),
         segments=bool(segments),
     )
     opts = dict(
@@ -540,21 +572,16 @@ def compare(
         max_diff=_ns(max_diff),
         max_gap=_ns(max_gap),
         offset=_ns(offset) or 0,
-        window=_window(align_first, align_window),
+        max_offset=_ns(max_offset),
     )
-    d = _rs.compare_run(r.t, r.p, r.q, e.t, e.p, e.q, opts, progress)
+    d = _rs.compare_run(*_args(r, e), opts, names[0], names[1])
+    rpe = d["rpe"]
     return Comparison(
-        association=_association(d["association"], sync),
+        association=_association(d["association"], sync, int(d["offset"])),
         alignment=_alignment(d["alignment"], align),
-        ape=_ape(d["ape"], d["association"]["est_t"]),
-        rpe=None if d.get("rpe") is None else _rpe(d["rpe"], float(delta), unit, bool(all_pairs)),
-        segments=None if d.get("segments") is None else _segments(d["segments"]),
-        offset_estimate=(
-            None
-            if d.get("offset_estimate") is None
-            else Offset(
-                int(d["offset_estimate"]["offset"]), float(d["offset_estimate"]["confidence"])
-            )
-        ),
+        ape=_ape(d["ape"]),
+        rpe=None if rpe is None else _rpe(rpe, options["delta"], options["delta_unit"], all_pairs),
+        segments=None if d["segments"] is None else _segments(d["segments"]),
+        offset_estimate=None if d["offset_estimate"] is None else _offset(d["offset_estimate"]),
         options=options,
     )

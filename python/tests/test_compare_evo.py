@@ -84,17 +84,25 @@ def _evo_pair(ref_name, est_name, fmt):
     return ref, est
 
 
+def _ref_rows(association, ref_t):
+    """The reference row of each nearest pair (its stamps are unique in these files)."""
+    k = np.searchsorted(ref_t, association.ref.t)
+    assert np.array_equal(ref_t[k], association.ref.t)
+    return k
+
+
 def _evo_same_pairs(ref_name, est_name, fmt, association):
     """evo's own poses (its readers') reduced to quatkit's pairs."""
     ref, est = _evo_full(ref_name, est_name, fmt)
-    ref.reduce_to_ids(association.ref_index)
+    ref_t = _quatkit_read(ref_name, fmt).t
+    ref.reduce_to_ids(_ref_rows(association, ref_t) if fmt != "kitti" else association.est_index)
     est.reduce_to_ids(association.est_index)
     return ref, est
 
 
 def _exact_ties(association, ref_t):
     """The pairs whose estimate stamp lies exactly halfway between two reference stamps."""
-    k = association.ref_index
+    k = _ref_rows(association, ref_t)
     d = association.est_t - ref_t[k]
     after = np.minimum(k + 1, len(ref_t) - 1)
     return (d > 0) & (ref_t[after] - association.est_t == d)

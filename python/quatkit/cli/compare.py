@@ -12,10 +12,8 @@ import argparse
 import os
 from typing import List, Tuple
 
-import numpy as np
-
 from .. import compare as qc
-from ..io.formats import FORMATS, TIME_DIGITS, collect, iter_chunks
+from ..io.formats import FORMATS, TIME_DIGITS
 from ._common import CliError, Progress, guess_format, note
 
 EPILOG = """\
@@ -75,6 +73,21 @@ def _dest(flag: str) -> str:
     return flag.replace("-", "_")
 
 
+#: The per-side names, and those of them quat-io's reader takes as they are.
+_NAMES = tuple(kw.get("dest", _dest(f)) for f, _, kw in _SIDE)
+_READ = (
+    "times",
+    "columns",
+    "time_unit",
+    "sep",
+    "on_error",
+    "block_bytes",
+    "in_convention",
+    "in_direction",
+    "frame_in",
+)
+
+
 def add_parser(sub) -> argparse.ArgumentParser:
     """The ``compare`` subcommand on the ``quatkit`` parser's subparsers."""
     c = sub.add_parser(
@@ -94,6 +107,13 @@ def add_parser(sub) -> argparse.ArgumentParser:
             g.add_argument(
                 f"--{side}-{flag}", dest=f"{side}_{dest}", help=argparse.SUPPRESS, **extra
             )
+    g.add_argument(
+        "--invalid",
+        choices=["error", "drop"],
+        default="error",
+        help="rows with a NaN, infinite or zero value: an error naming the line (default), or "
+        "left out",
+    )
     a = c.add_argument_group("association")
     a.add_argument("--sync", choices=qc.SYNCS, default="interpolate", help="default interpolate")
     a.add_argument(
@@ -160,12 +180,12 @@ def _side(args, side: str, name: str):
     return getattr(args, name) if v is None else v
 
 
-def _read(args, path: str, side: str, progress: Progress):
-    """One input as a quatkit.compare Trajectory (Hamilton, body -> world, w x y z)."""
-    s = {
-        name: _side(args, side, name)
-        for name in (_dest(f) if f != "from" else "src" for f, _, _ in _SIDE)
-    }
+_MEANING = ("in_convention", "in_direction", "frame_in")
+
+
+def _read(args, path: str, side: str, progress: Progress) -> qc.Trajectory:
+    """One input as a comparison trajectory (Hamilton, body -> world, w x y z, sorted)."""
+    s = {name: _side(args, side, name) for name in _NAMES}
     fmt = s["src"] or guess_format(path)
     if fmt is None:
         raise CliError(
@@ -173,45 +193,31 @@ def _read(args, path: str, side: str, progress: Progress):
         )
     if fmt == "ulog":
         raise CliError(f"{path}: a ULog attitude topic has no positions; compare needs poses")
-    if fmt == "rosbag":
-        from ..io.bags import read_rosbag
+    if fmt in ("rosbag", "parquet"):
+        given = [f"--{n.replace('_', '-')}" for n in _MEANING if s[n] is not None]
+        if given:
+            raise CliError(f"{path}: {', '.join(given)} is for text logs; {fmt} says its own")
+        if fmt == "rosbag":
+            from ..io.bags import read_rosbag
 
-        log = read_rosbag(path, s["topic"], s["tf"], s["stamp"] or "header")
-    elif fmt == "parquet":
-        from ..io.parquet import read_parquet
+            log = read_rosbag(path, s["topic"], s["tf"], s["stamp"] or "header")
+        else:
+            from ..io.parquet import read_parquet
 
-        log = read_parquet(path)
-    else:
-        opts = dict(
-            times=s["times"],
-            columns=s["columns"],
-            time_unit=s["time_unit"],
-            sep=s["sep"] or ",",
-            on_error=s["on_error"] or "error",
-            block_bytes=s["block_bytes"],
-            order=s["in_order"],
-        )
-        chunks, rows = [], 0
-        for ch in iter_chunks(path, fmt, **opts):
-            chunks.append(ch)
-            rows += len(ch)
-            progress.show(f"{os.path.basename(path)}: {rows:,} rows")
-        log = collect(chunks)
-    if log.p is None:
-        raise CliError(f"{path}: the log has no positions; compare needs poses")
-    if not len(log):
-        raise CliError(f"{path}: no rows")
-    traj = qc.trajectory(log)
-    jpl, inverse = s["in_convention"] == "jpl", s["in_direction"] == "world->body"
-    if jpl or inverse:
-        import quatkit as qk
-
-        # JPL and world->body each conjugate the rotation (together they cancel); a
-        # world->body pose also holds -R^T p instead of the body's position p.
-        q = qk.conjugate(traj.q) if jpl != inverse else traj.q
-        p = -qk.rotate(q, traj.p) if inverse else traj.p
-        traj = qc.Trajectory(traj.t, np.ascontiguousarray(p), np.ascontiguousarray(q))
-    return traj
+            log = read_parquet(path)
+        if log.p is None:
+            raise CliError(f"{path}: the log has no positions; compare needs them")
+        return qc.trajectory(log)
+    name = os.path.basename(path)
+    opts = {k: s[k] for k in _READ if s[k] is not None}
+    return qc.read(
+        path,
+        fmt,
+        invalid=args.invalid,
+        progress=lambda rows: progress.show(f"{name}: {rows:,} rows"),
+        order=s["in_order"],
+        **opts,
+    )
 
 
 def _window(text):
@@ -222,10 +228,6 @@ def _window(text):
         return int(a), int(b)
     except ValueError:
         raise CliError(f"--align-window must be START:END (pair indices), got {text!r}") from None
-
-
-def _pairs(progress: Progress, name: str):
-    return lambda done: progress.show(f"{name}: {done:,} pairs")
 
 
 def run(args) -> Tuple[List[qc.Comparison], qc.Trajectory]:
@@ -253,7 +255,7 @@ def run(args) -> Tuple[List[qc.Comparison], qc.Trajectory]:
                     all_pairs=args.all_pairs,
                     delta_tol=args.delta_tol,
                     segments=args.segments,
-                    progress=_pairs(progress, os.path.basename(path)),
+                    names=(args.ref, path),
                 )
             )
     except ValueError as e:

@@ -38,7 +38,7 @@ def _one(args, r: qc.Comparison) -> str:
         f"pairs          {s.pairs} ({s.sync}"
         + (f", max diff {args.max_diff} s" if s.sync == "nearest" else "")
         + (f"; {s.in_gap} estimate stamps in reference gaps" if s.in_gap else "")
-        + (f"; {s.outside} outside the reference" if s.outside else "")
+        + (f"; {s.unmatched} estimate stamps unmatched" if s.unmatched else "")
         + ")",
         f"largest |dt|   {_g(s.max_abs_dt / 1e9)} s",
         f"offset         {_g(s.offset_ns / 1e9)} s"
