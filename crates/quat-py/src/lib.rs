@@ -8,6 +8,7 @@
 //! signatures ([`conversion`]). This file only registers the functions of [`ops`].
 
 mod arrays;
+mod compare;
 mod conversion;
 mod error;
 mod io;
@@ -50,9 +51,10 @@ mod _quatkit {
     const DEFAULT_MIN_PARALLEL_ROWS: usize = crate::par::DEFAULT_MIN_PARALLEL_ROWS;
 
     /// The log readers, writers and the convert pipeline (quat-io): functions, classes and the
-    /// `LogFormatError` exception.
+    /// `LogFormatError` exception; the trajectory comparison (quat-core, quat-io).
     #[pymodule_init]
     fn init(m: &pyo3::Bound<'_, pyo3::types::PyModule>) -> pyo3::PyResult<()> {
-        crate::io::register(m)
+        crate::io::register(m)?;
+        crate::compare::register(m)
     }
 }

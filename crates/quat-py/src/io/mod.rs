@@ -21,7 +21,8 @@ mod bags;
 mod files;
 mod options;
 
-use options::{convert_options, format_of, input_meaning, read_options, Opts};
+use options::convert_options;
+pub(crate) use options::{format_of, input_meaning, read_options, Opts};
 
 pyo3::create_exception!(
     _quatkit,
@@ -34,7 +35,7 @@ pyo3::create_exception!(
 const ARRAY_CHUNK: usize = 1 << 18;
 
 /// The one mapping of quat-io errors to Python exceptions.
-fn py_err(e: Error) -> PyErr {
+pub(crate) fn py_err(e: Error) -> PyErr {
     let msg = e.to_string();
     match e {
         Error::Line { .. } | Error::Input { .. } => LogFormatError::new_err(msg),
@@ -50,13 +51,20 @@ fn py_err(e: Error) -> PyErr {
 }
 
 /// The progress callback, with the GIL, keeping the first Python exception for the caller.
-struct Callback<'a> {
+pub(crate) struct Callback<'a> {
     f: Option<&'a Py<PyAny>>,
     err: Mutex<Option<PyErr>>,
 }
 
-impl Callback<'_> {
-    fn call(&self, rows: u64) -> quat_io::Result<()> {
+impl<'a> Callback<'a> {
+    pub(crate) fn new(f: Option<&'a Py<PyAny>>) -> Self {
+        Callback {
+            f,
+            err: Mutex::new(None),
+        }
+    }
+
+    pub(crate) fn call(&self, rows: u64) -> quat_io::Result<()> {
         Python::attach(|py| {
             let r = py.check_signals().and_then(|_| match self.f {
                 Some(f) => f.call1(py, (rows,)).map(|_| ()),
@@ -69,7 +77,7 @@ impl Callback<'_> {
         })
     }
 
-    fn finish<T>(self, r: quat_io::Result<T>) -> PyResult<T> {
+    pub(crate) fn finish<T>(self, r: quat_io::Result<T>) -> PyResult<T> {
         match r {
             Ok(v) => Ok(v),
             Err(Error::Stopped) => Err(self

@@ -17,17 +17,17 @@ use quat_io::table::{Delim, OnError};
 use quat_io::{Format, ReadOptions, Repr, TimeUnit};
 
 /// Typed access to the options dict: absent and `None` are the same.
-pub(super) struct Opts<'a, 'py>(pub(super) &'a Bound<'py, PyDict>);
+pub(crate) struct Opts<'a, 'py>(pub(crate) &'a Bound<'py, PyDict>);
 
 impl<'py> Opts<'_, 'py> {
-    fn get<T: for<'a> FromPyObject<'a, 'py>>(&self, key: &str) -> PyResult<Option<T>> {
+    pub(crate) fn get<T: for<'a> FromPyObject<'a, 'py>>(&self, key: &str) -> PyResult<Option<T>> {
         match self.0.get_item(key)? {
             Some(v) if !v.is_none() => v.extract::<T>().map(Some).map_err(Into::into),
             _ => Ok(None),
         }
     }
 
-    fn str(&self, key: &str) -> PyResult<Option<String>> {
+    pub(crate) fn str(&self, key: &str) -> PyResult<Option<String>> {
         self.get::<String>(key)
     }
 
@@ -48,7 +48,7 @@ impl<'py> Opts<'_, 'py> {
     }
 }
 
-pub(super) fn read_options(o: &Opts, format: Format) -> PyResult<ReadOptions> {
+pub(crate) fn read_options(o: &Opts, format: Format) -> PyResult<ReadOptions> {
     let mut r = ReadOptions::new(format);
     r.order = o.get::<OrderArg>("in_order")?.map(|a| a.0);
     r.times = o.str("times")?;
@@ -109,12 +109,12 @@ fn meaning(o: &Opts, side: &str, default_frames: Option<&str>) -> PyResult<Meani
     })
 }
 
-pub(super) fn format_of(name: &str) -> PyResult<Format> {
+pub(crate) fn format_of(name: &str) -> PyResult<Format> {
     Format::parse(name).map_err(py_err)
 }
 
 /// The input format's defaults for the meaning of its quaternions (PX4: NED/FRD).
-pub(super) fn input_meaning(o: &Opts, format_frames: Option<&str>) -> PyResult<Meaning> {
+pub(crate) fn input_meaning(o: &Opts, format_frames: Option<&str>) -> PyResult<Meaning> {
     meaning(o, "in", format_frames)
 }
 

@@ -1,0 +1,505 @@
+//! Bindings of quat-io's trajectory comparison (association, alignment, APE, RPE, KITTI
+//! segments, clock offset) over numpy arrays.
+//!
+//! A trajectory comes as `t` (int64 ns, `(n,)`), `p` (float64 `(n, 3)`) and `q` (float64
+//! `(n, 4)`, w x y z), C-contiguous (Python makes them so), and is checked and copied into a
+//! `quat_io::compare::Trajectory` (sorted stamps, finite values, normalised quaternions). Results
+//! go out as dicts of numpy arrays (the Rust vectors become the buffers), ints and floats. The
+//! work runs with the GIL released; quat-io's errors become exceptions through `io::py_err`
+//! (`ValueError`, or `LogFormatError` for an input's fault) with its one-line message.
+
+use crate::io::{format_of, input_meaning, py_err, read_options, Callback, Opts};
+use numpy::{PyArray1, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2, PyUntypedArrayMethods};
+use pyo3::exceptions::PyValueError;
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+use quat_core::align::Similarity;
+use quat_core::{Quat, Rigid};
+use quat_io::compare::{
+    self as qc, Align, AlignOn, Associated, CompareOptions, Comparison, DeltaUnit, RpeOptions,
+    Stats, Sync, Trajectory,
+};
+use quat_io::pipeline::Invalid;
+use quat_io::Reader;
+
+/// Rows of a `(n, K)` float64 array named `name`.
+fn rows<'a, const K: usize>(
+    a: &'a PyReadonlyArray2<'_, f64>,
+    name: &str,
+) -> PyResult<&'a [[f64; K]]> {
+    if a.shape()[1] != K {
+        return Err(PyValueError::new_err(format!(
+            "{name} must have shape (n, {K}), got {:?}",
+            a.shape()
+        )));
+    }
+    Ok(a.as_slice()?.as_chunks::<K>().0)
+}
+
+/// A checked trajectory from numpy arrays (stamps `0, 1, 2, ...` ns when `t` is None: the
+/// metrics of paired rows do not read them).
+fn trajectory(
+    name: &str,
+    t: Option<&PyReadonlyArray1<'_, i64>>,
+    p: &PyReadonlyArray2<'_, f64>,
+    q: &PyReadonlyArray2<'_, f64>,
+) -> PyResult<Trajectory> {
+    let (p, q) = (rows::<3>(p, "p")?, rows::<4>(q, "q")?);
+    let t = match t {
+        Some(t) => t.as_slice()?.to_vec(),
+        None => (0..p.len() as i64).collect(),
+    };
+    Trajectory::new(name, t, p.to_vec(), q.to_vec()).map_err(py_err)
+}
+
+fn vec1<'py, T: numpy::Element>(py: Python<'py>, v: Vec<T>) -> Bound<'py, PyArray1<T>> {
+    PyArray1::from_vec(py, v)
+}
+
+fn usizes<'py>(py: Python<'py>, v: &[usize]) -> Bound<'py, PyArray1<i64>> {
+    vec1(py, v.iter().map(|&i| i as i64).collect())
+}
+
+fn traj_dict<'py>(py: Python<'py>, tr: Trajectory) -> PyResult<Bound<'py, PyDict>> {
+    let n = tr.len();
+    let d = PyDict::new(py);
+    d.set_item("t", vec1(py, tr.t))?;
+    d.set_item("p", vec1(py, tr.p.into_flattened()).reshape([n, 3])?)?;
+    d.set_item("q", vec1(py, tr.q.into_flattened()).reshape([n, 4])?)?;
+    Ok(d)
+}
+
+fn stats_dict<'py>(py: Python<'py>, s: &Stats) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    for (k, v) in [
+        ("rmse", s.rmse),
+        ("mean", s.mean),
+        ("median", s.median),
+        ("std", s.std),
+        ("min", s.min),
+        ("max", s.max),
+        ("sse", s.sse),
+    ] {
+        d.set_item(k, v)?;
+    }
+    d.set_item("count", s.count)?;
+    Ok(d)
+}
+
+fn similarity_dict<'py>(
+    py: Python<'py>,
+    s: &Similarity<f64>,
+    pairs: usize,
+) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    d.set_item("rotation", s.rigid.rotation.to_wxyz().to_vec())?;
+    d.set_item("translation", s.rigid.translation.to_vec())?;
+    d.set_item("scale", s.scale)?;
+    d.set_item("pairs", pairs)?;
+    Ok(d)
+}
+
+fn associated_dict<'py>(py: Python<'py>, a: Associated) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    d.set_item("est_index", usizes(py, &a.est_index))?;
+    d.set_item("max_abs_dt", a.max_abs_dt_ns)?;
+    d.set_item("in_gap", a.in_gaps)?;
+    d.set_item("unmatched", a.unmatched)?;
+    d.set_item("reference", traj_dict(py, a.reference)?)?;
+    d.set_item("estimate", traj_dict(py, a.estimate)?)?;
+    Ok(d)
+}
+
+fn ape_dict<'py>(py: Python<'py>, e: qc::PoseErrors) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    d.set_item("translation_stats", stats_dict(py, &Stats::of(&e.trans))?)?;
+    d.set_item("rotation_stats", stats_dict(py, &Stats::of(&e.rot_deg))?)?;
+    d.set_item("t", vec1(py, e.t))?;
+    d.set_item("translation", vec1(py, e.trans))?;
+    d.set_item("rotation", vec1(py, e.rot_deg))?;
+    Ok(d)
+}
+
+fn rpe_dict<'py>(py: Python<'py>, e: qc::RpeErrors) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    d.set_item("translation_stats", stats_dict(py, &Stats::of(&e.trans))?)?;
+    d.set_item("rotation_stats", stats_dict(py, &Stats::of(&e.rot_deg))?)?;
+    d.set_item("i", usizes(py, &e.i))?;
+    d.set_item("j", usizes(py, &e.j))?;
+    d.set_item("t", vec1(py, e.t))?;
+    d.set_item("translation", vec1(py, e.trans))?;
+    d.set_item("rotation", vec1(py, e.rot_deg))?;
+    Ok(d)
+}
+
+fn segments_dict<'py>(py: Python<'py>, s: qc::Segments) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    d.set_item("count", s.errors.len())?;
+    d.set_item("translation", s.t_err_percent)?;
+    d.set_item("rotation", s.r_err_deg_per_100m)?;
+    d.set_item(
+        "lengths",
+        vec1(py, s.per_length.iter().map(|r| r.0).collect()),
+    )?;
+    let counts: Vec<i64> = s.per_length.iter().map(|r| r.1 as i64).collect();
+    d.set_item("count_by_length", vec1(py, counts))?;
+    d.set_item(
+        "translation_by_length",
+        vec1(py, s.per_length.iter().map(|r| r.2).collect()),
+    )?;
+    d.set_item(
+        "rotation_by_length",
+        vec1(py, s.per_length.iter().map(|r| r.3).collect()),
+    )?;
+    let first: Vec<usize> = s.errors.iter().map(|e| e.first).collect();
+    let last: Vec<usize> = s.errors.iter().map(|e| e.last).collect();
+    d.set_item("first", usizes(py, &first))?;
+    d.set_item("last", usizes(py, &last))?;
+    Ok(d)
+}
+
+fn offset_dict<'py>(py: Python<'py>, o: &qc::OffsetEstimate) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    d.set_item("offset", o.offset_ns)?;
+    d.set_item("confidence", o.confidence)?;
+    d.set_item("step", o.step_ns)?;
+    Ok(d)
+}
+
+fn comparison_dict<'py>(py: Python<'py>, c: Comparison) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    d.set_item("offset", c.offset_ns)?;
+    match &c.offset_estimate {
+        Some(o) => d.set_item("offset_estimate", offset_dict(py, o)?)?,
+        None => d.set_item("offset_estimate", py.None())?,
+    }
+    d.set_item(
+        "alignment",
+        similarity_dict(py, &c.alignment, c.aligned_on)?,
+    )?;
+    d.set_item("association", associated_dict(py, c.pairs)?)?;
+    let ape = ape_dict(py, c.ape)?;
+    d.set_item("ape", ape)?;
+    match c.rpe {
+        Some(e) => d.set_item("rpe", rpe_dict(py, e)?)?,
+        None => d.set_item("rpe", py.None())?,
+    }
+    match c.segments {
+        Some(s) => d.set_item("segments", segments_dict(py, s)?)?,
+        None => d.set_item("segments", py.None())?,
+    }
+    Ok(d)
+}
+
+fn parse<T>(r: quat_io::Result<T>) -> PyResult<T> {
+    r.map_err(py_err)
+}
+
+/// The RPE options of the dict (`delta` None: no RPE).
+fn rpe_options(o: &Opts) -> PyResult<Option<RpeOptions>> {
+    let Some(delta) = o.get::<f64>("delta")? else {
+        return Ok(None);
+    };
+    let d = RpeOptions::default();
+    Ok(Some(RpeOptions {
+        delta,
+        unit: match o.str("delta_unit")? {
+            Some(s) => parse(DeltaUnit::parse(&s))?,
+            None => d.unit,
+        },
+        all_pairs: o.get::<bool>("all_pairs")?.unwrap_or(false),
+        rel_tol: o.get::<f64>("delta_tol")?.unwrap_or(d.rel_tol),
+    }))
+}
+
+fn align_on(o: &Opts) -> PyResult<AlignOn> {
+    Ok(
+        match (
+            o.get::<usize>("align_first")?,
+            o.get::<(usize, usize)>("align_window")?,
+        ) {
+            (Some(_), Some(_)) => {
+                return Err(PyValueError::new_err(
+                    "give align_first or align_window, not both",
+                ))
+            }
+            (Some(n), None) => AlignOn::First(n),
+            (None, Some((a, b))) => AlignOn::Window(a, b),
+            (None, None) => AlignOn::All,
+        },
+    )
+}
+
+/// The comparison options dict (times in int64 ns) as quat-io's options.
+fn compare_options(o: &Opts) -> PyResult<CompareOptions> {
+    let d = CompareOptions::default();
+    Ok(CompareOptions {
+        sync: match o.str("sync")? {
+            Some(s) => parse(Sync::parse(&s))?,
+            None => d.sync,
+        },
+        max_diff_ns: o.get::<i64>("max_diff")?.unwrap_or(d.max_diff_ns),
+        max_gap_ns: o.get::<i64>("max_gap")?,
+        offset_ns: o.get::<i64>("offset")?.unwrap_or(0),
+        estimate_offset: o.get::<bool>("estimate_offset")?.unwrap_or(false),
+        max_offset_ns: o.get::<i64>("max_offset")?.unwrap_or(d.max_offset_ns),
+        align: match o.str("align")? {
+            Some(s) => parse(Align::parse(&s))?,
+            None => d.align,
+        },
+        align_on: align_on(o)?,
+        rpe: rpe_options(o)?,
+        segments: o.get::<bool>("segments")?.unwrap_or(false),
+    })
+}
+
+fn invalid(o: &Opts) -> PyResult<Invalid> {
+    match o.str("invalid")?.as_deref() {
+        None | Some("error") => Ok(Invalid::Error),
+        Some("drop") => Ok(Invalid::Drop),
+        Some(s) => Err(PyValueError::new_err(format!(
+            "invalid must be error or drop, not {s:?}"
+        ))),
+    }
+}
+
+/// Reads the log at `path` (format `fmt`, the reader and meaning options of `opts` as
+/// `io_convert` takes them, `invalid` error or drop) into a comparison trajectory: Hamilton,
+/// body -> world, sorted; `progress(rows)` after each block. Returns `t`, `p`, `q`.
+#[pyfunction]
+#[pyo3(signature = (path, fmt, opts, progress=None))]
+pub fn compare_read<'py>(
+    py: Python<'py>,
+    path: &str,
+    fmt: &str,
+    opts: &Bound<'py, PyDict>,
+    progress: Option<Py<PyAny>>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let o = Opts(opts);
+    let format = format_of(fmt)?;
+    let read = read_options(&o, format)?;
+    let meaning = input_meaning(&o, format.frames())?;
+    let inv = invalid(&o)?;
+    let cb = Callback::new(progress.as_ref());
+    let r = py.detach(|| {
+        let mut rows = 0u64;
+        let reader = Reader::open(path, &read)?;
+        let chunks = reader.map(|c| {
+            let c = c?;
+            rows += c.len() as u64;
+            cb.call(rows)?;
+            Ok(c)
+        });
+        Trajectory::from_chunks(path, chunks, &meaning, inv)
+    });
+    traj_dict(py, cb.finish(r)?)
+}
+
+/// Compares the estimate with the reference (both `t, p, q`; named `ref_name`/`est_name` in
+/// errors) as the options dict says (`sync`, `max_diff`, `max_gap`, `offset`, `max_offset` in
+/// ns; `estimate_offset`, `align`, `align_first` or `align_window`, `delta` (None: no RPE),
+/// `delta_unit`, `all_pairs`, `delta_tol`, `segments`). Returns the whole result.
+#[pyfunction]
+#[pyo3(signature = (ref_t, ref_p, ref_q, est_t, est_p, est_q, opts, ref_name="reference", est_name="estimate"))]
+#[allow(clippy::too_many_arguments)]
+pub fn compare_run<'py>(
+    py: Python<'py>,
+    ref_t: PyReadonlyArray1<'py, i64>,
+    ref_p: PyReadonlyArray2<'py, f64>,
+    ref_q: PyReadonlyArray2<'py, f64>,
+    est_t: PyReadonlyArray1<'py, i64>,
+    est_p: PyReadonlyArray2<'py, f64>,
+    est_q: PyReadonlyArray2<'py, f64>,
+    opts: &Bound<'py, PyDict>,
+    ref_name: &str,
+    est_name: &str,
+) -> PyResult<Bound<'py, PyDict>> {
+    let o = compare_options(&Opts(opts))?;
+    let r = trajectory(ref_name, Some(&ref_t), &ref_p, &ref_q)?;
+    let e = trajectory(est_name, Some(&est_t), &est_p, &est_q)?;
+    let c = py.detach(|| qc::compare(&r, &e, &o)).map_err(py_err)?;
+    comparison_dict(py, c)
+}
+
+/// Pairs the estimate with the reference (`sync`, `max_diff`, `max_gap`, `offset` of the
+/// options dict). Returns the paired `reference` and `estimate` (the estimate stamped in the
+/// reference's clock), `est_index`, `max_abs_dt`, `in_gap`, `unmatched`.
+#[pyfunction]
+#[allow(clippy::too_many_arguments)]
+pub fn compare_associate<'py>(
+    py: Python<'py>,
+    ref_t: PyReadonlyArray1<'py, i64>,
+    ref_p: PyReadonlyArray2<'py, f64>,
+    ref_q: PyReadonlyArray2<'py, f64>,
+    est_t: PyReadonlyArray1<'py, i64>,
+    est_p: PyReadonlyArray2<'py, f64>,
+    est_q: PyReadonlyArray2<'py, f64>,
+    opts: &Bound<'py, PyDict>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let o = compare_options(&Opts(opts))?;
+    let r = trajectory("reference", Some(&ref_t), &ref_p, &ref_q)?;
+    let e = trajectory("estimate", Some(&est_t), &est_p, &est_q)?;
+    let a = py
+        .detach(|| qc::associate(&r, &e, o.sync, o.max_diff_ns, o.max_gap_ns, o.offset_ns))
+        .map_err(py_err)?;
+    associated_dict(py, a)
+}
+
+/// Paired rows (row `k` with row `k`) as an association.
+fn paired(
+    ref_p: &PyReadonlyArray2<'_, f64>,
+    ref_q: &PyReadonlyArray2<'_, f64>,
+    est_p: &PyReadonlyArray2<'_, f64>,
+    est_q: &PyReadonlyArray2<'_, f64>,
+    est_t: Option<&PyReadonlyArray1<'_, i64>>,
+) -> PyResult<Associated> {
+    let reference = trajectory("reference", est_t, ref_p, ref_q)?;
+    let estimate = trajectory("estimate", est_t, est_p, est_q)?;
+    if reference.len() != estimate.len() {
+        return Err(PyValueError::new_err(format!(
+            "paired trajectories must have as many rows: {} and {}",
+            reference.len(),
+            estimate.len()
+        )));
+    }
+    Ok(Associated {
+        est_index: (0..estimate.len()).collect(),
+        reference,
+        estimate,
+        max_abs_dt_ns: 0,
+        in_gaps: 0,
+        unmatched: 0,
+    })
+}
+
+/// The alignment of paired trajectories, fitted as `compare` fits it (`align`, `align_first`
+/// or `align_window` of the options dict). Returns `rotation` (w x y z), `translation`,
+/// `scale` and the `pairs` it was fitted on.
+#[pyfunction]
+pub fn compare_align<'py>(
+    py: Python<'py>,
+    ref_p: PyReadonlyArray2<'py, f64>,
+    ref_q: PyReadonlyArray2<'py, f64>,
+    est_p: PyReadonlyArray2<'py, f64>,
+    est_q: PyReadonlyArray2<'py, f64>,
+    opts: &Bound<'py, PyDict>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let o = compare_options(&Opts(opts))?;
+    let a = paired(&ref_p, &ref_q, &est_p, &est_q, None)?;
+    let (s, n) = py
+        .detach(|| qc::align_pairs(&a, o.align, o.align_on))
+        .map_err(py_err)?;
+    similarity_dict(py, &s, n)
+}
+
+/// The poses `(p, q)` moved by the similarity (`rotation` w x y z, `translation`, `scale`):
+/// orientations `R q`, positions `s R p + t`. Returns `t`, `p`, `q`.
+#[pyfunction]
+pub fn compare_apply_alignment<'py>(
+    py: Python<'py>,
+    t: PyReadonlyArray1<'py, i64>,
+    p: PyReadonlyArray2<'py, f64>,
+    q: PyReadonlyArray2<'py, f64>,
+    rotation: [f64; 4],
+    translation: [f64; 3],
+    scale: f64,
+) -> PyResult<Bound<'py, PyDict>> {
+    let tr = trajectory("trajectory", Some(&t), &p, &q)?;
+    let s = Similarity {
+        rigid: Rigid::new(Quat::from_wxyz(rotation).normalize(), translation),
+        scale,
+    };
+    traj_dict(py, py.detach(|| qc::apply(s, &tr)))
+}
+
+/// The absolute errors of paired (aligned) trajectories, stamped `est_t`. Returns `t`,
+/// `translation` (m), `rotation` (deg) and their statistics.
+#[pyfunction]
+pub fn compare_ape<'py>(
+    py: Python<'py>,
+    est_t: PyReadonlyArray1<'py, i64>,
+    ref_p: PyReadonlyArray2<'py, f64>,
+    ref_q: PyReadonlyArray2<'py, f64>,
+    est_p: PyReadonlyArray2<'py, f64>,
+    est_q: PyReadonlyArray2<'py, f64>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let a = paired(&ref_p, &ref_q, &est_p, &est_q, Some(&est_t))?;
+    ape_dict(py, py.detach(|| qc::ape(&a.reference, &a.estimate)))
+}
+
+/// The relative errors of paired (aligned) trajectories (`delta`, `delta_unit`, `all_pairs`,
+/// `delta_tol` of the options dict; pairs chosen on the estimate). Returns `i`, `j`, `t` (of
+/// `j`), `translation` (m), `rotation` (deg) and their statistics.
+#[pyfunction]
+pub fn compare_rpe<'py>(
+    py: Python<'py>,
+    est_t: PyReadonlyArray1<'py, i64>,
+    ref_p: PyReadonlyArray2<'py, f64>,
+    ref_q: PyReadonlyArray2<'py, f64>,
+    est_p: PyReadonlyArray2<'py, f64>,
+    est_q: PyReadonlyArray2<'py, f64>,
+    opts: &Bound<'py, PyDict>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let Some(r) = rpe_options(&Opts(opts))? else {
+        return Err(PyValueError::new_err("the RPE needs a delta"));
+    };
+    let a = paired(&ref_p, &ref_q, &est_p, &est_q, Some(&est_t))?;
+    let e = py
+        .detach(|| qc::rpe(&a.reference, &a.estimate, &r))
+        .map_err(py_err)?;
+    rpe_dict(py, e)
+}
+
+/// The KITTI segment metric of paired (aligned) trajectories. Returns `count`, `translation`
+/// (%), `rotation` (deg / 100 m), per length `lengths`, `count_by_length`,
+/// `translation_by_length`, `rotation_by_length`, and each segment's `first` and `last` row.
+#[pyfunction]
+pub fn compare_segments<'py>(
+    py: Python<'py>,
+    ref_p: PyReadonlyArray2<'py, f64>,
+    ref_q: PyReadonlyArray2<'py, f64>,
+    est_p: PyReadonlyArray2<'py, f64>,
+    est_q: PyReadonlyArray2<'py, f64>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let a = paired(&ref_p, &ref_q, &est_p, &est_q, None)?;
+    segments_dict(py, py.detach(|| qc::segments(&a.reference, &a.estimate)))
+}
+
+/// The clock offset to add to the estimate's stamps (beyond `offset`, both ns), searched
+/// within `max_offset`, from the correlation of the angular speeds. Returns `offset`,
+/// `confidence` and the grid `step`.
+#[pyfunction]
+#[pyo3(signature = (ref_t, ref_p, ref_q, est_t, est_p, est_q, offset=0, max_offset=None))]
+#[allow(clippy::too_many_arguments)]
+pub fn compare_estimate_offset<'py>(
+    py: Python<'py>,
+    ref_t: PyReadonlyArray1<'py, i64>,
+    ref_p: PyReadonlyArray2<'py, f64>,
+    ref_q: PyReadonlyArray2<'py, f64>,
+    est_t: PyReadonlyArray1<'py, i64>,
+    est_p: PyReadonlyArray2<'py, f64>,
+    est_q: PyReadonlyArray2<'py, f64>,
+    offset: i64,
+    max_offset: Option<i64>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let r = trajectory("reference", Some(&ref_t), &ref_p, &ref_q)?;
+    let e = trajectory("estimate", Some(&est_t), &est_p, &est_q)?;
+    let max = max_offset.unwrap_or(CompareOptions::default().max_offset_ns);
+    let o = py
+        .detach(|| qc::estimate_offset(&r, &e, offset, max))
+        .map_err(py_err)?;
+    offset_dict(py, &o)
+}
+
+pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(compare_read, m)?)?;
+    m.add_function(wrap_pyfunction!(compare_run, m)?)?;
+    m.add_function(wrap_pyfunction!(compare_associate, m)?)?;
+    m.add_function(wrap_pyfunction!(compare_align, m)?)?;
+    m.add_function(wrap_pyfunction!(compare_apply_alignment, m)?)?;
+    m.add_function(wrap_pyfunction!(compare_ape, m)?)?;
+    m.add_function(wrap_pyfunction!(compare_rpe, m)?)?;
+    m.add_function(wrap_pyfunction!(compare_segments, m)?)?;
+    m.add_function(wrap_pyfunction!(compare_estimate_offset, m)?)?;
+    Ok(())
+}
