@@ -74,7 +74,15 @@ def test_help_has_examples(capsys):
     assert "examples:" in out and "--align" in out and "--delta-unit" in out
 
 
-def test_table_and_json_recover_the_transform(pair, tmp_path, capsys):
+def kabsch(ref_p, est_p):
+    """scipy's least-squares rotation of the centred estimate onto the centred reference, and
+    the translation that goes with it: the se3 alignment's definition."""
+    mr, me = ref_p.mean(axis=0), est_p.mean(axis=0)
+    r, _ = Rot.align_vectors(ref_p - mr, est_p - me)
+    return r, mr - r.apply(me)
+
+
+def test_table_and_json_give_the_least_squares_alignment(pair, tmp_path, capsys):
     ref, est = pair
     js = tmp_path / "r.json"
     assert run("compare", ref, est, "--sync", "nearest", "--json", js, "-q") == 0
@@ -85,10 +93,13 @@ def test_table_and_json_recover_the_transform(pair, tmp_path, capsys):
     assert d["pairs"] == 600 and d["options"]["sync"] == "nearest"
     assert d["reference"] == ref and d["estimate"] == est
     a = d["alignment"]
+    r, t = kabsch(qio.read(ref, "tum").p, qio.read(est, "tum").p)
     got = Rot.from_quat(np.roll(a["rotation_wxyz"], -1))
-    assert (got.inv() * Rot.from_rotvec([0.1, -0.2, 0.7])).magnitude() < 1e-3
-    np.testing.assert_allclose(a["translation"], [1.0, 2.0, -0.5], atol=5e-3)
-    # noise of 0.01 m per axis: the APE rmse is about sqrt(3) * 0.01
+    assert (got.inv() * r).magnitude() < 1e-12
+    np.testing.assert_allclose(a["translation"], t, rtol=0, atol=1e-12)
+    # and near the transform the estimate was made with (noise 0.01 m per axis)
+    assert (got.inv() * Rot.from_rotvec([0.1, -0.2, 0.7])).magnitude() < 5e-3
+    # the APE rmse of that noise is about sqrt(3) * 0.01
     assert 0.012 < d["ape"]["translation_m"]["rmse"] < 0.022
 
 
@@ -219,13 +230,14 @@ def test_kitti_segments_equal_the_devkit():
     gt = qio.read(evo_data.path("KITTI_00_gt.txt"), "kitti", times=times)
     orb = qio.read(evo_data.path("KITTI_00_ORB.txt"), "kitti", times=times)
     ours = qc.compare(gt, orb, sync="index", align="none", segments=True).segments
-    R = lambda log: np.asarray(log.R).reshape(-1, 3, 3)  # noqa: E731
     ref_poses = kitti_devkit.poses(gt.p, qk.as_matrix(qc.trajectory(gt).q))
     est_poses = kitti_devkit.poses(orb.p, qk.as_matrix(qc.trajectory(orb).q))
-    err = kitti_devkit.calc_sequence_errors(ref_poses, est_poses, np.float64)
-    # the devkit's float distances pick the same segments on this sequence
-    err32 = kitti_devkit.calc_sequence_errors(ref_poses, est_poses, np.float32)
-    assert [e[:2] for e in err] == [e[:2] for e in err32]
+    err = kitti_devkit.calc_sequence_errors(ref_poses, est_poses, np.float32)
+    # The devkit's float distances matter: in double some segments end one frame elsewhere.
+    err64 = kitti_devkit.calc_sequence_errors(ref_poses, est_poses, np.float64)
+    assert [e[:2] for e in err] != [e[:2] for e in err64]
+    np.testing.assert_array_equal(ours.first, [e[0] for e in err])
+    np.testing.assert_array_equal(ours.last, [e[1] for e in err])
     t_pct, r_deg = kitti_devkit.sequence_score(err)
     assert ours.count == len(err)
     assert ours.translation == pytest.approx(t_pct, rel=1e-9)
@@ -236,8 +248,9 @@ def test_kitti_segments_equal_the_devkit():
         assert ours.translation_by_length[k] == pytest.approx(
             100 * np.mean([e[3] for e in sel]), rel=1e-9
         )
-    # the matrices as written are within their 9 digits of the rotations used
-    assert np.abs(R(gt) - qk.as_matrix(qc.trajectory(gt).q)).max() < 1e-6
+        assert ours.rotation_by_length[k] == pytest.approx(
+            100 * np.degrees(np.mean([e[2] for e in sel])), rel=1e-9
+        )
 
 
 def test_kitti_cli_segments(capsys):

@@ -64,6 +64,7 @@ _SIDE = (
         "direction (default body->world)",
         dict(choices=["body->world", "world->body"]),
     ),
+    ("frame-in", "frames WORLD/BODY of the poses (px4 default NED/FRD)", {}),
     ("on-error", "a malformed line: error (default) or skip it", dict(choices=["error", "skip"])),
     ("block-bytes", "bytes read per block (default 8 MiB)", dict(type=int, metavar="N")),
 )
