@@ -324,9 +324,7 @@ def parse_repr(s: str) -> Tuple[str, Optional[str], bool, bool]:
 # ---- trajectory comparison (quat-io's compare): t int64 ns (n,), p (n, 3), q (n, 4) w x y z,
 # float64, C-contiguous; option dicts with times in ns. Each returns a dict of arrays and numbers.
 
-def compare_read(
-    path: str, fmt: str, opts: _Opts, progress: _Progress = None
-) -> Dict[str, Any]:
+def compare_read(path: str, fmt: str, opts: _Opts, progress: _Progress = None) -> Dict[str, Any]:
     """A log file as a comparison trajectory (``t``, ``p``, ``q``: Hamilton body -> world)."""
 
 def compare_run(

@@ -10,6 +10,18 @@ import numpy as np
 from ._common import CliError
 
 
+def _gaps(t: np.ndarray) -> np.ndarray:
+    """Where the pairs jump over a gap (a step over 5 x the median): no line is drawn there."""
+    dt = np.diff(t)
+    return dt > 5 * np.median(dt) if len(dt) else np.zeros(0, bool)
+
+
+def _broken(t: np.ndarray, v: np.ndarray, gaps: np.ndarray):
+    """``t, v`` with NaN inserted after each gap, so that matplotlib breaks the line there."""
+    at = np.flatnonzero(gaps) + 1
+    return np.insert(t.astype(float), at, np.nan), np.insert(v.astype(float), at, np.nan)
+
+
 def plot(args, results, ref, path: str) -> None:
     try:
         import matplotlib
@@ -25,8 +37,8 @@ def plot(args, results, ref, path: str) -> None:
     d3 = fig.add_subplot(2, 2, 2, projection="3d")
     et = fig.add_subplot(2, 2, 3)
     er = fig.add_subplot(2, 2, 4, sharex=et)
-    top.plot(ref.p[:, 0], ref.p[:, 1], color="0.6", lw=1.0, label="reference")
-    d3.plot(ref.p[:, 0], ref.p[:, 1], ref.p[:, 2], color="0.6", lw=1.0)
+    top.plot(ref.p[:, 0], ref.p[:, 1], color="0.8", lw=3.0, label="reference", zorder=1)
+    d3.plot(ref.p[:, 0], ref.p[:, 1], ref.p[:, 2], color="0.7", lw=1.5)
     errs = np.concatenate([r.ape.translation_errors for r in results])
     norm = matplotlib.colors.Normalize(float(errs.min()), float(errs.max()))
     cmap = matplotlib.colormaps["viridis"]
@@ -34,20 +46,24 @@ def plot(args, results, ref, path: str) -> None:
     for name, r in zip(args.est, results):
         p = r.alignment.apply(r.association.est).p
         e = r.ape.translation_errors
-        seg = np.stack([p[:-1, :2], p[1:, :2]], axis=1)
-        lc = LineCollection(seg, cmap=cmap, norm=norm, lw=2.0)
-        lc.set_array(0.5 * (e[:-1] + e[1:]))
+        gaps = _gaps(r.association.est_t)
+        seg = np.stack([p[:-1, :2], p[1:, :2]], axis=1)[~gaps]
+        lc = LineCollection(seg, cmap=cmap, norm=norm, lw=1.5, zorder=2)
+        lc.set_array(0.5 * (e[:-1] + e[1:])[~gaps])
         top.add_collection(lc)
         d3.scatter(p[:, 0], p[:, 1], p[:, 2], c=e, cmap=cmap, norm=norm, s=2)
         t = (r.association.est_t - t0) / 1e9
         label = os.path.basename(name)
-        et.plot(t, e, lw=0.8, label=label)
-        er.plot(t, r.ape.rotation_errors, lw=0.8, label=label)
+        et.plot(*_broken(t, e, gaps), lw=0.8, label=label)
+        er.plot(*_broken(t, r.ape.rotation_errors, gaps), lw=0.8, label=label)
     top.set_aspect("equal", adjustable="datalim")
     top.autoscale_view()
     top.set_xlabel("x [m]")
     top.set_ylabel("y [m]")
-    top.set_title(f"top view, estimates after {args.align} alignment, coloured by APE")
+    top.set_title(
+        f"top view: reference (grey), estimates after {args.align} alignment coloured by APE",
+        fontsize=10,
+    )
     top.legend(loc="best", fontsize=8)
     fig.colorbar(matplotlib.cm.ScalarMappable(norm=norm, cmap=cmap), ax=top, label="APE [m]")
     d3.set_xlabel("x [m]")
