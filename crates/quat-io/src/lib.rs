@@ -53,6 +53,7 @@
 pub mod bag;
 pub mod blocks;
 mod chunk;
+pub mod compare;
 pub mod conventions;
 mod error;
 mod format;

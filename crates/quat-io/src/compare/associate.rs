@@ -1,0 +1,298 @@
+//! Pairing estimate poses with reference poses: nearest stamp (evo's rule), index, or the
+//! reference interpolated at the estimate's stamps.
+
+use super::secs as seconds;
+use super::{Sync, Trajectory};
+use crate::{Error, Result};
+use quat_core::batch::{self, Order, ResampleMethod};
+use rayon::prelude::*;
+
+/// The paired poses: `reference` and `estimate` have one row per pair, both stamped in the
+/// reference's clock (the estimate's stamp plus the offset; for `Nearest` the reference row
+/// keeps its own stamp).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Associated {
+    /// The reference pose of each pair (interpolated for `Interpolate`).
+    pub reference: Trajectory,
+    /// The estimate pose of each pair.
+    pub estimate: Trajectory,
+    /// The estimate row of each pair.
+    pub est_index: Vec<usize>,
+    /// The largest |t_ref - (t_est + offset)| of a pair, ns (0 for `Interpolate` and `Index`).
+    pub max_abs_dt_ns: i64,
+    /// `Interpolate`: estimate stamps inside a reference gap wider than `max_gap_ns`, left out.
+    pub in_gaps: usize,
+    /// Estimate stamps outside the reference's time range (`Interpolate`) or with no reference
+    /// stamp within `max_diff_ns` (`Nearest`), left out.
+    pub unmatched: usize,
+}
+
+impl Associated {
+    /// Pairs.
+    pub fn len(&self) -> usize {
+        self.est_index.len()
+    }
+
+    /// No pairs.
+    pub fn is_empty(&self) -> bool {
+        self.est_index.is_empty()
+    }
+}
+
+/// The time range of a trajectory for messages, `[first, last] s`.
+fn range(t: &[i64], offset: i64) -> String {
+    match (t.first(), t.last()) {
+        (Some(&a), Some(&b)) => format!("[{}, {}] s", seconds(a + offset), seconds(b + offset)),
+        _ => "no rows".into(),
+    }
+}
+
+/// Pairs `estimate` with `reference` by `sync`, the estimate's stamps shifted by `offset_ns`.
+///
+/// - `Nearest` (evo's `associate_trajectories`): the shorter log's stamps (the estimate's when
+///   both have as many rows) are each matched to the longer log's stamp of least |dt| (the
+///   earlier on a tie, as `numpy.argmin`), kept when |dt| <= `max_diff_ns`; a longer-log row
+///   may serve several pairs. Exact in ns: evo compares float seconds, which can break a tie or a
+///   `max_diff` boundary the other way.
+/// - `Index`: row `i` with row `i`, up to the shorter length.
+/// - `Interpolate`: at each estimate stamp inside the reference's range, the reference's
+///   quaternion by slerp (`batch::resample`) and position linearly between the keys around it,
+///   unless those keys are more than `max_gap_ns` apart (counted in `in_gaps`); a stamp equal to
+///   a key takes that key (the later of repeated stamps).
+///
+/// Errors: no time overlap (both ranges named), no pair within `max_diff_ns` (the least |dt|
+/// found named).
+pub fn associate(
+    reference: &Trajectory,
+    estimate: &Trajectory,
+    sync: Sync,
+    max_diff_ns: i64,
+    max_gap_ns: Option<i64>,
+    offset_ns: i64,
+) -> Result<Associated> {
+    if reference.is_empty() || estimate.is_empty() {
+        return Err(Error::input(
+            if reference.is_empty() {
+                &reference.name
+            } else {
+                &estimate.name
+            },
+            "no poses to compare",
+        ));
+    }
+    let et: Vec<i64> = estimate
+        .t
+        .iter()
+        .map(|&t| t.saturating_add(offset_ns))
+        .collect();
+    if sync != Sync::Index {
+        let (r0, r1) = (reference.t[0], *reference.t.last().unwrap_or(&0));
+        let (e0, e1) = (et[0], *et.last().unwrap_or(&0));
+        let reach = if sync == Sync::Nearest {
+            max_diff_ns
+        } else {
+            0
+        };
+        if e0 > r1.saturating_add(reach) || e1 < r0.saturating_sub(reach) {
+            return Err(Error::input(
+                &estimate.name,
+                format!(
+                    "no time overlap: the estimate spans {} (offset {} s), the reference {} ({})",
+                    range(&estimate.t, offset_ns),
+                    seconds(offset_ns),
+                    range(&reference.t, 0),
+                    reference.name
+                ),
+            ));
+        }
+    }
+    match sync {
+        Sync::Index => {
+            let n = reference.len().min(estimate.len());
+            let idx: Vec<usize> = (0..n).collect();
+            Ok(Associated {
+                reference: take(reference, &idx, None),
+                estimate: take(estimate, &idx, Some(&et)),
+                est_index: idx,
+                max_abs_dt_ns: 0,
+                in_gaps: 0,
+                unmatched: 0,
+            })
+        }
+        Sync::Nearest => nearest(reference, estimate, &et, max_diff_ns, offset_ns),
+        Sync::Interpolate => interpolate(reference, estimate, &et, max_gap_ns),
+    }
+}
+
+/// The rows `idx` of `traj`, stamped `t[idx]` when given.
+fn take(traj: &Trajectory, idx: &[usize], t: Option<&[i64]>) -> Trajectory {
+    let t = t.unwrap_or(&traj.t);
+    Trajectory {
+        name: traj.name.clone(),
+        t: idx.iter().map(|&i| t[i]).collect(),
+        p: idx.iter().map(|&i| traj.p[i]).collect(),
+        q: idx.iter().map(|&i| traj.q[i]).collect(),
+    }
+}
+
+/// The index of the stamp of `long` nearest to `s` (the first on a tie), and its |dt|.
+fn nearest_in(long: &[i64], s: i64) -> (usize, i64) {
+    let k = long.partition_point(|&x| x < s);
+    // Candidates: the last stamp below s (the first of its run of equal stamps, numpy's first
+    // minimum) and the first stamp at or above s.
+    let mut best = (usize::MAX, i64::MAX);
+    if k > 0 {
+        let v = long[k - 1];
+        let first = long[..k].partition_point(|&x| x < v);
+        best = (first, s.abs_diff(v).min(i64::MAX as u64) as i64);
+    }
+    if k < long.len() {
+        let d = long[k].abs_diff(s).min(i64::MAX as u64) as i64;
+        if d < best.1 {
+            best = (k, d);
+        }
+    }
+    best
+}
+
+fn nearest(
+    reference: &Trajectory,
+    estimate: &Trajectory,
+    et: &[i64],
+    max_diff_ns: i64,
+    offset_ns: i64,
+) -> Result<Associated> {
+    // evo: the shorter log is walked (the second, the estimate, when the lengths are equal).
+    let est_short = estimate.len() <= reference.len();
+    let (short, long): (&[i64], &[i64]) = if est_short {
+        (et, &reference.t)
+    } else {
+        (&reference.t, et)
+    };
+    let found: Vec<(usize, usize, i64)> = short
+        .par_iter()
+        .enumerate()
+        .map(|(i, &s)| {
+            let (j, d) = nearest_in(long, s);
+            (i, j, d)
+        })
+        .collect();
+    let least = found.iter().map(|f| f.2).min().unwrap_or(i64::MAX);
+    let kept: Vec<&(usize, usize, i64)> = found.iter().filter(|f| f.2 <= max_diff_ns).collect();
+    if kept.is_empty() {
+        return Err(Error::input(
+            &estimate.name,
+            format!(
+                "no stamps within max_diff {} s of the reference's (the least |dt| is {} s, with offset {} s): set offset_ns or estimate_offset, or raise max_diff",
+                seconds(max_diff_ns),
+                seconds(least),
+                seconds(offset_ns)
+            ),
+        ));
+    }
+    let (ri, ei): (Vec<usize>, Vec<usize>) = kept
+        .iter()
+        .map(|&&(i, j, _)| if est_short { (j, i) } else { (i, j) })
+        .unzip();
+    Ok(Associated {
+        reference: take(reference, &ri, None),
+        estimate: take(estimate, &ei, Some(et)),
+        max_abs_dt_ns: kept.iter().map(|f| f.2).max().unwrap_or(0),
+        in_gaps: 0,
+        unmatched: short.len() - kept.len(),
+        est_index: ei,
+    })
+}
+
+fn interpolate(
+    reference: &Trajectory,
+    estimate: &Trajectory,
+    et: &[i64],
+    max_gap_ns: Option<i64>,
+) -> Result<Associated> {
+    let rt = &reference.t;
+    let (r0, r1) = (rt[0], rt[rt.len() - 1]);
+    let mut in_gaps = 0;
+    let mut unmatched = 0;
+    let mut idx = Vec::with_capacity(et.len());
+    // For each kept stamp: the key j at or before it (the last of repeated stamps).
+    let mut keys = Vec::with_capacity(et.len());
+    for (i, &s) in et.iter().enumerate() {
+        if s < r0 || s > r1 {
+            unmatched += 1;
+            continue;
+        }
+        let j = rt.partition_point(|&x| x <= s) - 1;
+        if rt[j] != s {
+            let gap = rt[j + 1] - rt[j];
+            if max_gap_ns.is_some_and(|g| gap > g) {
+                in_gaps += 1;
+                continue;
+            }
+        }
+        idx.push(i);
+        keys.push(j);
+    }
+    if idx.is_empty() {
+        return Err(Error::input(
+            &estimate.name,
+            format!(
+                "no estimate stamp can be interpolated in the reference: {in_gaps} lie in reference gaps wider than max_gap, {unmatched} outside its range {}",
+                range(rt, 0)
+            ),
+        ));
+    }
+    let t: Vec<i64> = idx.iter().map(|&i| et[i]).collect();
+    let mut q = vec![[0.0; 4]; t.len()];
+    batch::resample(
+        rt,
+        &reference.q,
+        Order::Wxyz,
+        &t,
+        &mut q,
+        Order::Wxyz,
+        ResampleMethod::Slerp,
+    )
+    .map_err(|e| Error::input(&reference.name, format!("interpolation: {e:?}")))?;
+    let p: Vec<[f64; 3]> = t
+        .par_iter()
+        .zip(&keys)
+        .map(|(&s, &j)| {
+            let a = reference.p[j];
+            if rt[j] == s {
+                return a;
+            }
+            let b = reference.p[j + 1];
+            let u = (s - rt[j]) as f64 / (rt[j + 1] - rt[j]) as f64;
+            std::array::from_fn(|k| a[k] + u * (b[k] - a[k]))
+        })
+        .collect();
+    Ok(Associated {
+        reference: Trajectory {
+            name: reference.name.clone(),
+            t: t.clone(),
+            p,
+            q,
+        },
+        estimate: take(estimate, &idx, Some(et)),
+        est_index: idx,
+        max_abs_dt_ns: 0,
+        in_gaps,
+        unmatched,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::nearest_in;
+
+    #[test]
+    fn ties_take_the_first_minimum() {
+        let long = [0, 10, 10, 20];
+        assert_eq!(nearest_in(&long, 5), (0, 5));
+        assert_eq!(nearest_in(&long, 15), (1, 5));
+        assert_eq!(nearest_in(&long, 10), (1, 0));
+        assert_eq!(nearest_in(&long, 25), (3, 5));
+        assert_eq!(nearest_in(&long, -3), (0, 3));
+    }
+}
