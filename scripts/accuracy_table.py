@@ -48,6 +48,12 @@ NOTES = [
     "  uses from_matrix_refined, one power step more, within 2.5 eps of the nearest rotation (row",
     "  `from_matrix_refined vs nearest rotation`). On exact rotations that step costs a little",
     "  accuracy (2.2 eps in long runs, hence 2.5), so from_matrix itself keeps the plain column.",
+    "- align (Horn se3, Umeyama sim3, yaw) on noise-free data is measured in units of the data's",
+    "  own rounding against its extent, u = eps max|coordinate| / extent, times the conditioning",
+    "  k = 1 + l1/l2 of the source scatter (its two largest eigenvalues): a cloud far from the origin",
+    "  carries that rounding in its input, which no method removes; the sums are shifted by the first",
+    "  pair and compensated, so the fit adds no error of the offset's size (band offset 1e3 x extent).",
+    "  Translation is measured against eps times the largest of |dst|, |t| and s |src|, same units.",
     "- Operations without a contract row carry the bound we measured and assert: Rodrigues matrices",
     "  5 eps per element, slerp_long 3 eps / sin(alpha), squad 2 eps with norm within 3 eps.",
 ]
