@@ -20,6 +20,7 @@ nav:
   - Conventions: conventions.md
   - Python API: python.md
   - Command line: cli.md
+  - Comparing trajectories: compare.md
   - Rust API: rust.md
   - Accuracy: accuracy.md
   - Benchmarks: benchmarks.md

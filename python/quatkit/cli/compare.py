@@ -128,7 +128,7 @@ def add_parser(sub) -> argparse.ArgumentParser:
         "--max-gap",
         type=float,
         metavar="SECONDS",
-        help="interpolate: never across a wider gap of the reference",
+        help="interpolate: never across a wider gap of the reference (default: any gap)",
     )
     a.add_argument(
         "--offset",
@@ -136,6 +136,13 @@ def add_parser(sub) -> argparse.ArgumentParser:
         default=0.0,
         metavar="SECONDS",
         help="added to the estimate's stamps",
+    )
+    a.add_argument(
+        "--max-offset",
+        type=float,
+        default=5.0,
+        metavar="SECONDS",
+        help="--estimate-offset: the largest offset searched (default 5)",
     )
     a.add_argument(
         "--estimate-offset",
@@ -248,6 +255,7 @@ def run(args) -> Tuple[List[qc.Comparison], qc.Trajectory]:
                     max_gap=args.max_gap,
                     offset=args.offset,
                     estimate_offset=args.estimate_offset,
+                    max_offset=args.max_offset,
                     align=args.align,
                     align_first=args.align_first,
                     align_window=_window(args.align_window),
