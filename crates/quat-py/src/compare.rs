@@ -263,6 +263,32 @@ fn invalid(o: &Opts) -> PyResult<Invalid> {
     }
 }
 
+/// A log file read as a comparison trajectory (the reader and meaning options of `opts` as
+/// `io_convert` takes them, `invalid` error or drop), `done(rows)` after each block.
+fn read_file(
+    path: &str,
+    fmt: &str,
+    opts: &Bound<'_, PyDict>,
+) -> PyResult<impl FnOnce(&mut dyn FnMut(u64) -> quat_io::Result<()>) -> quat_io::Result<Trajectory>>
+{
+    let o = Opts(opts);
+    let format = format_of(fmt)?;
+    let read = read_options(&o, format)?;
+    let meaning = input_meaning(&o, format.frames())?;
+    let inv = invalid(&o)?;
+    let path = path.to_owned();
+    Ok(move |done: &mut dyn FnMut(u64) -> quat_io::Result<()>| {
+        let mut rows = 0u64;
+        let chunks = Reader::open(&path, &read)?.map(|c| {
+            let c = c?;
+            rows += c.len() as u64;
+            done(rows)?;
+            Ok(c)
+        });
+        Trajectory::from_chunks(&path, chunks, &meaning, inv)
+    })
+}
+
 /// Reads the log at `path` (format `fmt`, the reader and meaning options of `opts` as
 /// `io_convert` takes them, `invalid` error or drop) into a comparison trajectory: Hamilton,
 /// body -> world, sorted; `progress(rows)` after each block. Returns `t`, `p`, `q`.
@@ -275,24 +301,47 @@ pub fn compare_read<'py>(
     opts: &Bound<'py, PyDict>,
     progress: Option<Py<PyAny>>,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let o = Opts(opts);
-    let format = format_of(fmt)?;
-    let read = read_options(&o, format)?;
-    let meaning = input_meaning(&o, format.frames())?;
-    let inv = invalid(&o)?;
+    let read = read_file(path, fmt, opts)?;
     let cb = Callback::new(progress.as_ref());
-    let r = py.detach(|| {
-        let mut rows = 0u64;
-        let reader = Reader::open(path, &read)?;
-        let chunks = reader.map(|c| {
-            let c = c?;
-            rows += c.len() as u64;
-            cb.call(rows)?;
-            Ok(c)
-        });
-        Trajectory::from_chunks(path, chunks, &meaning, inv)
-    });
+    let r = py.detach(|| read(&mut |rows| cb.call(rows)));
     traj_dict(py, cb.finish(r)?)
+}
+
+/// Compares each estimate file with the reference file (each side `(path, format, options)`
+/// as `compare_read` takes them), the reference read once; the comparison options as
+/// `compare_run` takes them; `progress(rows)` while reading. Returns one result per estimate.
+#[pyfunction]
+#[pyo3(signature = (reference, estimates, opts, progress=None))]
+pub fn compare_files<'py>(
+    py: Python<'py>,
+    reference: (String, String, Bound<'py, PyDict>),
+    estimates: Vec<(String, String, Bound<'py, PyDict>)>,
+    opts: &Bound<'py, PyDict>,
+    progress: Option<Py<PyAny>>,
+) -> PyResult<Vec<Bound<'py, PyDict>>> {
+    let o = compare_options(&Opts(opts))?;
+    let read_ref = read_file(&reference.0, &reference.1, &reference.2)?;
+    let reads = estimates
+        .iter()
+        .map(|(p, f, d)| read_file(p, f, d))
+        .collect::<PyResult<Vec<_>>>()?;
+    let cb = Callback::new(progress.as_ref());
+    let r = py.detach(|| -> quat_io::Result<Vec<Comparison>> {
+        let r = read_ref(&mut |rows| cb.call(rows))?;
+        let mut total = r.len() as u64;
+        let mut out = Vec::with_capacity(reads.len());
+        for read in reads {
+            let base = total;
+            let e = read(&mut |rows| cb.call(base + rows))?;
+            total += e.len() as u64;
+            out.push(qc::compare(&r, &e, &o)?);
+        }
+        Ok(out)
+    });
+    cb.finish(r)?
+        .into_iter()
+        .map(|c| comparison_dict(py, c))
+        .collect()
 }
 
 /// Compares the estimate with the reference (both `t, p, q`; named `ref_name`/`est_name` in
@@ -493,6 +542,7 @@ pub fn compare_estimate_offset<'py>(
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(compare_read, m)?)?;
+    m.add_function(wrap_pyfunction!(compare_files, m)?)?;
     m.add_function(wrap_pyfunction!(compare_run, m)?)?;
     m.add_function(wrap_pyfunction!(compare_associate, m)?)?;
     m.add_function(wrap_pyfunction!(compare_align, m)?)?;
