@@ -469,7 +469,7 @@ fn horn(h: &[[f64; 3]; 3]) -> Quat<f64> {
         [0.0, 0.0, -sxx + syy - szz, syz + szy],
         [0.0, 0.0, 0.0, -sxx - syy + szz],
     ];
-    let big = n.iter().flatten().fold(0.0f64, |m, v| m.max(v.abs()));
+    let big = n.iter().flatten().fold(0.0f64, |m, v| Real::max(m, Real::abs(*v)));
     for v in n.iter_mut().flatten() {
         *v /= big;
     }

@@ -22,8 +22,8 @@ pub struct Associated {
     pub max_abs_dt_ns: i64,
     /// `Interpolate`: estimate stamps inside a reference gap wider than `max_gap_ns`, left out.
     pub in_gaps: usize,
-    /// Estimate stamps outside the reference's time range (`Interpolate`) or with no reference
-    /// stamp within `max_diff_ns` (`Nearest`), left out.
+    /// Left out: estimate stamps outside the reference's time range (`Interpolate`), or stamps
+    /// of the shorter log with no stamp of the other within `max_diff_ns` (`Nearest`).
     pub unmatched: usize,
 }
 

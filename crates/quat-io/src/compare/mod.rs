@@ -45,7 +45,7 @@ use crate::format::ReadOptions;
 use crate::pipeline::{Internal, Invalid, Meaning};
 use crate::reader::Reader;
 use crate::{Error, Result};
-use quat_core::align::{Accumulator, Model, Similarity};
+use quat_core::align::{Accumulator, AlignError, Model, Similarity};
 use quat_core::{Quat, Rigid};
 use rayon::prelude::*;
 
@@ -443,8 +443,29 @@ pub fn align_pairs(
     }
     let fit = acc
         .solve::<f64>(model)
-        .map_err(|e| Error::Usage(format!("cannot align {} ({used} pairs): {e}", align.name())))?;
+        .map_err(|e| align_error(e, align, used))?;
     Ok((fit, used))
+}
+
+/// A failed fit as one line, the sides named as the comparison's (the estimate is the source).
+fn align_error(e: AlignError, align: Align, used: usize) -> Error {
+    let side = |src: bool| if src { "estimate" } else { "reference" };
+    let why = match e {
+        AlignError::ZeroExtent { src } => format!("all {} positions coincide", side(src)),
+        AlignError::Collinear { src, ratio, limit } => format!(
+            "the {} positions are collinear (eigenvalue ratio {ratio:.3e} < {limit:.3e}): the rotation about their line is undetermined",
+            side(src)
+        ),
+        AlignError::NoHorizontalExtent { src } => format!(
+            "the {} positions lie on a vertical line: the yaw is undetermined",
+            side(src)
+        ),
+        other => other.to_string(),
+    };
+    Error::Usage(format!(
+        "cannot align {} on {used} pairs: {why}",
+        align.name()
+    ))
 }
 
 /// The estimate's poses moved by `t` (orientations `R q`, positions `s R p + t`).
