@@ -23,6 +23,7 @@ nav:
   - Dataframes: dataframes.md
   - Viewing logs: viewing.md
   - Command line: cli.md
+  - Comparing trajectories: compare.md
   - Rust API: rust.md
   - Accuracy: accuracy.md
   - Benchmarks: benchmarks.md

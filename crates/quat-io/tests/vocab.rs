@@ -3,6 +3,7 @@
 
 use quat_core::batch::{Order, ResampleMethod};
 use quat_io::bag::Stamp;
+use quat_io::compare::{Align, DeltaUnit, Sync};
 use quat_io::conventions::{Convention, Direction};
 use quat_io::pipeline::{Duplicates, GapPolicy, Invalid, Signs, Unsorted};
 use quat_io::table::OnError;
@@ -38,6 +39,9 @@ fn every_vocabulary_round_trips_and_lists_its_choices() {
         round_trip::<Invalid>(),
         round_trip::<Duplicates>(),
         round_trip::<Unsorted>(),
+        round_trip::<Sync>(),
+        round_trip::<Align>(),
+        round_trip::<DeltaUnit>(),
         round_trip::<Signs>(),
         round_trip::<GapPolicy>(),
         round_trip::<OnError>(),

@@ -9,6 +9,7 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use quat_core::batch::{Order, ResampleMethod};
 use quat_io::bag::Stamp;
+use quat_io::compare::{Align, DeltaUnit, Sync};
 use quat_io::conventions::{Convention, Direction};
 use quat_io::pipeline::{Duplicates, GapPolicy, Invalid, Signs, Unsorted};
 use quat_io::table::OnError;
@@ -35,6 +36,9 @@ macro_rules! each_vocabulary {
             $f::<GapPolicy>($($arg),*),
             $f::<OnError>($($arg),*),
             $f::<Stamp>($($arg),*),
+            $f::<Sync>($($arg),*),
+            $f::<Align>($($arg),*),
+            $f::<DeltaUnit>($($arg),*),
         ]
     };
 }

@@ -35,6 +35,10 @@ def _command(args):
         from .info import info
 
         return info
+    if args.cmd == "compare":
+        from .compare import compare
+
+        return compare
     if args.cmd == "view":
         from .view import view
 

@@ -6,6 +6,7 @@ import argparse
 
 from .. import _quatkit as _rs
 from .._names import LOG_FORMATS, choices
+from .compare import add_parser as add_compare_parser
 
 EPILOG_MAIN = """\
 examples:
@@ -345,4 +346,5 @@ def build_parser() -> argparse.ArgumentParser:
     v.add_argument("-o", "--output", help="the recording (default: the input's name with .rrd)")
     v.add_argument("--stride", type=int, metavar="N", help="orientation axes every N rows")
     v.add_argument("--no-viewer", action="store_true", help="write the recording only")
+    add_compare_parser(sub)
     return ap

@@ -37,6 +37,10 @@ FIELD_FLAGS = {
     "topic": "--topic",
     "tf": "--tf",
     "stamp": "--stamp",
+    "rpe.delta": "--delta",
+    "rpe.rel_tol": "--delta-tol",
+    "align_on": "--align-window",
+    "max_offset": "--max-offset",
 }
 
 
