@@ -92,8 +92,9 @@ pub struct Summary {
     pub written: u64,
 }
 
-/// Progress after each block: rows read so far. Returning an error (for example
-/// [`crate::Error::Stopped`]) stops the conversion and removes the partial output.
+/// Progress after each block read and each piece of resampled rows written: rows read so far.
+/// Returning an error (for example [`crate::Error::Stopped`]) stops the conversion and removes
+/// the partial output.
 pub type Progress<'a> = dyn FnMut(u64) -> Result<()> + 'a;
 
 /// Converts the log at `path` as `opts` says.
@@ -114,10 +115,10 @@ pub fn convert(
     opts.check()?;
     let mut p = Pipeline::new(path, opts)?;
     for c in chunks {
-        p.push(c?)?;
+        p.push(c?, progress)?;
         progress(p.summary.read)?;
     }
-    p.finish()
+    p.finish(progress)
 }
 
 /// Stage 1: the input's rotations in the internal form (Hamilton, body -> world, `[w, x, y, z]`),
@@ -183,7 +184,7 @@ impl<'a> Pipeline<'a> {
         })
     }
 
-    fn push(&mut self, mut c: Chunk) -> Result<()> {
+    fn push(&mut self, mut c: Chunk, progress: &mut Progress) -> Result<()> {
         let s = &mut self.summary;
         s.read += c.len() as u64;
         s.skipped += c.skipped;
@@ -193,28 +194,32 @@ impl<'a> Pipeline<'a> {
             clean::renormalize(&mut c, tol, s);
         }
         if let Some(c) = self.stamps.push(c, &self.rules, self.path, s)? {
-            self.ordered(c)?;
+            self.ordered(c, progress)?;
         }
         Ok(())
     }
 
-    /// Stages after the stamp policies.
-    fn ordered(&mut self, mut c: Chunk) -> Result<()> {
+    /// Stages after the stamp policies. Resampling hands its rows over in pieces, each written
+    /// and followed by a progress call, so that neither memory nor the time to act on an
+    /// interrupt grows with the output rate.
+    fn ordered(&mut self, mut c: Chunk, progress: &mut Progress) -> Result<()> {
         let s = &mut self.summary;
         self.signs.apply(&mut c, self.opts.signs, s);
-        let c = match &mut self.resample {
-            Some(r) => match r.push(c, s) {
-                Some(c) => c,
-                None => return Ok(()),
-            },
-            None => c,
-        };
-        self.out.write(c, s)
+        match &mut self.resample {
+            Some(r) => {
+                let out = &mut self.out;
+                r.push(c, s, &mut |piece, s| {
+                    out.write(piece, s)?;
+                    progress(s.read)
+                })
+            }
+            None => self.out.write(c, s),
+        }
     }
 
-    fn finish(mut self) -> Result<Summary> {
+    fn finish(mut self, progress: &mut Progress) -> Result<Summary> {
         if let Some(c) = self.stamps.finish(&self.rules) {
-            self.ordered(c)?;
+            self.ordered(c, progress)?;
         }
         if let Some(r) = &mut self.resample {
             r.finish(&mut self.summary);

@@ -2,9 +2,9 @@
 //!
 //! Options come as a dict of the command line's names (parsed and checked here, once, into
 //! quat-io's types); arrays go out zero-copy (the Rust vectors become the numpy buffers). Long
-//! calls run with the GIL released and call `progress(rows_read)` after each block, with the GIL,
-//! so Ctrl-C (or an exception in the callback) stops the conversion and removes the partial
-//! output.
+//! calls run with the GIL released and call `progress(rows_read)` after each block read and each
+//! piece of resampled rows written, with the GIL, so Ctrl-C (or an exception in the callback)
+//! stops the conversion at once and removes the partial output.
 
 use numpy::{PyReadonlyArray1, PyReadonlyArray2, PyUntypedArrayMethods};
 use pyo3::exceptions::{
