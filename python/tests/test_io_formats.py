@@ -91,7 +91,7 @@ def test_kitti_scientific_times(tmp_path):
     (tmp_path / "t.txt").write_text("0.000000e+00\n1.036224e-01\n")
     lk = qio.read(str(tmp_path / "k.txt"), "kitti", times=str(tmp_path / "t.txt"))
     assert list(lk.t) == [0, 103622400]
-    with pytest.raises(qio.LogFormatError, match="--times"):
+    with pytest.raises(qio.LogFormatError, match="`read.times`"):
         qio.read(str(tmp_path / "k.txt"), "kitti")
     (tmp_path / "t1.txt").write_text("0\n")
     with pytest.raises(qio.LogFormatError, match="fewer timestamps"):
@@ -180,7 +180,7 @@ def test_csv_column_mapping_reversed(tmp_path):
     log = qio.read(str(f), "csv", columns="t=time,w=qw,x=qx,y=qy,z=qz", time_unit="ns")
     assert log.t.tolist() == [1700000000123456789, 1700000000133456789]
     np.testing.assert_array_equal(log.q[0], [0.9, 0.1, 0.2, 0.3])
-    with pytest.raises(qio.LogFormatError, match="--time-unit"):
+    with pytest.raises(qio.LogFormatError, match="`read.time_unit`"):
         qio.read(str(f), "csv", columns="t=time,w=qw,x=qx,y=qy,z=qz")
     log2 = qio.read(str(f), "csv", columns="t=seconds_elapsed,w=qw,x=qx,y=qy,z=qz", time_unit="s")
     assert log2.t.tolist() == [0, 10_000_000]

@@ -24,7 +24,7 @@
 //!
 //! The batch kernels are written once as plain loops over rows and compiled per instruction set:
 //! on x86_64 three times (baseline SSE2, AVX2 + FMA, AVX-512), the best chosen at run time. On
-//! aarch64 (checked in CI with `cargo check --target aarch64-unknown-linux-gnu`) and every other
+//! aarch64 (its test suite run in CI under qemu-user for `aarch64-unknown-linux-gnu`) and every other
 //! target, the same generic body runs as the compiler vectorises it for the target's baseline
 //! (NEON on aarch64); there is no hand-written NEON or other intrinsic code.
 //!

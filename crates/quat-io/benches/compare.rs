@@ -1,6 +1,6 @@
 //! `compare` on in-memory trajectories of 1e5 and 1e6 poses at 100 Hz (a smooth drive, the
 //! estimate a moved and noisy copy 3 ms late): interpolate + se3 + APE, and the same with RPE over
-//! 1 frame; the nearest association alone. Results: `benches/COMPARE_RESULTS.md`.
+//! 1 frame; the nearest association alone. Run with `cargo bench -p quat-io --bench compare`.
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use quat_core::Quat;
