@@ -2,7 +2,7 @@
 //! evo's definitions, the KITTI devkit's calcSequenceErrors, the offset estimate, bad input.
 
 use quat_core::align::Similarity;
-use quat_core::{Quat, Rigid};
+use quat_core::{Quat, Rigid, Vocab};
 use quat_io::compare::{
     self, associate, compare, estimate_offset, rpe_pairs, segments, Align, AlignOn, CompareOptions,
     DeltaUnit, RpeOptions, Sync, Trajectory,

@@ -5,10 +5,11 @@
 //! `(n, 4)`, w x y z), C-contiguous (Python makes them so), and is checked and copied into a
 //! `quat_io::compare::Trajectory` (sorted stamps, finite values, normalised quaternions). Results
 //! go out as dicts of numpy arrays (the Rust vectors become the buffers), ints and floats. The
-//! work runs with the GIL released; quat-io's errors become exceptions through `io::py_err`
+//! work runs with the GIL released; quat-io's errors become exceptions through `error::py_err`
 //! (`ValueError`, or `LogFormatError` for an input's fault) with its one-line message.
 
-use crate::io::{format_of, input_meaning, py_err, read_options, Callback, Opts};
+use crate::error::py_err;
+use crate::io::{format_of, input_meaning, read_options, Callback, Opts};
 use numpy::{PyArray1, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2, PyUntypedArrayMethods};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
@@ -16,10 +17,10 @@ use pyo3::types::PyDict;
 use quat_core::align::Similarity;
 use quat_core::{Quat, Rigid};
 use quat_io::compare::{
-    self as qc, Align, AlignOn, Associated, CompareOptions, Comparison, DeltaUnit, RpeOptions,
-    Stats, Sync, Trajectory,
+    self as qc, AlignOn, Associated, CompareOptions, Comparison, RpeOptions, Stats, Trajectory,
 };
-use quat_io::pipeline::Invalid;
+use quat_io::pipeline::{Invalid, Meaning};
+use quat_io::ReadOptions;
 use quat_io::Reader;
 
 /// Rows of a `(n, K)` float64 array named `name`.
@@ -244,30 +245,41 @@ fn invalid(o: &Opts) -> PyResult<Invalid> {
     o.choice("invalid", Invalid::Error)
 }
 
-/// A log file read as a comparison trajectory (the reader and meaning options of `opts` as
-/// `io_convert` takes them, `invalid` error or drop), `done(rows)` after each block.
-fn read_file(
-    path: &str,
-    fmt: &str,
-    opts: &Bound<'_, PyDict>,
-) -> PyResult<impl FnOnce(&mut dyn FnMut(u64) -> quat_io::Result<()>) -> quat_io::Result<Trajectory>>
-{
-    let o = Opts(opts);
-    let format = format_of(fmt)?;
-    let read = read_options(&o, format)?;
-    let meaning = input_meaning(&o, format.frames())?;
-    let inv = invalid(&o)?;
-    let path = path.to_owned();
-    Ok(move |done: &mut dyn FnMut(u64) -> quat_io::Result<()>| {
+/// A log file to read as a comparison trajectory: the reader and meaning options of `opts` as
+/// `io_convert` takes them, `invalid` error or drop; parsed with the GIL, read without it.
+struct LogFile {
+    path: String,
+    read: ReadOptions,
+    meaning: Meaning,
+    invalid: Invalid,
+}
+
+impl LogFile {
+    fn new(path: &str, fmt: &str, opts: &Bound<'_, PyDict>) -> PyResult<Self> {
+        let o = Opts(opts);
+        let format = format_of(fmt)?;
+        Ok(LogFile {
+            path: path.to_owned(),
+            read: read_options(&o, format)?,
+            meaning: input_meaning(&o, format.frames())?,
+            invalid: invalid(&o)?,
+        })
+    }
+
+    /// The trajectory, `done(rows)` after each block.
+    fn read(
+        &self,
+        done: &mut dyn FnMut(u64) -> quat_io::Result<()>,
+    ) -> quat_io::Result<Trajectory> {
         let mut rows = 0u64;
-        let chunks = Reader::open(&path, &read)?.map(|c| {
+        let chunks = Reader::open(&self.path, &self.read)?.map(|c| {
             let c = c?;
             rows += c.len() as u64;
             done(rows)?;
             Ok(c)
         });
-        Trajectory::from_chunks(&path, chunks, &meaning, inv)
-    })
+        Trajectory::from_chunks(&self.path, chunks, &self.meaning, self.invalid)
+    }
 }
 
 /// Reads the log at `path` (format `fmt`, the reader and meaning options of `opts` as
@@ -282,47 +294,10 @@ pub fn compare_read<'py>(
     opts: &Bound<'py, PyDict>,
     progress: Option<Py<PyAny>>,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let read = read_file(path, fmt, opts)?;
+    let file = LogFile::new(path, fmt, opts)?;
     let cb = Callback::new(progress.as_ref());
-    let r = py.detach(|| read(&mut |rows| cb.call(rows)));
+    let r = py.detach(|| file.read(&mut |rows| cb.call(rows)));
     traj_dict(py, cb.finish(r)?)
-}
-
-/// Compares each estimate file with the reference file (each side `(path, format, options)`
-/// as `compare_read` takes them), the reference read once; the comparison options as
-/// `compare_run` takes them; `progress(rows)` while reading. Returns one result per estimate.
-#[pyfunction]
-#[pyo3(signature = (reference, estimates, opts, progress=None))]
-pub fn compare_files<'py>(
-    py: Python<'py>,
-    reference: (String, String, Bound<'py, PyDict>),
-    estimates: Vec<(String, String, Bound<'py, PyDict>)>,
-    opts: &Bound<'py, PyDict>,
-    progress: Option<Py<PyAny>>,
-) -> PyResult<Vec<Bound<'py, PyDict>>> {
-    let o = compare_options(&Opts(opts))?;
-    let read_ref = read_file(&reference.0, &reference.1, &reference.2)?;
-    let reads = estimates
-        .iter()
-        .map(|(p, f, d)| read_file(p, f, d))
-        .collect::<PyResult<Vec<_>>>()?;
-    let cb = Callback::new(progress.as_ref());
-    let r = py.detach(|| -> quat_io::Result<Vec<Comparison>> {
-        let r = read_ref(&mut |rows| cb.call(rows))?;
-        let mut total = r.len() as u64;
-        let mut out = Vec::with_capacity(reads.len());
-        for read in reads {
-            let base = total;
-            let e = read(&mut |rows| cb.call(base + rows))?;
-            total += e.len() as u64;
-            out.push(qc::compare(&r, &e, &o)?);
-        }
-        Ok(out)
-    });
-    cb.finish(r)?
-        .into_iter()
-        .map(|c| comparison_dict(py, c))
-        .collect()
 }
 
 /// Compares the estimate with the reference (both `t, p, q`; named `ref_name`/`est_name` in
@@ -523,7 +498,6 @@ pub fn compare_estimate_offset<'py>(
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(compare_read, m)?)?;
-    m.add_function(wrap_pyfunction!(compare_files, m)?)?;
     m.add_function(wrap_pyfunction!(compare_run, m)?)?;
     m.add_function(wrap_pyfunction!(compare_associate, m)?)?;
     m.add_function(wrap_pyfunction!(compare_align, m)?)?;

@@ -2,7 +2,7 @@
 //! pairs of the relative error (`evo/core/filters.py`).
 
 use super::{DeltaUnit, RpeOptions, Trajectory};
-use crate::{Error, Result};
+use crate::{Error, Result, Vocab};
 use quat_core::{vec3, Quat, Rigid};
 use rayon::prelude::*;
 

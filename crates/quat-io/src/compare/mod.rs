@@ -44,7 +44,7 @@ use crate::chunk::Chunk;
 use crate::format::ReadOptions;
 use crate::pipeline::{Internal, Invalid, Meaning};
 use crate::reader::Reader;
-use crate::{Error, Result};
+use crate::{Error, Result, Vocab};
 use quat_core::align::{Accumulator, AlignError, Model, Similarity};
 use quat_core::{Quat, Rigid};
 use rayon::prelude::*;
