@@ -39,6 +39,10 @@ _Signs = Literal["keep", "unflip", "canonical"]
 _GapPolicy = Literal["split", "nan"]
 _OnError = Literal["error", "skip"]
 _Stamp = Literal["header", "bag"]
+# The comparison's choices, the values of its options dict's "sync", "align" and "delta_unit".
+_Sync = Literal["nearest", "index", "interpolate"]
+_Align = Literal["none", "origin", "se3", "sim3", "yaw"]
+_DeltaUnit = Literal["f", "m", "deg", "rad", "s"]
 _State = Optional[Tuple[float, float, float, float]]
 
 __all__ = [

@@ -44,12 +44,11 @@ import numpy as np
 from . import _quatkit as _rs
 from ._names import VOCABULARIES, check_order
 
-#: The associations, alignments and RPE delta units (quat-io's vocabularies).
+#: The associations, alignments and RPE delta units (frames, metres, degrees, radians,
+#: seconds): quat-io's vocabularies.
 SYNCS = VOCABULARIES["sync"]
 MODELS = VOCABULARIES["align"]
-#: ``delta_unit`` spellings: quat-io's (frames, metres, degrees, radians, seconds) and evo's
-#: one-letter ``d`` and ``r``.
-DELTA_UNITS = dict({u: u for u in VOCABULARIES["delta_unit"]}, d="deg", r="rad")
+DELTA_UNITS = VOCABULARIES["delta_unit"]
 
 
 @dataclass(frozen=True)
@@ -314,12 +313,6 @@ def _choice(value: str, key: str) -> str:
     return _rs.parse_choice(key, value)
 
 
-def _unit(unit: str) -> str:
-    if unit not in DELTA_UNITS:
-        raise ValueError(f"delta_unit must be one of {', '.join(DELTA_UNITS)}; got {unit!r}")
-    return DELTA_UNITS[unit]
-
-
 # ---- the functions ---------------------------------------------------------------------------
 
 
@@ -445,7 +438,7 @@ def _rpe(d: Dict[str, Any], delta: float, unit: str, all_pairs: bool) -> RPE:
 
 
 def _rpe_opts(delta, delta_unit: str, all_pairs: bool, delta_tol: float) -> Dict[str, Any]:
-    unit = _unit(delta_unit)
+    unit = _choice(delta_unit, "delta_unit")
     if delta is not None:
         if not delta > 0:
             raise ValueError(f"delta must be positive, got {delta}")

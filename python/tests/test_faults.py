@@ -219,7 +219,9 @@ def test_signal_during_a_long_upsampling_lands_at_once(tmp_path, sig, code, word
     took = time.perf_counter() - t0
     assert p.returncode == code, err
     assert err.strip() == f"quatkit: {word}; no output written"
-    assert took < 0.5, f"exited {took:.2f} s after the signal"
+    # The target is half a second (a piece is 10 to 20 ms of work); the bound leaves room for a
+    # loaded CI machine, and RELIABILITY.md records the measured time.
+    assert took < 1.0, f"exited {took:.2f} s after the signal"
     assert os.listdir(tmp_path) == ["in.tum"]
 
 

@@ -39,6 +39,9 @@ FLAG_VOCABULARY = {
     "--unsorted": "unsorted",
     "--method": "method",
     "--gap-policy": "gap_policy",
+    "--sync": "sync",
+    "--align": "align",
+    "--delta-unit": "delta_unit",
 }
 #: Choices that belong to Python (the rosbag writer is rosbags').
 PYTHON_OWNED = {"--bag-storage"}
@@ -60,6 +63,9 @@ STUB_LITERALS = {
     "gap_policy": "_GapPolicy",
     "on_error": "_OnError",
     "stamp": "_Stamp",
+    "sync": "_Sync",
+    "align": "_Align",
+    "delta_unit": "_DeltaUnit",
 }
 
 
@@ -90,7 +96,8 @@ def _actions_with_choices():
 def test_argparse_choices_are_the_vocabularies():
     seen = set()
     for cmd, a in _actions_with_choices():
-        flag = a.option_strings[-1]
+        # compare's per-side inputs (--ref-from, --est-time-unit) are the shared flags' choices.
+        flag = re.sub(r"^--(ref|est)-", "--", a.option_strings[-1])
         if flag in PYTHON_OWNED:
             continue
         seen.add(flag)

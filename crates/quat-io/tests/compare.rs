@@ -184,7 +184,7 @@ fn interpolation_counts_gaps_and_outside_stamps() {
     assert!(Quat::from_wxyz(a.reference.q[k]).angle_between(half) < 1e-15);
 }
 
-/// evo's `filter_pairs_by_path` and `filter_pairs_by_angle`, transcribed loop for loop.
+/// evo 1.38's `filter_pairs_by_path`, transcribed loop for loop.
 fn evo_path_pairs(p: &[[f64; 3]], delta: f64, tol: f64, all: bool) -> Vec<(usize, usize)> {
     let norm = |a: [f64; 3], b: [f64; 3]| {
         ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt()
@@ -212,8 +212,8 @@ fn evo_path_pairs(p: &[[f64; 3]], delta: f64, tol: f64, all: bool) -> Vec<(usize
         }
         out
     } else {
-        let (mut ids, mut prev, mut path) = (vec![], p[0], 0.0);
-        for (i, &cur) in p.iter().enumerate() {
+        let (mut ids, mut prev, mut path) = (vec![0], p[0], 0.0);
+        for (i, &cur) in p.iter().enumerate().skip(1) {
             path += norm(cur, prev);
             prev = cur;
             if path >= delta {
@@ -253,21 +253,19 @@ fn rpe_pairs_match_evo_filters() {
         ..f
     };
     assert_eq!(rpe_pairs(&r, &f).unwrap().len(), 593);
-    // Degrees: evo's rule on each orientation's own angle.
-    let a: Vec<f64> =
-        r.q.iter()
-            .map(|&q| Quat::from_wxyz(q).angle().to_degrees())
-            .collect();
-    let (mut ids, mut prev, mut acc) = (vec![0], a[0], 0.0);
-    for (i, &x) in a.iter().enumerate() {
-        acc += (x - prev).abs();
-        prev = x;
-        if acc >= 10.0 {
-            ids.push(i);
+    // Degrees: evo 1.38's filter_pairs_by_angle, the relative angles of consecutive poses
+    // summed, in radians.
+    let q: Vec<Quat<f64>> = r.q.iter().map(|&q| Quat::from_wxyz(q)).collect();
+    let (mut want, mut start, mut acc) = (vec![], 0, 0.0);
+    for (i, w) in q.windows(2).enumerate() {
+        acc += (w[0].conjugate() * w[1]).angle();
+        if acc >= 10f64.to_radians() {
+            want.push((start, i + 1));
             acc = 0.0;
+            start = i + 1;
         }
     }
-    let want: Vec<(usize, usize)> = ids.windows(2).map(|w| (w[0], w[1])).collect();
+    assert!(want.len() > 2);
     let d = RpeOptions {
         delta: 10.0,
         unit: DeltaUnit::Degrees,
@@ -281,6 +279,13 @@ fn rpe_pairs_match_evo_filters() {
     };
     let msg = rpe_pairs(&r, &none).unwrap_err().to_string();
     assert!(msg.contains("gives no pairs"), "{msg}");
+    let wide = RpeOptions {
+        delta: 200.0,
+        unit: DeltaUnit::Degrees,
+        ..Default::default()
+    };
+    let msg = rpe_pairs(&r, &wide).unwrap_err().to_string();
+    assert!(msg.contains("between 0 and 180"), "{msg}");
 }
 
 /// 4x4 homogeneous matrices, the devkit's arithmetic.

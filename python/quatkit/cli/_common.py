@@ -40,7 +40,10 @@ FIELD_FLAGS = {
     "rpe.delta": "--delta",
     "rpe.rel_tol": "--delta-tol",
     "align_on": "--align-window",
-    "max_offset": "--max-offset",
+    "max_offset_ns": "--max-offset",
+    "max_diff_ns": "--max-diff",
+    "offset_ns": "--offset",
+    "estimate_offset": "--estimate-offset",
 }
 
 

@@ -115,7 +115,7 @@ def add_parser(sub) -> argparse.ArgumentParser:
             )
     g.add_argument(
         "--invalid",
-        choices=["error", "drop"],
+        choices=choices("invalid"),
         default="error",
         help="rows with a NaN, infinite or zero value: an error naming the line (default), or "
         "left out",
@@ -162,9 +162,9 @@ def add_parser(sub) -> argparse.ArgumentParser:
     m.add_argument("--delta", type=float, default=1, help="RPE step (default 1)")
     m.add_argument(
         "--delta-unit",
-        choices=sorted(qc.DELTA_UNITS),
+        choices=qc.DELTA_UNITS,
         default="f",
-        help="f frames (default), m metres, deg (evo: d), rad (evo: r), s seconds",
+        help="f frames (default), m metres, deg degrees (evo: d), rad radians (evo: r), s seconds",
     )
     m.add_argument(
         "--delta-tol",

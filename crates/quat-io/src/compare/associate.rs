@@ -183,7 +183,7 @@ fn nearest(
         return Err(Error::input(
             &estimate.name,
             format!(
-                "no stamps within max_diff {} s of the reference's (the least |dt| is {} s, with offset {} s): set offset_ns or estimate_offset, or raise max_diff",
+                "no stamps within `max_diff_ns` {} s of the reference's (the least |dt| is {} s, with `offset_ns` {} s): set `offset_ns` or `estimate_offset`, or raise `max_diff_ns`",
                 seconds(max_diff_ns),
                 seconds(least),
                 seconds(offset_ns)

@@ -58,15 +58,17 @@ pub fn ape(reference: &Trajectory, estimate: &Trajectory) -> PoseErrors {
 }
 
 /// The pairs `(i, j)` of the relative error, chosen on `traj` (the aligned estimate) as evo's
-/// `id_pairs_from_delta`:
+/// `id_pairs_from_delta` (evo 1.38):
 ///
 /// - frames: consecutive `(0, d), (d, 2d), ...`; all pairs `(i, i + d)` (`d = int(delta)`);
-/// - metres: consecutive: the rows where the path length travelled since the last chosen row
-///   (the first row excluded) reaches `delta`, paired in order; all pairs: for each `i`, the
-///   first `j > i` whose path length from `i` is nearest `delta`, kept within `delta * rel_tol`;
-/// - degrees and radians: evo's rule on each orientation's own angle `a_i = |log R_i|`:
-///   consecutive: row 0 and then the rows where `sum |a_k - a_(k-1)|` since the last chosen row
-///   reaches `delta`; all pairs: every `i < j` with `| |a_i - a_j| - delta | <= delta rel_tol`;
+/// - metres: consecutive: row 0 and then each row where the path length travelled since the
+///   last chosen row reaches `delta`, paired in order; all pairs: for each `i`, the first
+///   `j > i` whose path length from `i` is nearest `delta`, kept within `delta * rel_tol`;
+/// - degrees and radians (`delta` within 0 to 180 degrees, pi radians; compared in radians):
+///   consecutive: row 0 and then each row where the relative rotation angles of consecutive
+///   rows, `angle(R_(k-1)^-1 R_k)`, summed since the last chosen row reach `delta`; all pairs:
+///   every `i < j` whose relative angle `angle(R_i^-1 R_j)` is within `delta * rel_tol` of
+///   `delta`;
 /// - seconds (not in evo): as metres, with the stamps' difference in place of the path length.
 ///
 /// An empty list is an error (evo's "produced an empty index list").
@@ -108,12 +110,10 @@ pub fn rpe_pairs(traj: &Trajectory, opts: &RpeOptions) -> Result<Vec<(usize, usi
                     .filter_map(|i| nearest_ahead(&acc, i, delta, tol).map(|j| (i, j)))
                     .collect()
             } else if opts.unit == DeltaUnit::Metres {
-                let mut ids = vec![];
+                let mut ids = vec![0];
                 let mut path = 0.0;
-                for i in 0..n {
-                    if i > 0 {
-                        path += vec3::norm(vec3::sub(traj.p[i], traj.p[i - 1]));
-                    }
+                for i in 1..n {
+                    path += vec3::norm(vec3::sub(traj.p[i], traj.p[i - 1]));
                     if path >= delta {
                         ids.push(i);
                         path = 0.0;
@@ -133,42 +133,41 @@ pub fn rpe_pairs(traj: &Trajectory, opts: &RpeOptions) -> Result<Vec<(usize, usi
             }
         }
         DeltaUnit::Degrees | DeltaUnit::Radians => {
-            let per = if opts.unit == DeltaUnit::Degrees {
-                180.0 / std::f64::consts::PI
+            // evo's bounds and its conversion: the delta and the tolerance in radians.
+            let (delta, tol, top) = if opts.unit == DeltaUnit::Degrees {
+                (delta.to_radians(), tol.to_radians(), 180.0)
             } else {
-                1.0
+                (delta, tol, std::f64::consts::PI)
             };
-            let a: Vec<f64> = traj
-                .q
-                .iter()
-                .map(|&q| Quat::from_wxyz(q).angle() * per)
-                .collect();
+            if !(0.0..=top).contains(&opts.delta) {
+                return Err(Error::Usage(format!(
+                    "`rpe.delta` {} {} is not an angle between 0 and {top}",
+                    opts.delta,
+                    opts.unit.name()
+                )));
+            }
+            let q: Vec<Quat<f64>> = traj.q.iter().map(|&q| Quat::from_wxyz(q)).collect();
             if opts.all_pairs {
                 let (lo, hi) = (delta - tol, delta + tol);
                 (0..n)
                     .into_par_iter()
                     .flat_map_iter(|i| {
-                        let a = &a;
+                        let q = &q;
                         (i + 1..n).filter_map(move |j| {
-                            let d = (a[i] - a[j]).abs();
+                            let d = q[i].angle_between(q[j]);
                             (lo <= d && d <= hi).then_some((i, j))
                         })
                     })
                     .collect()
             } else {
                 let mut ids = vec![0];
-                let mut prev = a.first().copied().unwrap_or(0.0);
                 let mut sum = 0.0;
-                for (i, &ai) in a.iter().enumerate() {
-                    sum += (ai - prev).abs();
-                    prev = ai;
+                for i in 1..n {
+                    sum += q[i - 1].angle_between(q[i]);
                     if sum >= delta {
                         ids.push(i);
                         sum = 0.0;
                     }
-                }
-                if n == 0 {
-                    ids.clear();
                 }
                 ids.windows(2).map(|w| (w[0], w[1])).collect()
             }

@@ -265,6 +265,11 @@ impl Trajectory {
         meaning: &Meaning,
         invalid: Invalid,
     ) -> Result<Self> {
+        if invalid == Invalid::Nan {
+            return Err(Error::Usage(
+                "`invalid` nan writes bad rows as NaN, and a comparison writes no rows: choose error or drop".into(),
+            ));
+        }
         let internal = Internal::new(meaning, None);
         let (mut t, mut p, mut q) = (vec![], vec![], vec![]);
         for c in chunks {
@@ -283,8 +288,9 @@ impl Trajectory {
                 if !ok {
                     match invalid {
                         Invalid::Error => {
-                            return Err(Error::line(name, c.line[i], "a non-finite or zero rotation or position (choose the invalid policy drop to leave such rows out)"))
+                            return Err(Error::line(name, c.line[i], "a non-finite or zero rotation or position (`invalid` drop leaves such rows out)"))
                         }
+                        // Nan is refused above: a comparison writes no rows to fill.
                         Invalid::Drop | Invalid::Nan => continue,
                     }
                 }

@@ -127,7 +127,7 @@ pub fn estimate_offset(
         .map(|(i, _)| i)
         .ok_or_else(|| {
             Error::Usage(format!(
-                "offset estimation: the logs overlap too little within `max_offset` {} s",
+                "offset estimation: the logs overlap too little within `max_offset_ns` {} s",
                 secs(max_offset_ns)
             ))
         })?;
