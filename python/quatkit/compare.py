@@ -460,7 +460,8 @@ def rpe(
 ) -> RPE:
     """The relative errors of paired (and aligned) trajectories over ``delta``
     (``delta_unit``: ``f`` frames, ``m`` metres of path, ``deg``/``rad`` of rotation, ``s``
-    seconds; evo's ``d`` and ``r`` too), the pairs chosen on the estimate as evo does:
+    seconds; evo's ``d`` and ``r`` are ``deg`` and ``rad``), the pairs chosen on the estimate
+    as evo 1.38 does:
     consecutive, or from every pose with ``all_pairs`` (within ``delta_tol`` of ``delta``,
     relative)."""
     r, e = trajectory(ref, order), trajectory(est, order)
