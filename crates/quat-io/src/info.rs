@@ -2,28 +2,12 @@
 //! distinct time steps.
 
 use crate::chunk::Chunk;
+use crate::gimbal::near_gimbal_lock;
 use crate::pipeline::{Internal, Meaning};
 use crate::Result;
 use quat_core::batch::{self, Order};
 use quat_core::{EulerSeq, Quat};
 use std::collections::HashMap;
-
-/// The band of [`near_gimbal_lock`] that the log tools use unless told otherwise (degrees).
-pub const GIMBAL_BAND_DEG: f64 = 0.5;
-
-/// The one definition of a row near gimbal lock, for `info`, `plot` and the summary of an Euler
-/// conversion: the middle angle (radians) of `seq` within `band_deg` degrees of its lock
-/// ([`EulerSeq::lock_distance`]).
-///
-/// ```
-/// use quat_core::EulerSeq;
-/// use quat_io::info::near_gimbal_lock;
-/// assert!(near_gimbal_lock(EulerSeq::INTRINSIC_ZYX, 89.6f64.to_radians(), 0.5));
-/// assert!(!near_gimbal_lock(EulerSeq::INTRINSIC_ZYX, 89.4f64.to_radians(), 0.5));
-/// ```
-pub fn near_gimbal_lock(seq: EulerSeq, middle: f64, band_deg: f64) -> bool {
-    seq.lock_distance(middle).to_degrees() <= band_deg
-}
 
 /// What `quatkit info` reports of a log.
 #[derive(Clone, Debug, Default, PartialEq)]

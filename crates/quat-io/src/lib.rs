@@ -57,6 +57,7 @@ pub mod compare;
 pub mod conventions;
 mod error;
 mod format;
+pub mod gimbal;
 pub mod header;
 pub mod info;
 mod log_format;

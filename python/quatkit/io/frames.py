@@ -237,11 +237,10 @@ def from_pandas(df) -> Log:
 
 
 def _read_meta(path: str, fmt: Optional[str], **opts):
-    from ..cli._common import guess_format
     from .formats import FORMAT_DEFAULTS, read
     from .parquet import read_parquet_meta
 
-    fmt = fmt or guess_format(path)
+    fmt = fmt or _rs.guess_format(path)
     if fmt is None:
         raise ValueError(f"the format of {path} is ambiguous: give fmt")
     if fmt == "parquet":

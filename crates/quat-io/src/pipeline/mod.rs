@@ -82,8 +82,8 @@ pub struct Summary {
     pub flipped: u64,
     /// Rows negated (canonical).
     pub negated: u64,
-    /// Rows near gimbal lock (Euler output): within [`crate::info::GIMBAL_BAND_DEG`] of it, by
-    /// [`crate::info::near_gimbal_lock`].
+    /// Rows near gimbal lock (Euler output): within [`crate::gimbal::GIMBAL_BAND_DEG`] of it, by
+    /// [`crate::gimbal::near_gimbal_lock`].
     pub gimbal: u64,
     /// `--at` stamps outside the log's time span.
     pub outside: u64,

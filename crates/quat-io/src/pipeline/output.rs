@@ -6,7 +6,7 @@ use super::Summary;
 use crate::chunk::Chunk;
 use crate::conventions::{conjugate_rows, conjugated};
 use crate::format::Format;
-use crate::info::{near_gimbal_lock, GIMBAL_BAND_DEG};
+use crate::gimbal::{near_gimbal_lock, GIMBAL_BAND_DEG};
 use crate::repr::Repr;
 use crate::writer::{Layout, LogWriter};
 use crate::Result;

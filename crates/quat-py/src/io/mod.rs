@@ -12,6 +12,7 @@ use numpy::{PyReadonlyArray1, PyReadonlyArray2, PyUntypedArrayMethods};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
+use quat_io::gimbal;
 use quat_io::info::{self, Info};
 use quat_io::pipeline::{self, Summary};
 use quat_io::{Chunk, Error, Format, Reader};
@@ -218,7 +219,7 @@ fn info_dict<'py>(py: Python<'py>, i: &Info) -> PyResult<Bound<'py, PyDict>> {
 
 /// `quatkit info`'s statistics of the log at `path`.
 #[pyfunction]
-#[pyo3(signature = (path, fmt, opts, gimbal_deg=info::GIMBAL_BAND_DEG, gap_ns=None))]
+#[pyo3(signature = (path, fmt, opts, gimbal_deg=gimbal::GIMBAL_BAND_DEG, gap_ns=None))]
 fn io_info<'py>(
     py: Python<'py>,
     path: &str,
@@ -238,7 +239,7 @@ fn io_info<'py>(
 
 /// `quatkit info`'s statistics of an in-memory log.
 #[pyfunction]
-#[pyo3(signature = (t, q, reset, opts, gimbal_deg=info::GIMBAL_BAND_DEG, gap_ns=None))]
+#[pyo3(signature = (t, q, reset, opts, gimbal_deg=gimbal::GIMBAL_BAND_DEG, gap_ns=None))]
 fn io_info_arrays<'py>(
     py: Python<'py>,
     t: PyReadonlyArray1<'py, i64>,
@@ -258,7 +259,7 @@ fn io_info_arrays<'py>(
 }
 
 /// Whether each middle angle (radians) of `seq` is near gimbal lock: quat-io's one definition
-/// ([`info::near_gimbal_lock`]), for the rows `quatkit plot` marks.
+/// ([`gimbal::near_gimbal_lock`]), for the rows `quatkit plot` marks.
 #[pyfunction]
 fn gimbal_mask<'py>(
     py: Python<'py>,
@@ -269,7 +270,7 @@ fn gimbal_mask<'py>(
     let m: Vec<bool> = middle
         .as_slice()?
         .iter()
-        .map(|&b| info::near_gimbal_lock(seq.0, b, band_deg))
+        .map(|&b| gimbal::near_gimbal_lock(seq.0, b, band_deg))
         .collect();
     Ok(numpy::PyArray1::from_vec(py, m))
 }
@@ -278,7 +279,7 @@ fn gimbal_mask<'py>(
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("LogFormatError", m.py().get_type::<LogFormatError>())?;
     m.add("REPR_GRAMMAR", quat_io::GRAMMAR)?;
-    m.add("GIMBAL_BAND_DEG", info::GIMBAL_BAND_DEG)?;
+    m.add("GIMBAL_BAND_DEG", gimbal::GIMBAL_BAND_DEG)?;
     m.add_function(wrap_pyfunction!(gimbal_mask, m)?)?;
     m.add_class::<files::Chunks>()?;
     m.add_class::<files::Writer>()?;
