@@ -167,7 +167,7 @@ def outputs(tmp_path):
 
 
 def nothing_written(tmp_path):
-    return not any(n.startswith(("o.", ".quatkit-")) for n in os.listdir(tmp_path))
+    return not any(n.startswith(("o.", ".o.")) for n in os.listdir(tmp_path))
 
 
 def test_no_overlap_names_both_ranges(tmp_path, capsys):

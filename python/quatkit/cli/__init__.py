@@ -36,6 +36,10 @@ def _command(args):
 
         return info
     if args.cmd == "compare":
+        if args.out_dir is not None:
+            from .compare_fleet import run as run_compare_fleet
+
+            return run_compare_fleet
         from .compare import compare
 
         return compare

@@ -6,6 +6,7 @@ import argparse
 
 from .. import _quatkit as _rs
 from .._names import LOG_FORMATS, choices
+from ._common import add_fleet_arguments
 from .compare import add_parser as add_compare_parser
 
 EPILOG_MAIN = """\
@@ -169,35 +170,6 @@ class _Version(argparse.Action):
         parser.exit()
 
 
-def _add_fleet_arguments(c: argparse.ArgumentParser) -> None:
-    """The options of the many-file mode, on the ``convert`` parser."""
-    g = c.add_argument_group("many files (the mode of several IN or of --out-dir)")
-    g.add_argument("--out-dir", metavar="DIR", help="write one output per input into DIR")
-    g.add_argument(
-        "--recursive", "-r", action="store_true", help="take the logs under folders given as IN"
-    )
-    g.add_argument(
-        "--name-pattern",
-        default="{stem}.{ext}",
-        metavar="PATTERN",
-        help="output name in DIR from {stem} {name} {ext} {parent} {rel} (the folder under the "
-        "IN folder); default {stem}.{ext}",
-    )
-    g.add_argument(
-        "--jobs", "-j", type=int, metavar="N", help="local worker processes (default: the cores)"
-    )
-    g.add_argument(
-        "--scheduler",
-        metavar="ADDRESS",
-        help="run the files on this Dask cluster (needs quatkit[dask])",
-    )
-    g.add_argument(
-        "--resume",
-        action="store_true",
-        help="skip the inputs whose outputs DIR's manifest records as complete",
-    )
-
-
 def build_parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(
         prog="quatkit",
@@ -308,7 +280,9 @@ def build_parser() -> argparse.ArgumentParser:
         help="queries inside a gap: no rows (split, default) or NaN rows",
     )
     c.add_argument("--quiet", "-q", action="store_true", help="no defaults/summary on stderr")
-    _add_fleet_arguments(c)
+    add_fleet_arguments(
+        c, "several IN or of --out-dir", "one output per input into DIR", "{stem}.{ext}"
+    )
 
     i = _command(
         sub,

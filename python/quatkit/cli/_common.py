@@ -111,3 +111,33 @@ class Progress:
     def done(self) -> None:
         if self.on:
             print("\r" + " " * 70 + "\r", end="", file=sys.stderr, flush=True)
+
+
+def add_fleet_arguments(c, mode: str, outputs: str, name_default: str) -> None:
+    """The options of the many-file mode (``convert`` and ``compare``): ``mode`` says when it
+    applies, ``outputs`` what goes into DIR, ``name_default`` is the default ``--name-pattern``."""
+    g = c.add_argument_group(f"many files (the mode of {mode})")
+    g.add_argument("--out-dir", metavar="DIR", help=f"write {outputs}")
+    g.add_argument(
+        "--recursive", "-r", action="store_true", help="take the logs under folders given as inputs"
+    )
+    g.add_argument(
+        "--name-pattern",
+        default=name_default,
+        metavar="PATTERN",
+        help="output name in DIR from {stem} {name} {ext} {parent} {rel} (the folder under the "
+        f"input folder); default {name_default}",
+    )
+    g.add_argument(
+        "--jobs", "-j", type=int, metavar="N", help="local worker processes (default: the cores)"
+    )
+    g.add_argument(
+        "--scheduler",
+        metavar="ADDRESS",
+        help="run the files on this Dask cluster (needs quatkit[dask])",
+    )
+    g.add_argument(
+        "--resume",
+        action="store_true",
+        help="skip the inputs whose outputs DIR's manifest records as complete",
+    )

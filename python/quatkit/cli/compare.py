@@ -15,7 +15,7 @@ from typing import List, Tuple
 from .. import compare as qc
 from .._names import choices
 from ..io.formats import FORMATS
-from ._common import CliError, Progress, guess_format, note
+from ._common import CliError, Progress, add_fleet_arguments, guess_format, note
 
 EPILOG = """\
 examples:
@@ -30,6 +30,10 @@ examples:
   # RPE over 1 m of path, the whole result as JSON, per-pose errors and a figure
   quatkit compare gt.tum est.tum --delta 1 --delta-unit m --json r.json --errors e.csv \\
       --plot r.png
+  # a fleet: every run folder's estimate against the ground truth beside it, on 4 processes
+  # (or --scheduler ADDRESS for a Dask cluster), one JSON per run and a table of all
+  quatkit compare '{dir}/groundtruth.txt' runs/*/estimate.txt --out-dir results \\
+      --name-pattern '{parent}.json' --jobs 4
 
 association (--sync): interpolate (default) takes the reference at each estimate stamp (slerp,
 linear position; not across gaps wider than --max-gap); nearest takes the closest reference
@@ -102,7 +106,12 @@ def add_parser(sub) -> argparse.ArgumentParser:
         epilog=EPILOG,
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
-    c.add_argument("ref", metavar="REF", help="the reference (ground truth)")
+    c.add_argument(
+        "ref",
+        metavar="REF",
+        help="the reference (ground truth); with --out-dir it may name each estimate's own "
+        "from the fields {dir} {parent} {stem} {name} of the estimate's path",
+    )
     c.add_argument("est", metavar="EST", nargs="+", help="the estimates")
     g = c.add_argument_group("inputs (--X for both sides, --ref-X / --est-X for one)")
     for flag, help, kw in _SIDE:
@@ -185,6 +194,9 @@ def add_parser(sub) -> argparse.ArgumentParser:
         "--plot", metavar="FILE", help="trajectories coloured by error, errors over time"
     )
     o.add_argument("--quiet", "-q", action="store_true", help="no notes or progress on stderr")
+    add_fleet_arguments(
+        c, "--out-dir", "each estimate's result (the --json document) into DIR", "{stem}.json"
+    )
     return c
 
 

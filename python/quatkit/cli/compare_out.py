@@ -108,7 +108,11 @@ def _temp(stack: ExitStack, dest: str) -> str:
     where = os.path.dirname(dest)
     if not os.path.isdir(where):
         raise CliError(f"{dest}: No such file or directory (its folder)")
-    fd, tmp = tempfile.mkstemp(prefix=".quatkit-", suffix=os.path.splitext(dest)[1], dir=where)
+    # .NAME.XXXX.tmp.EXT: the extension last, for matplotlib; the name first, so that a many-file
+    # run finds the temporary files of a killed worker.
+    name = os.path.basename(dest)
+    ext = os.path.splitext(dest)[1]
+    fd, tmp = tempfile.mkstemp(prefix=f".{name}.", suffix=f".tmp{ext}", dir=where)
     os.close(fd)
     stack.callback(lambda: os.path.exists(tmp) and os.unlink(tmp))
     return tmp

@@ -30,7 +30,7 @@ from .fleet_dask import run_dask
 
 MANIFEST = "quatkit-manifest.jsonl"
 # The options that do not change an output's bytes, left out of the run's fingerprint.
-_NOT_CONVERSION = {
+NOT_CONVERSION = {
     "input",
     "output",
     "out_dir",
@@ -97,14 +97,15 @@ def expand_inputs(patterns: List[str], recursive: bool) -> List[tuple]:
     return out
 
 
-def output_name(pattern: str, path: str, base: Optional[str], dst: str) -> str:
+def output_name(pattern: str, path: str, base: Optional[str], ext: str) -> str:
+    """The output's name in DIR for the input ``path`` (found under the folder ``base``)."""
     name = os.path.basename(path)
     rel = os.path.relpath(os.path.dirname(path), base) if base else "."
     try:
         out = pattern.format(
             stem=os.path.splitext(name)[0],
             name=name,
-            ext=LOG_FORMATS[dst]["extension"],
+            ext=ext,
             parent=os.path.basename(os.path.dirname(os.path.abspath(path))),
             rel=rel,
         )
@@ -134,7 +135,8 @@ def plan(args) -> List[Job]:
     for path, base in inputs:
         if args.src is None and guess_format(path) is None:
             raise CliError(f"the format of {path} is ambiguous: give --from")
-        out = os.path.join(args.out_dir, output_name(args.name_pattern, path, base, args.dst))
+        ext = LOG_FORMATS[args.dst]["extension"]
+        out = os.path.join(args.out_dir, output_name(args.name_pattern, path, base, ext))
         if out in by_output:
             raise CliError(
                 f"{path} and {by_output[out]} would both be written to {out}: "
@@ -149,9 +151,10 @@ def plan(args) -> List[Job]:
     return jobs
 
 
-def fingerprint(args) -> str:
-    """A digest of the options that decide an output's bytes (a resumed run must match it)."""
-    opts = {k: v for k, v in sorted(vars(args).items()) if k not in _NOT_CONVERSION}
+def fingerprint(args, ignore=NOT_CONVERSION) -> str:
+    """A digest of the options that decide an output's bytes, all but ``ignore`` (a resumed run
+    must match it)."""
+    opts = {k: v for k, v in sorted(vars(args).items()) if k not in ignore}
     return hashlib.sha256(json.dumps(opts, sort_keys=True, default=str).encode()).hexdigest()[:16]
 
 
@@ -239,74 +242,88 @@ def _worker_init(threads: int) -> None:
     set_num_threads(threads)
 
 
-def run_local(jobs: List[Job], n: int, on_done) -> None:
-    """The jobs on ``n`` processes (in this one when ``n`` is 1), each on its share of the cores."""
+def run_local(jobs: List[Job], n: int, on_done, job=run_job) -> None:
+    """``job`` (a module-level function: it is pickled) on each of the jobs on ``n`` processes
+    (in this one when ``n`` is 1), each on its share of the cores."""
     if n == 1:
         for j in jobs:
-            on_done(run_job(j))
+            on_done(job(j))
         return
     threads = max(1, (os.cpu_count() or 1) // n)
     ctx = multiprocessing.get_context("spawn")  # no fork of a process that may hold Rust threads
     pool = cf.ProcessPoolExecutor(n, mp_context=ctx, initializer=_worker_init, initargs=(threads,))
     try:
-        for fut in cf.as_completed([pool.submit(run_job, j) for j in jobs]):
+        for fut in cf.as_completed([pool.submit(job, j) for j in jobs]):
             on_done(fut.result())
     finally:
         pool.shutdown(wait=True, cancel_futures=True)
 
 
 def _remove_stale_temps(jobs: List[Job]) -> None:
-    """The temporary files of workers killed mid-file (their outputs were never renamed)."""
+    """The temporary files of workers killed mid-file (their outputs were never renamed):
+    ``.NAME.*.tmp``, with the output's extension after it for the outputs of ``compare``."""
     for j in jobs:
         d, name = os.path.split(j.output)
-        for t in glob.glob(os.path.join(glob.escape(d or "."), f".{glob.escape(name)}.*.tmp")):
+        for t in glob.glob(os.path.join(glob.escape(d or "."), f".{glob.escape(name)}.*.tmp*")):
             try:
                 os.remove(t)
             except OSError:
                 pass
 
 
-def run(args) -> int:
-    """The many-file conversion: plan, run, manifest, summary; 1 if any file failed."""
+def check_workers(args) -> None:
+    """``--jobs`` and ``--scheduler``, before any plan is made."""
     if args.jobs is not None and args.jobs < 1:
         raise CliError(f"--jobs must be >= 1, not {args.jobs}")
     if args.scheduler and args.jobs is not None:
         raise CliError("--jobs is for local workers; a --scheduler cluster has its own")
+
+
+def run(args) -> int:
+    """The many-file conversion: plan, run, manifest, summary; 1 if any file failed."""
+    check_workers(args)
     _repr(args, args.dst)  # a bad --repr is an error before any worker starts
-    jobs = plan(args)
+    code, _ = execute(args, plan(args), run_job, fingerprint(args), "converted")
+    return code
+
+
+def execute(args, jobs: List[Job], job, config: str, done: str):
+    """Runs ``job`` on each of ``jobs`` not already done (``--resume``) on local processes or
+    the ``--scheduler`` cluster, records each in DIR's manifest (``config``: the options'
+    fingerprint) and reports: ``(exit code, the records of this run)``, the code 1 if any file
+    failed; ``done`` is what the summary says of the files (``converted``)."""
     os.makedirs(args.out_dir, exist_ok=True)
-    manifest = Manifest(args.out_dir, args.resume, fingerprint(args))
+    manifest = Manifest(args.out_dir, args.resume, config)
     todo = [j for j in jobs if not manifest.is_done(j)]
     if len(todo) < len(jobs):
         note(args, f"quatkit: resuming: {len(jobs) - len(todo)} of {len(jobs)} files already done")
     progress = FleetProgress(len(todo), not args.quiet)
-    failures = []
+    records = []
 
     def on_done(rec):
         manifest.record(rec)
         progress(rec)
-        if rec["status"] != "ok":
-            failures.append(rec)
+        records.append(rec)
 
     t0 = time.perf_counter()
     try:
         if args.scheduler:
-            run_dask(todo, args.scheduler, args.out_dir, on_done, run_job)
+            run_dask(todo, args.scheduler, args.out_dir, on_done, job)
         else:
-            run_local(todo, args.jobs or os.cpu_count() or 1, on_done)
+            run_local(todo, args.jobs or os.cpu_count() or 1, on_done, job)
     finally:
         progress.done()
         manifest.close()
         _remove_stale_temps(todo)
     secs = time.perf_counter() - t0
+    failures = [r for r in records if r["status"] != "ok"]
     note(
         args,
-        f"quatkit: {len(todo) - len(failures)} of {len(todo)} files converted "
+        f"quatkit: {len(todo) - len(failures)} of {len(todo)} files {done} "
         f"({progress.rows:,} rows) in {secs:.2f} s; manifest {manifest.path}",
     )
     for r in failures:
         err(f"failed: {r['input']}: {r['error']}")
     if failures:
         err(f"{len(failures)} of {len(todo)} files failed")
-        return 1
-    return 0
+    return (1 if failures else 0), records
