@@ -59,6 +59,7 @@ array([90.,  0.,  0.])
 from __future__ import annotations
 
 from . import _xp
+from ._quatkit import __version__ as __version__
 from .algebra import angle, canonical, conjugate, inverse, multiply, normalize, rotate
 from .construct import identity, is_valid, random
 from .conversions import (
@@ -94,16 +95,6 @@ from .threads import get_num_threads, set_num_threads
 (resample, slerp, unflip, convert, angle_between, mean) = map(
     _xp.kinded, (resample, slerp, unflip, convert, angle_between, mean)
 )
-
-
-def __getattr__(name: str):
-    # The one source of the version is the Cargo workspace (maturin writes it into the package
-    # metadata); read on first use, since importlib.metadata costs about 45 ms of start-up.
-    if name == "__version__":
-        from importlib import metadata
-
-        return metadata.version("quatkit")
-    raise AttributeError(f"module 'quatkit' has no attribute {name!r}")
 
 
 __all__ = [

@@ -45,6 +45,9 @@ _Align = Literal["none", "origin", "se3", "sim3", "yaw"]
 _DeltaUnit = Literal["f", "m", "deg", "rad", "s"]
 _State = Optional[Tuple[float, float, float, float]]
 
+#: The package version (the Cargo workspace's).
+__version__: str
+
 __all__ = [
     "Chunks",
     "DEFAULT_MIN_PARALLEL_ROWS",
@@ -63,6 +66,7 @@ __all__ = [
     "compare_associate",
     "compare_estimate_offset",
     "compare_read",
+    "compare_read_pair",
     "compare_rpe",
     "compare_run",
     "compare_segments",
@@ -370,6 +374,11 @@ def parse_repr(s: str) -> Tuple[str, Optional[str], bool, bool]:
 
 def compare_read(path: str, fmt: str, opts: _Opts, progress: _Progress = None) -> Dict[str, Any]:
     """A log file as a comparison trajectory (``t``, ``p``, ``q``: Hamilton body -> world)."""
+
+def compare_read_pair(
+    reference: Tuple[str, str, _Opts], estimate: Tuple[str, str, _Opts], progress: _Progress = None
+) -> Tuple[Dict[str, Any], Dict[str, Any]]:
+    """Two logs read at once (the estimate on a second thread), as ``compare_read`` reads one."""
 
 def compare_run(
     ref_t: _I,

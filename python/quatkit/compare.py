@@ -515,6 +515,26 @@ def read(path: str, fmt: str, *, invalid: str = "error", progress=None, **opts) 
     return _traj(_rs.compare_read(path, fmt, read_options_of(o), progress))
 
 
+def read_pair(
+    ref: Tuple[str, str, Dict[str, Any]],
+    est: Tuple[str, str, Dict[str, Any]],
+    *,
+    progress=None,
+) -> Tuple[Trajectory, Trajectory]:
+    """Two log files, each ``(path, fmt, options)`` with the options of :func:`read`, read at
+    once (the estimate on a second thread): the trajectories :func:`read` gives, sooner.
+    ``progress(rows)`` gets the rows of both."""
+
+    def spec(side):
+        path, fmt, opts = side
+        o = dict(opts)
+        o.setdefault("invalid", "error")
+        return path, fmt, read_options_of(o)
+
+    r, e = _rs.compare_read_pair(spec(ref), spec(est), progress)
+    return _traj(r), _traj(e)
+
+
 def read_options_of(o: Dict[str, Any]) -> Dict[str, Any]:
     from .io.formats import read_options
 

@@ -279,3 +279,29 @@ def test_offset_estimate_recovers_a_known_shift_of_a_real_log():
     # the estimate's stamp t shows the motion of reference time t + shift
     assert abs(o.offset_ns - shift) < 1_000_000, o
     assert o.confidence > 0.9
+
+
+def test_read_pair_equals_two_reads_and_names_the_failing_side(pair, tmp_path):
+    ref, est = pair
+    r, e = qc.read_pair((ref, "tum", {}), (est, "tum", {}))
+    for got, want in ((r, qc.read(ref, "tum")), (e, qc.read(est, "tum"))):
+        for k in ("t", "p", "q"):
+            np.testing.assert_array_equal(getattr(got, k), getattr(want, k))
+    bad = tmp_path / "bad.tum"
+    bad.write_text("1.0 0 0 0 0 0 0 1\n2.0 0 0\n")
+    for sides in (
+        ((ref, "tum", {}), (str(bad), "tum", {})),
+        ((str(bad), "tum", {}), (est, "tum", {})),
+    ):
+        with pytest.raises(qio.LogFormatError, match="bad.tum:2"):
+            qc.read_pair(*sides)
+
+
+def test_read_pair_stops_both_when_progress_raises(pair):
+    ref, est = pair
+
+    def progress(rows):
+        raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        qc.read_pair((ref, "tum", {}), (est, "tum", {}), progress=progress)

@@ -176,7 +176,10 @@ def test_read_many_has_a_source_column(tmp_path):
     qio.write(str(tum), "tum", logs[0])
     pytest.importorskip("polars")
     df = qio.read_many([paths[0], tum], kind="polars")
-    assert df.height == 60 and df["source"].unique().to_list() == sorted([paths[0], str(tum)])
+    # polars leaves the order of unique() open
+    assert df.height == 60 and sorted(df["source"].unique().to_list()) == sorted(
+        [paths[0], str(tum)]
+    )
 
 
 def test_read_many_refuses_mixed_conventions(tmp_path):

@@ -9,7 +9,7 @@
 //! (`ValueError`, or `LogFormatError` for an input's fault) with its one-line message.
 
 use crate::error::py_err;
-use crate::io::{format_of, input_meaning, read_options, Callback, Opts};
+use crate::io::Opts;
 use numpy::{PyArray1, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2, PyUntypedArrayMethods};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
@@ -19,9 +19,6 @@ use quat_core::{Quat, Rigid};
 use quat_io::compare::{
     self as qc, AlignOn, Associated, CompareOptions, Comparison, RpeOptions, Stats, Trajectory,
 };
-use quat_io::pipeline::{Invalid, Meaning};
-use quat_io::ReadOptions;
-use quat_io::Reader;
 
 /// Rows of a `(n, K)` float64 array named `name`.
 fn rows<'a, const K: usize>(
@@ -61,7 +58,7 @@ fn usizes<'py>(py: Python<'py>, v: &[usize]) -> Bound<'py, PyArray1<i64>> {
     vec1(py, v.iter().map(|&i| i as i64).collect())
 }
 
-fn traj_dict<'py>(py: Python<'py>, tr: Trajectory) -> PyResult<Bound<'py, PyDict>> {
+pub(crate) fn traj_dict<'py>(py: Python<'py>, tr: Trajectory) -> PyResult<Bound<'py, PyDict>> {
     let n = tr.len();
     let d = PyDict::new(py);
     d.set_item("t", vec1(py, tr.t))?;
@@ -239,65 +236,6 @@ fn compare_options(o: &Opts) -> PyResult<CompareOptions> {
         rpe: rpe_options(o)?,
         segments: o.get::<bool>("segments")?.unwrap_or(false),
     })
-}
-
-fn invalid(o: &Opts) -> PyResult<Invalid> {
-    o.choice("invalid", Invalid::Error)
-}
-
-/// A log file to read as a comparison trajectory: the reader and meaning options of `opts` as
-/// `io_convert` takes them, `invalid` error or drop; parsed with the GIL, read without it.
-struct LogFile {
-    path: String,
-    read: ReadOptions,
-    meaning: Meaning,
-    invalid: Invalid,
-}
-
-impl LogFile {
-    fn new(path: &str, fmt: &str, opts: &Bound<'_, PyDict>) -> PyResult<Self> {
-        let o = Opts(opts);
-        let format = format_of(fmt)?;
-        Ok(LogFile {
-            path: path.to_owned(),
-            read: read_options(&o, format)?,
-            meaning: input_meaning(&o, format.frames())?,
-            invalid: invalid(&o)?,
-        })
-    }
-
-    /// The trajectory, `done(rows)` after each block.
-    fn read(
-        &self,
-        done: &mut dyn FnMut(u64) -> quat_io::Result<()>,
-    ) -> quat_io::Result<Trajectory> {
-        let mut rows = 0u64;
-        let chunks = Reader::open(&self.path, &self.read)?.map(|c| {
-            let c = c?;
-            rows += c.len() as u64;
-            done(rows)?;
-            Ok(c)
-        });
-        Trajectory::from_chunks(&self.path, chunks, &self.meaning, self.invalid)
-    }
-}
-
-/// Reads the log at `path` (format `fmt`, the reader and meaning options of `opts` as
-/// `io_convert` takes them, `invalid` error or drop) into a comparison trajectory: Hamilton,
-/// body -> world, sorted; `progress(rows)` after each block. Returns `t`, `p`, `q`.
-#[pyfunction]
-#[pyo3(signature = (path, fmt, opts, progress=None))]
-pub fn compare_read<'py>(
-    py: Python<'py>,
-    path: &str,
-    fmt: &str,
-    opts: &Bound<'py, PyDict>,
-    progress: Option<Py<PyAny>>,
-) -> PyResult<Bound<'py, PyDict>> {
-    let file = LogFile::new(path, fmt, opts)?;
-    let cb = Callback::new(progress.as_ref());
-    let r = py.detach(|| file.read(&mut |rows| cb.call(rows)));
-    traj_dict(py, cb.finish(r)?)
 }
 
 /// Compares the estimate with the reference (both `t, p, q`; named `ref_name`/`est_name` in
@@ -497,7 +435,6 @@ pub fn compare_estimate_offset<'py>(
 }
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
-    m.add_function(wrap_pyfunction!(compare_read, m)?)?;
     m.add_function(wrap_pyfunction!(compare_run, m)?)?;
     m.add_function(wrap_pyfunction!(compare_associate, m)?)?;
     m.add_function(wrap_pyfunction!(compare_align, m)?)?;

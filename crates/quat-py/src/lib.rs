@@ -10,6 +10,7 @@
 mod args;
 mod arrays;
 mod compare;
+mod compare_files;
 mod error;
 mod io;
 mod ops;
@@ -57,7 +58,12 @@ mod _quatkit {
     /// `LogFormatError` exception; the trajectory comparison (quat-core, quat-io).
     #[pymodule_init]
     fn init(m: &pyo3::Bound<'_, pyo3::types::PyModule>) -> pyo3::PyResult<()> {
+        use pyo3::types::PyModuleMethods;
+        // The package's version: the Cargo workspace's, which maturin also writes into the
+        // package metadata (read here, it costs nothing at start-up).
+        m.add("__version__", env!("CARGO_PKG_VERSION"))?;
         crate::io::register(m)?;
-        crate::compare::register(m)
+        crate::compare::register(m)?;
+        crate::compare_files::register(m)
     }
 }

@@ -7,7 +7,7 @@ import argparse
 from .. import _quatkit as _rs
 from .._names import LOG_FORMATS, choices
 from ._common import add_fleet_arguments
-from .compare import add_parser as add_compare_parser
+from .compare_args import add_parser as add_compare_parser
 
 EPILOG_MAIN = """\
 examples:

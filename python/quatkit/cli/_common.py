@@ -7,7 +7,9 @@ import sys
 import time
 
 from .. import _quatkit as _rs
-from ..io.formats import FORMATS, read_options
+from .._names import VOCABULARIES
+
+FORMATS = VOCABULARIES["format"]
 
 
 class CliError(Exception):
@@ -83,6 +85,8 @@ def reader_kwargs(args) -> dict:
 
 def reader_opts(args) -> dict:
     """The same, as the Rust pipeline takes them."""
+    from ..io.formats import read_options  # not at start-up: the parser does not need it
+
     return read_options(**reader_kwargs(args))
 
 
