@@ -16,8 +16,9 @@ import tempfile
 
 from .. import _quatkit as _rs
 from ..io.bags import read_rosbag, topics, write_rosbag
-from ..io.formats import Log, read
+from ..io.formats import read
 from ..io.foxglove import read_foxglove, write_foxglove
+from ..io.log import Log
 from ..io.parquet import read_parquet_meta, write_parquet
 from ..io.rrd import read_rerun, write_rerun
 from ._common import CliError

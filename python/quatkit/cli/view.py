@@ -7,7 +7,8 @@ import shutil
 import subprocess
 import sys
 
-from ..io.formats import Log, read, read_ulog
+from ..io.formats import read, read_ulog
+from ..io.log import Log
 from ..io.rrd import write_rerun
 from . import _bags
 from ._common import CliError, reader_kwargs, src_format

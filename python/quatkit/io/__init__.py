@@ -29,11 +29,7 @@ from .formats import (
     FORMAT_DEFAULTS,
     FORMATS,
     TIME_DIGITS,
-    Chunk,
     FormatWriter,
-    Log,
-    LogFormatError,
-    collect,
     format_time_scalar,
     format_times,
     iter_chunks,
@@ -43,9 +39,11 @@ from .formats import (
     write,
 )
 from .foxglove import read_foxglove, write_foxglove
-from .frames import from_arrow, from_pandas, from_polars, read_many
+from .log import Chunk, Log, LogFormatError, collect
+from .many import read_many
 from .parquet import read_parquet, write_parquet
 from .rrd import read_rerun, write_rerun
+from .tables import from_arrow, from_pandas, from_polars
 
 
 def sample_path() -> str:

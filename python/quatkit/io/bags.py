@@ -23,7 +23,7 @@ from typing import List, Optional
 import numpy as np
 
 from .. import _quatkit as _rs
-from .formats import Log, LogFormatError
+from .log import Log, LogFormatError
 
 STORAGES = ("mcap", "sqlite3")
 _NEED_ROS = "this needs rosbags: pip install 'quatkit[ros]'"

@@ -8,15 +8,13 @@ format's native representation (``q`` as w, x, y, z for quaternion formats, ``R`
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-from typing import Dict, Iterator, List, Optional
+from typing import Dict, Iterator, Optional
 
 import numpy as np
 
 from .. import _quatkit as _rs
 from .._names import LOG_FORMATS, VOCABULARIES
-
-LogFormatError = _rs.LogFormatError
+from .log import Chunk, Log, LogFormatError, collect
 
 # Decimal digits between each time unit and the nanosecond: a time written in a unit is stored
 # as its value times 10**digits, an int64 count of nanoseconds (quat-io's units, read off the
@@ -57,79 +55,6 @@ def format_time_scalar(v: int, digits: int) -> str:
 def format_times(t: np.ndarray, digits: int) -> np.ndarray:
     """int64 counts of ``10**-digits`` units -> an array of shortest exact decimal strings."""
     return np.array([format_time_scalar(v, digits) for v in np.asarray(t, dtype=np.int64).tolist()])
-
-
-@dataclass
-class Chunk:
-    """Consecutive rows of a log."""
-
-    t: np.ndarray  # int64 ns, shape (n,)
-    q: Optional[np.ndarray] = None  # (n, 4) float64, w x y z
-    R: Optional[np.ndarray] = None  # (n, 9) float64, row-major
-    p: Optional[np.ndarray] = None  # (n, 3) float64 positions
-    reset: Optional[np.ndarray] = None  # (n,) int64 PX4 quat_reset_counter
-    first_line: int = 0
-    skipped: int = 0
-
-    def __len__(self):
-        return len(self.t)
-
-
-@dataclass
-class Log:
-    """A whole log in memory (the concatenation of the chunks)."""
-
-    t: np.ndarray
-    q: Optional[np.ndarray] = None
-    R: Optional[np.ndarray] = None
-    p: Optional[np.ndarray] = None
-    reset: Optional[np.ndarray] = None
-    skipped: int = 0
-    # The conventions (``convention``, ``direction``, ``frames``, ...), as a Parquet file's
-    # metadata holds them; None: quatkit's own (Hamilton, body->world).
-    meta: Optional[dict] = None
-
-    def __len__(self):
-        return len(self.t)
-
-    def to_arrow(self, *, flat: bool = False, **conventions):
-        """A ``pyarrow.Table`` over this Log's buffers (:func:`quatkit.io.frames.to_arrow`)."""
-        from .frames import to_arrow
-
-        return to_arrow(self, flat=flat, **conventions)
-
-    def to_polars(self, *, flat: bool = False, **conventions):
-        """A ``polars.DataFrame`` over this Log's buffers (:func:`quatkit.io.frames.to_polars`)."""
-        from .frames import to_polars
-
-        return to_polars(self, flat=flat, **conventions)
-
-    def to_pandas(self, **conventions):
-        """A ``pandas.DataFrame`` of flat columns (:func:`quatkit.io.frames.to_pandas`)."""
-        from .frames import to_pandas
-
-        return to_pandas(self, **conventions)
-
-
-def _cat(chunks: List[Chunk], name):
-    vals = [getattr(c, name) for c in chunks]
-    if not vals or any(v is None for v in vals):
-        return None
-    return vals[0] if len(vals) == 1 else np.concatenate(vals)
-
-
-def collect(chunks) -> Log:
-    """Concatenates chunks into a :class:`Log`."""
-    chunks = list(chunks)
-    t = _cat(chunks, "t")
-    return Log(
-        t=t if t is not None else np.empty(0, np.int64),
-        q=_cat(chunks, "q"),
-        R=_cat(chunks, "R"),
-        p=_cat(chunks, "p"),
-        reset=_cat(chunks, "reset"),
-        skipped=sum(c.skipped for c in chunks),
-    )
 
 
 def parse_columns(spec: Optional[str]) -> Dict[str, str]:

@@ -29,7 +29,7 @@ from typing import Optional
 
 import numpy as np
 
-from .formats import Log, LogFormatError
+from .log import Log, LogFormatError
 
 POSE = "foxglove.PoseInFrame"
 TF = "foxglove.FrameTransform"

@@ -23,8 +23,9 @@ import numpy as np
 
 from .. import _quatkit as _rs
 from .._names import check_order
-from .formats import Log, LogFormatError
-from .frames import META_KEY, from_arrow
+from .frames import META_KEY
+from .log import Log, LogFormatError
+from .tables import from_arrow
 
 
 def _pa():

@@ -24,7 +24,7 @@ from typing import Dict, Optional
 
 import numpy as np
 
-from .formats import Log, LogFormatError
+from .log import Log, LogFormatError
 
 TIMELINE = "time"
 BODY = "world/body"
