@@ -169,6 +169,22 @@ def test_to_rosbag_round_trips(tmp_path, storage):
     assert leftovers == []
 
 
+@pytest.mark.parametrize("storage", STORAGES)
+def test_to_rosbag_takes_the_topic_and_frame_id(tmp_path, storage):
+    t, q, p = random_log(50, 8)
+    src = tmp_path / "in.csv"
+    qio.write(str(src), "euroc", qio.Log(t=t, q=q, p=p))
+    out = tmp_path / ("out.bag" if storage == "ros1" else "out")
+    argv = ["convert", str(src), "--from", "euroc", "--to", "rosbag", "-o", str(out), "-q"]
+    argv += ["--out-topic", "/vicon/body", "--frame-id", "odom"]
+    if storage != "ros1":
+        argv += ["--bag-storage", storage]
+    assert main(argv) == 0
+    assert [x["topic"] for x in qio.topics(out)] == ["/vicon/body"]
+    stamps, _, msgs = reference(out, "/vicon/body")
+    assert np.array_equal(stamps, t) and {m.header.frame_id for m in msgs} == {"odom"}
+
+
 def test_other_types_through_rosbags(tmp_path):
     ms = Msgs(typestore("ros1"))
     T = ms.T

@@ -71,7 +71,9 @@ def test_conventions_are_read_back(tmp_path):
     assert back.read_bytes() == src.read_bytes()
 
 
-@pytest.mark.parametrize("rep", ["euler:ZYX:deg", "matrix", "rotvec", "mrp"])
+@pytest.mark.parametrize(
+    "rep", ["euler:ZYX:deg", "matrix", "rotvec", "mrp", "axis_angle", "axis_angle:deg"]
+)
 def test_other_representations(tmp_path, rep):
     log = _log()
     src = tmp_path / "in.csv"

@@ -202,6 +202,17 @@ def build_parser() -> argparse.ArgumentParser:
         help="rosbag output not ending in .bag: a ROS 2 bag folder in mcap (default) or sqlite3",
     )
     c.add_argument(
+        "--out-topic",
+        metavar="TOPIC",
+        help="rosbag output: the topic of the PoseStamped messages (default /pose; --topic names "
+        "an input's)",
+    )
+    c.add_argument(
+        "--frame-id",
+        metavar="ID",
+        help="rosbag output: the messages' header.frame_id (default map)",
+    )
+    c.add_argument(
         "--as-tf",
         action="store_true",
         help="mcap output: foxglove.FrameTransform messages (default foxglove.PoseInFrame)",

@@ -71,7 +71,13 @@ def write_output(args, opts: dict, rep: str, run) -> dict:
         s = run(dict(opts, to="euroc", output=euroc, repr="quat"))
         log = read(euroc, "euroc")
         if args.dst == "rosbag":
-            write_rosbag(args.output, log, storage=args.bag_storage)
+            write_rosbag(
+                args.output,
+                log,
+                topic=args.out_topic or "/pose",
+                frame_id=args.frame_id or "map",
+                storage=args.bag_storage,
+            )
             return s
         if args.dst == "mcap":
             parent, _, child = (args.frame_ids or "world:body").partition(":")

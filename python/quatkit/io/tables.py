@@ -56,6 +56,8 @@ def _to_quat(rep: str, v: np.ndarray) -> np.ndarray:
         return qk.from_rotvec(v, deg)
     if kind == "mrp":
         return qk.from_mrp(v)
+    if kind == "axis_angle":
+        return qk.from_axis_angle(v[:, :3], v[:, 3], deg)
     if kind == "euler":
         return qk.from_euler(v, flags[0], deg)
     raise LogFormatError(f"a table in representation {rep!r} cannot be read back")
