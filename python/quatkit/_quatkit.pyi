@@ -86,6 +86,7 @@ __all__ = [
     "io_chunks",
     "io_convert",
     "io_convert_arrays",
+    "io_convert_bag",
     "io_info",
     "io_info_arrays",
     "io_writer",
@@ -357,6 +358,16 @@ def repr_columns(s: str) -> List[str]:
 
 def io_bag_topics(path: str) -> List[Dict[str, Any]]:
     """The topics of a bag: topic, type, count, first and last stamp (ns), decoded in Rust."""
+
+def io_convert_bag(
+    path: str,
+    opts: _Opts,
+    topic: Optional[str] = None,
+    stamp: _Stamp = ...,
+    frames: Optional[str] = None,
+    progress: _Progress = None,
+) -> Dict[str, int]:
+    """Converts one topic of a bag as it is decoded, in blocks of bounded memory."""
 
 def io_bag_read(
     path: str, topic: Optional[str] = None, tf: Optional[str] = None, stamp: _Stamp = ...

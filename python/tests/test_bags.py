@@ -185,6 +185,25 @@ def test_to_rosbag_takes_the_topic_and_frame_id(tmp_path, storage):
     assert np.array_equal(stamps, t) and {m.header.frame_id for m in msgs} == {"odom"}
 
 
+@pytest.mark.parametrize("storage", STORAGES)
+def test_a_topic_longer_than_a_block_streams_as_its_text_log_converts(tmp_path, storage):
+    # More messages than one streamed block (64 Ki), with a repeated stamp across the first
+    # block's end: the duplicate policy sees the rows as one stream, as for a text log.
+    t, q, p = random_log(70_000, 9)
+    t[65_536] = t[65_535]
+    log = qio.Log(t=t, q=q, p=p)
+    bag = bag_path(tmp_path, storage)
+    qio.write_rosbag(bag, log, storage=None if storage == "ros1" else storage)
+    tum = tmp_path / "in.tum"
+    qio.write(str(tum), "tum", log)
+    a, b = tmp_path / "a.tum", tmp_path / "b.tum"
+    common = ["--to", "tum", "--duplicates", "mean", "-q"]
+    assert main(["convert", str(bag), "--from", "rosbag", *common, "-o", str(a)]) == 0
+    assert main(["convert", str(tum), "--from", "tum", *common, "-o", str(b)]) == 0
+    assert a.read_bytes() == b.read_bytes()
+    assert len(a.read_text().splitlines()) == 1 + 70_000 - 1  # the header; a duplicate merged
+
+
 def test_other_types_through_rosbags(tmp_path):
     ms = Msgs(typestore("ros1"))
     T = ms.T

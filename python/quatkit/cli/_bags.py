@@ -52,7 +52,17 @@ def _meaning(args, opts: dict, implied: dict) -> dict:
 
 
 def convert_loaded(args, src: str, opts: dict, progress) -> dict:
-    """Runs the pipeline over a bag or Parquet input."""
+    """Runs the pipeline over a bag or Parquet input: one bag topic as quat-io decodes it, in
+    blocks (a transform of the tf tree, and the other inputs, loaded first)."""
+    if src == "rosbag" and args.tf is None:
+        return _rs.io_convert_bag(
+            args.input,
+            opts,
+            topic=args.topic,
+            stamp=args.stamp,
+            frames=opts.get("frame_in"),
+            progress=progress,
+        )
     log, implied = load(args, src)
     o = _meaning(args, opts, implied)
     return _rs.io_convert_arrays(

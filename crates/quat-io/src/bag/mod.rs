@@ -4,7 +4,7 @@
 //! A bag is a chunk source like any text log: [`read`] decodes one topic (or one transform of
 //! the tf tree) into a [`Chunk`] with exact int64-ns stamps, `[w, x, y, z]` rotations (the
 //! stored `x, y, z, w`, bit for bit) and positions, which [`crate::pipeline::convert`] then
-//! converts. Decoding is done here from the raw bytes, one pass over the file, for the types
+//! converts; [`with_topic_chunks`] streams one topic in blocks instead, in bounded memory. Decoding is done here from the raw bytes, one pass over the file, for the types
 //! of [`decode::SUPPORTED`]; other types are an error naming them.
 //!
 //! Paths: a `.bag` file (ROS 1), a `.db3` or `.mcap` file, or a ROS 2 bag folder (its `.db3` or
@@ -15,6 +15,9 @@ pub mod decode;
 mod mcap;
 mod ros1;
 pub mod tf;
+mod topic;
+
+pub use topic::{with_topic_chunks, BLOCK_ROWS};
 
 use crate::chunk::Chunk;
 use crate::{Error, Result};
@@ -241,7 +244,7 @@ fn only_topic(path: &str) -> Result<String> {
 pub fn read(path: &str, opts: &BagOptions) -> Result<Chunk> {
     let (t, q, p) = match &opts.tf {
         Some((parent, child)) => read_tf(path, opts, parent, child)?,
-        None => read_topic(path, opts)?,
+        None => topic::read(path, opts)?,
     };
     let n = t.len() as u64;
     let mut c = Chunk::quats(t, q, (1..=n).collect());
@@ -250,63 +253,6 @@ pub fn read(path: &str, opts: &BagOptions) -> Result<Chunk> {
 }
 
 type Rows = (Vec<i64>, Vec<[f64; 4]>, Option<Vec<[f64; 3]>>);
-
-fn read_topic(path: &str, opts: &BagOptions) -> Result<Rows> {
-    let topic = match &opts.topic {
-        Some(t) => t.clone(),
-        None => only_topic(path)?,
-    };
-    let mut seen: BTreeMap<String, String> = BTreeMap::new();
-    let (mut t, mut q, mut p) = (Vec::new(), Vec::new(), Vec::new());
-    let mut has_p = true;
-    scan(path, &mut |c, bag_t, data| {
-        if !seen.contains_key(&c.topic) {
-            seen.insert(c.topic.clone(), c.typ.clone());
-        }
-        if c.topic != topic {
-            return Ok(());
-        }
-        let kind = match Kind::of(&c.typ) {
-            Some(Kind::TfMessage) => {
-                return Err(Error::Usage(format!(
-                    "{path}: {topic} holds tf2_msgs/TFMessage: choose a transform with `tf` \
-                     PARENT:CHILD"
-                )))
-            }
-            Some(k) => k,
-            None => {
-                return Err(Error::Input {
-                    path: path.to_owned(),
-                    msg: format!(
-                        "topic {topic} has type {}, which is not decoded here (decoded: {}); \
-                         other types are read through rosbags (pip install 'quatkit[ros]')",
-                        c.typ,
-                        supported()
-                    ),
-                })
-            }
-        };
-        let s = decode::sample(kind, c.wire, data)
-            .map_err(|e| Error::input(path, format!("message {} on {topic}: {e}", t.len() + 1)))?;
-        t.push(match opts.stamp {
-            Stamp::Header => s.stamp,
-            Stamp::Bag => bag_t,
-        });
-        q.push(s.q);
-        match s.p {
-            Some(v) => p.push(v),
-            None => has_p = false,
-        }
-        Ok(())
-    })?;
-    if !seen.contains_key(&topic) {
-        return Err(Error::input(
-            path,
-            format!("no topic {topic} in the bag; {}", listing(&seen)),
-        ));
-    }
-    Ok((t, q, has_p.then_some(p)))
-}
 
 fn read_tf(path: &str, opts: &BagOptions, parent: &str, child: &str) -> Result<Rows> {
     if parent == child {
