@@ -49,6 +49,7 @@ _State = Optional[Tuple[float, float, float, float]]
 __version__: str
 
 __all__ = [
+    "__version__",
     "Chunks",
     "DEFAULT_MIN_PARALLEL_ROWS",
     "GIMBAL_BAND_DEG",
