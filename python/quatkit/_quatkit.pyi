@@ -44,6 +44,9 @@ _Sync = Literal["nearest", "index", "interpolate"]
 _Align = Literal["none", "origin", "se3", "sim3", "yaw"]
 _DeltaUnit = Literal["f", "m", "deg", "rad", "s"]
 _State = Optional[Tuple[float, float, float, float]]
+# A comparison trajectory: any object with ``t`` (int64 ns), ``p`` ((n, 3)) and ``q`` ((n, 4),
+# w x y z) arrays, as ``quatkit.compare.Trajectory`` has.
+_Traj = Any
 
 #: The package version (the Cargo workspace's).
 __version__: str
@@ -393,55 +396,38 @@ def compare_read_pair(
     """Two logs read at once (the estimate on a second thread), as ``compare_read`` reads one."""
 
 def compare_run(
-    ref_t: _I,
-    ref_p: _F,
-    ref_q: _F,
-    est_t: _I,
-    est_p: _F,
-    est_q: _F,
+    reference: _Traj,
+    estimate: _Traj,
     opts: _Opts,
     ref_name: str = "reference",
     est_name: str = "estimate",
 ) -> Dict[str, Any]:
     """The whole comparison: association, alignment, APE, RPE, segments, offset estimate."""
 
-def compare_associate(
-    ref_t: _I, ref_p: _F, ref_q: _F, est_t: _I, est_p: _F, est_q: _F, opts: _Opts
-) -> Dict[str, Any]:
+def compare_associate(reference: _Traj, estimate: _Traj, opts: _Opts) -> Dict[str, Any]:
     """The paired trajectories and what the association left out."""
 
-def compare_align(ref_p: _F, ref_q: _F, est_p: _F, est_q: _F, opts: _Opts) -> Dict[str, Any]:
+def compare_align(reference: _Traj, estimate: _Traj, opts: _Opts) -> Dict[str, Any]:
     """The alignment of paired trajectories: rotation (w x y z), translation, scale, pairs."""
 
 def compare_apply_alignment(
-    t: _I,
-    p: _F,
-    q: _F,
+    trajectory: _Traj,
     rotation: Tuple[float, float, float, float],
     translation: Tuple[float, float, float],
     scale: float,
 ) -> Dict[str, Any]:
     """The poses moved by a similarity: ``t``, ``p``, ``q``."""
 
-def compare_ape(est_t: _I, ref_p: _F, ref_q: _F, est_p: _F, est_q: _F) -> Dict[str, Any]:
+def compare_ape(reference: _Traj, estimate: _Traj) -> Dict[str, Any]:
     """The absolute errors of paired trajectories and their statistics."""
 
-def compare_rpe(
-    est_t: _I, ref_p: _F, ref_q: _F, est_p: _F, est_q: _F, opts: _Opts
-) -> Dict[str, Any]:
+def compare_rpe(reference: _Traj, estimate: _Traj, opts: _Opts) -> Dict[str, Any]:
     """The relative errors of paired trajectories and their statistics."""
 
-def compare_segments(ref_p: _F, ref_q: _F, est_p: _F, est_q: _F) -> Dict[str, Any]:
+def compare_segments(reference: _Traj, estimate: _Traj) -> Dict[str, Any]:
     """The KITTI segment metric of paired trajectories."""
 
 def compare_estimate_offset(
-    ref_t: _I,
-    ref_p: _F,
-    ref_q: _F,
-    est_t: _I,
-    est_p: _F,
-    est_q: _F,
-    offset: int = 0,
-    max_offset: Optional[int] = None,
+    reference: _Traj, estimate: _Traj, offset: int = 0, max_offset: Optional[int] = None
 ) -> Dict[str, Any]:
     """The clock offset (ns) from the angular speeds, its confidence and grid step."""

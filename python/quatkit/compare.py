@@ -123,7 +123,7 @@ class Alignment:
         """The trajectory moved by the alignment (positions scaled, rotated, translated;
         orientations rotated)."""
         d = _rs.compare_apply_alignment(
-            traj.t, _f64(traj.p, 3), _f64(traj.q, 4), self._rotation_wxyz(), self._t(), self.scale
+            trajectory(traj), self._rotation_wxyz(), self._t(), self.scale
         )
         return _traj(d)
 
@@ -335,10 +335,6 @@ def _association(d: Dict[str, Any], sync: str, offset_ns: int) -> Association:
     )
 
 
-def _args(r: Trajectory, e: Trajectory) -> tuple:
-    return (r.t, r.p, r.q, e.t, e.p, e.q)
-
-
 def associate(
     ref,
     est,
@@ -358,7 +354,7 @@ def associate(
     opts = dict(
         sync=_choice(sync, "sync"), max_diff=_ns(max_diff), max_gap=_ns(max_gap), offset=off
     )
-    return _association(_rs.compare_associate(*_args(r, e), opts), sync, off)
+    return _association(_rs.compare_associate(r, e, opts), sync, off)
 
 
 def _alignment(d: Dict[str, Any], model: str) -> Alignment:
@@ -399,7 +395,7 @@ def align(
     (yaw) are a ``ValueError``."""
     r, e = trajectory(ref, order), trajectory(est, order)
     opts = _align_opts(model, align_first, align_window)
-    return _alignment(_rs.compare_align(r.p, r.q, e.p, e.q, opts), model)
+    return _alignment(_rs.compare_align(r, e, opts), model)
 
 
 def _stats(d: Dict[str, Any]) -> Statistics:
@@ -419,7 +415,7 @@ def _ape(d: Dict[str, Any]) -> APE:
 def ape(ref, est, *, order: str = "wxyz") -> APE:
     """The absolute errors of paired (and aligned) trajectories, stamped as ``est``."""
     r, e = trajectory(ref, order), trajectory(est, order)
-    return _ape(_rs.compare_ape(e.t, r.p, r.q, e.p, e.q))
+    return _ape(_rs.compare_ape(r, e))
 
 
 def _rpe(d: Dict[str, Any], delta: float, unit: str, all_pairs: bool) -> RPE:
@@ -466,7 +462,7 @@ def rpe(
     relative)."""
     r, e = trajectory(ref, order), trajectory(est, order)
     o = _rpe_opts(delta, delta_unit, all_pairs, delta_tol)
-    d = _rs.compare_rpe(e.t, r.p, r.q, e.p, e.q, o)
+    d = _rs.compare_rpe(r, e, o)
     return _rpe(d, o["delta"], o["delta_unit"], o["all_pairs"])
 
 
@@ -488,7 +484,7 @@ def segments(ref, est, *, order: str = "wxyz") -> Segments:
     """The KITTI odometry segment metric of paired (and aligned) trajectories: from every 10th
     pose, segments of 100, 200, ..., 800 m of reference path."""
     r, e = trajectory(ref, order), trajectory(est, order)
-    return _segments(_rs.compare_segments(r.p, r.q, e.p, e.q))
+    return _segments(_rs.compare_segments(r, e))
 
 
 def _offset(d: Dict[str, Any]) -> Offset:
@@ -502,7 +498,7 @@ def estimate_offset(
     ``max_offset`` seconds, from the correlation of the two logs' angular speeds, refined below
     one sample (the logs need not be aligned: a speed does not depend on the frame)."""
     r, e = trajectory(ref, order), trajectory(est, order)
-    return _offset(_rs.compare_estimate_offset(*_args(r, e), _ns(offset) or 0, _ns(max_offset)))
+    return _offset(_rs.compare_estimate_offset(r, e, _ns(offset) or 0, _ns(max_offset)))
 
 
 def read(path: str, fmt: str, *, invalid: str = "error", progress=None, **opts) -> Trajectory:
@@ -589,7 +585,7 @@ def compare(
         offset=_ns(offset) or 0,
         max_offset=_ns(max_offset),
     )
-    d = _rs.compare_run(*_args(r, e), opts, names[0], names[1])
+    d = _rs.compare_run(r, e, opts, names[0], names[1])
     rpe = d["rpe"]
     return Comparison(
         association=_association(d["association"], sync, int(d["offset"])),

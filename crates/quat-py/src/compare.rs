@@ -1,10 +1,10 @@
 //! Bindings of quat-io's trajectory comparison (association, alignment, APE, RPE, KITTI
 //! segments, clock offset) over numpy arrays.
 //!
-//! A trajectory comes as `t` (int64 ns, `(n,)`), `p` (float64 `(n, 3)`) and `q` (float64
-//! `(n, 4)`, w x y z), C-contiguous (Python makes them so), and is checked and copied into a
-//! `quat_io::compare::Trajectory` (sorted stamps, finite values, normalised quaternions). Results
-//! go out as dicts of numpy arrays (the Rust vectors become the buffers), ints and floats. The
+//! A trajectory comes as an object with `t` (int64 ns, `(n,)`), `p` (float64 `(n, 3)`) and `q`
+//! (float64 `(n, 4)`, w x y z), C-contiguous (Python makes them so), and is checked and copied
+//! into a `quat_io::compare::Trajectory` (sorted stamps, finite values, normalised quaternions).
+//! Results go out as dicts of numpy arrays (the Rust vectors become the buffers), ints and floats. The
 //! work runs with the GIL released; quat-io's errors become exceptions through `error::py_err`
 //! (`ValueError`, or `LogFormatError` for an input's fault) with its one-line message.
 
@@ -34,20 +34,25 @@ fn rows<'a, const K: usize>(
     Ok(a.as_slice()?.as_chunks::<K>().0)
 }
 
-/// A checked trajectory from numpy arrays (stamps `0, 1, 2, ...` ns when `t` is None: the
-/// metrics of paired rows do not read them).
-fn trajectory(
-    name: &str,
-    t: Option<&PyReadonlyArray1<'_, i64>>,
-    p: &PyReadonlyArray2<'_, f64>,
-    q: &PyReadonlyArray2<'_, f64>,
-) -> PyResult<Trajectory> {
-    let (p, q) = (rows::<3>(p, "p")?, rows::<4>(q, "q")?);
-    let t = match t {
-        Some(t) => t.as_slice()?.to_vec(),
-        None => (0..p.len() as i64).collect(),
-    };
-    Trajectory::new(name, t, p.to_vec(), q.to_vec()).map_err(py_err)
+/// A trajectory as Python hands it over: any object with the arrays `t` (int64 ns, `(n,)`),
+/// `p` (float64 `(n, 3)`) and `q` (float64 `(n, 4)`, w x y z): `quatkit.compare.Trajectory`.
+#[derive(FromPyObject)]
+pub struct TrajArg<'py> {
+    #[pyo3(attribute)]
+    t: PyReadonlyArray1<'py, i64>,
+    #[pyo3(attribute)]
+    p: PyReadonlyArray2<'py, f64>,
+    #[pyo3(attribute)]
+    q: PyReadonlyArray2<'py, f64>,
+}
+
+impl TrajArg<'_> {
+    /// The checked trajectory named `name` in errors.
+    fn check(&self, name: &str) -> PyResult<Trajectory> {
+        let (p, q) = (rows::<3>(&self.p, "p")?, rows::<4>(&self.q, "q")?);
+        let t = self.t.as_slice()?.to_vec();
+        Trajectory::new(name, t, p.to_vec(), q.to_vec()).map_err(py_err)
+    }
 }
 
 fn vec1<'py, T: numpy::Element>(py: Python<'py>, v: Vec<T>) -> Bound<'py, PyArray1<T>> {
@@ -238,28 +243,22 @@ fn compare_options(o: &Opts) -> PyResult<CompareOptions> {
     })
 }
 
-/// Compares the estimate with the reference (both `t, p, q`; named `ref_name`/`est_name` in
+/// Compares the estimate with the reference (named `ref_name`/`est_name` in
 /// errors) as the options dict says (`sync`, `max_diff`, `max_gap`, `offset`, `max_offset` in
 /// ns; `estimate_offset`, `align`, `align_first` or `align_window`, `delta` (None: no RPE),
 /// `delta_unit`, `all_pairs`, `delta_tol`, `segments`). Returns the whole result.
 #[pyfunction]
-#[pyo3(signature = (ref_t, ref_p, ref_q, est_t, est_p, est_q, opts, ref_name="reference", est_name="estimate"))]
-#[allow(clippy::too_many_arguments)]
+#[pyo3(signature = (reference, estimate, opts, ref_name="reference", est_name="estimate"))]
 pub fn compare_run<'py>(
     py: Python<'py>,
-    ref_t: PyReadonlyArray1<'py, i64>,
-    ref_p: PyReadonlyArray2<'py, f64>,
-    ref_q: PyReadonlyArray2<'py, f64>,
-    est_t: PyReadonlyArray1<'py, i64>,
-    est_p: PyReadonlyArray2<'py, f64>,
-    est_q: PyReadonlyArray2<'py, f64>,
+    reference: TrajArg<'py>,
+    estimate: TrajArg<'py>,
     opts: &Bound<'py, PyDict>,
     ref_name: &str,
     est_name: &str,
 ) -> PyResult<Bound<'py, PyDict>> {
     let o = compare_options(&Opts(opts))?;
-    let r = trajectory(ref_name, Some(&ref_t), &ref_p, &ref_q)?;
-    let e = trajectory(est_name, Some(&est_t), &est_p, &est_q)?;
+    let (r, e) = (reference.check(ref_name)?, estimate.check(est_name)?);
     let c = py.detach(|| qc::compare(&r, &e, &o)).map_err(py_err)?;
     comparison_dict(py, c)
 }
@@ -268,36 +267,24 @@ pub fn compare_run<'py>(
 /// options dict). Returns the paired `reference` and `estimate` (the estimate stamped in the
 /// reference's clock), `est_index`, `max_abs_dt`, `in_gap`, `unmatched`.
 #[pyfunction]
-#[allow(clippy::too_many_arguments)]
 pub fn compare_associate<'py>(
     py: Python<'py>,
-    ref_t: PyReadonlyArray1<'py, i64>,
-    ref_p: PyReadonlyArray2<'py, f64>,
-    ref_q: PyReadonlyArray2<'py, f64>,
-    est_t: PyReadonlyArray1<'py, i64>,
-    est_p: PyReadonlyArray2<'py, f64>,
-    est_q: PyReadonlyArray2<'py, f64>,
+    reference: TrajArg<'py>,
+    estimate: TrajArg<'py>,
     opts: &Bound<'py, PyDict>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let o = compare_options(&Opts(opts))?;
-    let r = trajectory("reference", Some(&ref_t), &ref_p, &ref_q)?;
-    let e = trajectory("estimate", Some(&est_t), &est_p, &est_q)?;
+    let (r, e) = (reference.check("reference")?, estimate.check("estimate")?);
     let a = py
         .detach(|| qc::associate(&r, &e, o.sync, o.max_diff_ns, o.max_gap_ns, o.offset_ns))
         .map_err(py_err)?;
     associated_dict(py, a)
 }
 
-/// Paired rows (row `k` with row `k`) as an association.
-fn paired(
-    ref_p: &PyReadonlyArray2<'_, f64>,
-    ref_q: &PyReadonlyArray2<'_, f64>,
-    est_p: &PyReadonlyArray2<'_, f64>,
-    est_q: &PyReadonlyArray2<'_, f64>,
-    est_t: Option<&PyReadonlyArray1<'_, i64>>,
-) -> PyResult<Associated> {
-    let reference = trajectory("reference", est_t, ref_p, ref_q)?;
-    let estimate = trajectory("estimate", est_t, est_p, est_q)?;
+/// Paired rows (row `k` with row `k`) as an association, stamped as the estimate.
+fn paired(reference: &TrajArg, estimate: &TrajArg) -> PyResult<Associated> {
+    let reference = reference.check("reference")?;
+    let estimate = estimate.check("estimate")?;
     if reference.len() != estimate.len() {
         return Err(PyValueError::new_err(format!(
             "paired trajectories must have as many rows: {} and {}",
@@ -321,14 +308,12 @@ fn paired(
 #[pyfunction]
 pub fn compare_align<'py>(
     py: Python<'py>,
-    ref_p: PyReadonlyArray2<'py, f64>,
-    ref_q: PyReadonlyArray2<'py, f64>,
-    est_p: PyReadonlyArray2<'py, f64>,
-    est_q: PyReadonlyArray2<'py, f64>,
+    reference: TrajArg<'py>,
+    estimate: TrajArg<'py>,
     opts: &Bound<'py, PyDict>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let o = compare_options(&Opts(opts))?;
-    let a = paired(&ref_p, &ref_q, &est_p, &est_q, None)?;
+    let a = paired(&reference, &estimate)?;
     let (s, n) = py
         .detach(|| qc::align_pairs(&a, o.align, o.align_on))
         .map_err(py_err)?;
@@ -340,14 +325,12 @@ pub fn compare_align<'py>(
 #[pyfunction]
 pub fn compare_apply_alignment<'py>(
     py: Python<'py>,
-    t: PyReadonlyArray1<'py, i64>,
-    p: PyReadonlyArray2<'py, f64>,
-    q: PyReadonlyArray2<'py, f64>,
+    trajectory: TrajArg<'py>,
     rotation: [f64; 4],
     translation: [f64; 3],
     scale: f64,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let tr = trajectory("trajectory", Some(&t), &p, &q)?;
+    let tr = trajectory.check("trajectory")?;
     let s = Similarity {
         rigid: Rigid::new(Quat::from_wxyz(rotation).normalize(), translation),
         scale,
@@ -355,18 +338,15 @@ pub fn compare_apply_alignment<'py>(
     traj_dict(py, py.detach(|| qc::apply(s, &tr)))
 }
 
-/// The absolute errors of paired (aligned) trajectories, stamped `est_t`. Returns `t`,
+/// The absolute errors of paired (aligned) trajectories, stamped as the estimate. Returns `t`,
 /// `translation` (m), `rotation` (deg) and their statistics.
 #[pyfunction]
 pub fn compare_ape<'py>(
     py: Python<'py>,
-    est_t: PyReadonlyArray1<'py, i64>,
-    ref_p: PyReadonlyArray2<'py, f64>,
-    ref_q: PyReadonlyArray2<'py, f64>,
-    est_p: PyReadonlyArray2<'py, f64>,
-    est_q: PyReadonlyArray2<'py, f64>,
+    reference: TrajArg<'py>,
+    estimate: TrajArg<'py>,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let a = paired(&ref_p, &ref_q, &est_p, &est_q, Some(&est_t))?;
+    let a = paired(&reference, &estimate)?;
     ape_dict(py, py.detach(|| qc::ape(&a.reference, &a.estimate)))
 }
 
@@ -376,17 +356,14 @@ pub fn compare_ape<'py>(
 #[pyfunction]
 pub fn compare_rpe<'py>(
     py: Python<'py>,
-    est_t: PyReadonlyArray1<'py, i64>,
-    ref_p: PyReadonlyArray2<'py, f64>,
-    ref_q: PyReadonlyArray2<'py, f64>,
-    est_p: PyReadonlyArray2<'py, f64>,
-    est_q: PyReadonlyArray2<'py, f64>,
+    reference: TrajArg<'py>,
+    estimate: TrajArg<'py>,
     opts: &Bound<'py, PyDict>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let Some(r) = rpe_options(&Opts(opts))? else {
         return Err(PyValueError::new_err("the RPE needs a delta"));
     };
-    let a = paired(&ref_p, &ref_q, &est_p, &est_q, Some(&est_t))?;
+    let a = paired(&reference, &estimate)?;
     let e = py
         .detach(|| qc::rpe(&a.reference, &a.estimate, &r))
         .map_err(py_err)?;
@@ -399,12 +376,10 @@ pub fn compare_rpe<'py>(
 #[pyfunction]
 pub fn compare_segments<'py>(
     py: Python<'py>,
-    ref_p: PyReadonlyArray2<'py, f64>,
-    ref_q: PyReadonlyArray2<'py, f64>,
-    est_p: PyReadonlyArray2<'py, f64>,
-    est_q: PyReadonlyArray2<'py, f64>,
+    reference: TrajArg<'py>,
+    estimate: TrajArg<'py>,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let a = paired(&ref_p, &ref_q, &est_p, &est_q, None)?;
+    let a = paired(&reference, &estimate)?;
     segments_dict(py, py.detach(|| qc::segments(&a.reference, &a.estimate)))
 }
 
@@ -412,21 +387,15 @@ pub fn compare_segments<'py>(
 /// within `max_offset`, from the correlation of the angular speeds. Returns `offset`,
 /// `confidence` and the grid `step`.
 #[pyfunction]
-#[pyo3(signature = (ref_t, ref_p, ref_q, est_t, est_p, est_q, offset=0, max_offset=None))]
-#[allow(clippy::too_many_arguments)]
+#[pyo3(signature = (reference, estimate, offset=0, max_offset=None))]
 pub fn compare_estimate_offset<'py>(
     py: Python<'py>,
-    ref_t: PyReadonlyArray1<'py, i64>,
-    ref_p: PyReadonlyArray2<'py, f64>,
-    ref_q: PyReadonlyArray2<'py, f64>,
-    est_t: PyReadonlyArray1<'py, i64>,
-    est_p: PyReadonlyArray2<'py, f64>,
-    est_q: PyReadonlyArray2<'py, f64>,
+    reference: TrajArg<'py>,
+    estimate: TrajArg<'py>,
     offset: i64,
     max_offset: Option<i64>,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let r = trajectory("reference", Some(&ref_t), &ref_p, &ref_q)?;
-    let e = trajectory("estimate", Some(&est_t), &est_p, &est_q)?;
+    let (r, e) = (reference.check("reference")?, estimate.check("estimate")?);
     let max = max_offset.unwrap_or(CompareOptions::default().max_offset_ns);
     let o = py
         .detach(|| qc::estimate_offset(&r, &e, offset, max))
