@@ -8,7 +8,7 @@ use quat_core::EulerSeq;
 use quat_io::conventions::Frames;
 use quat_io::pipeline::Target;
 use quat_io::time::{parse_ns, write_ns, TimeUnit};
-use quat_io::{parse_columns, Repr};
+use quat_io::{parse_columns, Repr, Vocab};
 
 fuzz_target!(|data: &[u8]| {
     let s = String::from_utf8_lossy(data);
