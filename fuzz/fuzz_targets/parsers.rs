@@ -21,7 +21,7 @@ fuzz_target!(|data: &[u8]| {
     let _ = Frames::parse(&s).map(|f| assert_eq!(Frames::parse(&f.name()).ok(), Some(f)));
     let _ = Target::rate(&s);
     let _ = parse_columns(&s);
-    for unit in TimeUnit::ALL {
+    for &unit in TimeUnit::ALL {
         if let Ok(ns) = parse_ns(data, unit) {
             let mut text = Vec::new();
             write_ns(ns, unit, &mut text);

@@ -4,7 +4,7 @@
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;
-use quat_io::{Error, Format, ReadOptions, Reader, TimeUnit};
+use quat_io::{Error, Format, ReadOptions, Reader, TimeUnit, Vocab};
 use std::io::Write;
 
 fuzz_target!(|data: &[u8]| {
@@ -15,7 +15,7 @@ fuzz_target!(|data: &[u8]| {
     let path = f.path().to_string_lossy().into_owned();
     let mut o = ReadOptions::new(format);
     o.block_bytes = 1024 << (pick >> 6);
-    o.time_unit = Some(TimeUnit::ALL[usize::from(pick >> 3) % 4]);
+    o.time_unit = Some(TimeUnit::ALL[usize::from(pick >> 3) % TimeUnit::ALL.len()]);
     o.times = Some(path.clone());
     let reader = match Reader::open(&path, &o) {
         Ok(r) => r,
