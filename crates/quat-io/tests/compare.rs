@@ -574,3 +574,27 @@ fn files_compare_as_in_memory() {
     assert!((from_files.ape_trans.rmse - in_memory.ape_trans.rmse).abs() < 1e-12);
     assert!((from_files.rpe_rot.unwrap().mean - in_memory.rpe_rot.unwrap().mean).abs() < 1e-9);
 }
+
+#[test]
+fn a_check_between_the_stages_stops_the_comparison() {
+    let r = drive(300, 10.0);
+    let mut calls = 0;
+    let stopped = compare::compare_checked(&r, &r, &CompareOptions::default(), &mut || {
+        calls += 1;
+        if calls == 2 {
+            Err(quat_io::Error::Stopped)
+        } else {
+            Ok(())
+        }
+    });
+    assert!(matches!(stopped, Err(quat_io::Error::Stopped)));
+    assert_eq!(calls, 2);
+    let mut all = 0;
+    let done = compare::compare_checked(&r, &r, &CompareOptions::default(), &mut || {
+        all += 1;
+        Ok(())
+    });
+    // The defaults: no offset estimate, no RPE, no segments; a check after the association,
+    // the alignment and the APE.
+    assert!(done.is_ok() && all == 3, "{all} checks");
+}

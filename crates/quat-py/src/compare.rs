@@ -9,7 +9,7 @@
 //! (`ValueError`, or `LogFormatError` for an input's fault) with its one-line message.
 
 use crate::error::py_err;
-use crate::io::Opts;
+use crate::io::{Callback, Opts};
 use numpy::{PyArray1, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2, PyUntypedArrayMethods};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
@@ -259,8 +259,10 @@ pub fn compare_run<'py>(
 ) -> PyResult<Bound<'py, PyDict>> {
     let o = compare_options(&Opts(opts))?;
     let (r, e) = (reference.check(ref_name)?, estimate.check(est_name)?);
-    let c = py.detach(|| qc::compare(&r, &e, &o)).map_err(py_err)?;
-    comparison_dict(py, c)
+    // Ctrl-C between the stages: the interrupt check of the progress callback, without one.
+    let cb = Callback::new(None);
+    let c = py.detach(|| qc::compare_checked(&r, &e, &o, &mut || cb.call(0)));
+    comparison_dict(py, cb.finish(c)?)
 }
 
 /// Pairs the estimate with the reference (`sync`, `max_diff`, `max_gap`, `offset` of the

@@ -450,6 +450,18 @@ pub fn compare(
     estimate: &Trajectory,
     opts: &CompareOptions,
 ) -> Result<Comparison> {
+    compare_checked(reference, estimate, opts, &mut || Ok(()))
+}
+
+/// [`compare`], calling `check` between its stages (offset, association, alignment, APE, RPE,
+/// segments): an error it returns (an interrupt: [`Error::Stopped`]) ends the comparison there.
+/// Each stage of 1e7 pairs takes about a second on two cores.
+pub fn compare_checked(
+    reference: &Trajectory,
+    estimate: &Trajectory,
+    opts: &CompareOptions,
+    check: &mut dyn FnMut() -> Result<()>,
+) -> Result<Comparison> {
     if let Some(r) = &opts.rpe {
         if !(r.delta > 0.0 && r.delta.is_finite() && r.rel_tol >= 0.0 && r.rel_tol.is_finite()) {
             return Err(Error::Usage(format!(
@@ -462,6 +474,7 @@ pub fn compare(
     let offset_estimate = if opts.estimate_offset {
         let e = estimate_offset(reference, estimate, offset_ns, opts.max_offset_ns)?;
         offset_ns += e.offset_ns;
+        check()?;
         Some(e)
     } else {
         None
@@ -474,14 +487,18 @@ pub fn compare(
         opts.max_gap_ns,
         offset_ns,
     )?;
+    check()?;
     let (alignment, aligned_on) = align_pairs(&pairs, opts.align, opts.align_on)?;
     let est = apply(alignment, &pairs.estimate);
+    check()?;
     let ape = ape(&pairs.reference, &est);
     let ape_trans = Stats::of(&ape.trans);
     let ape_rot = Stats::of(&ape.rot_deg);
+    check()?;
     let (rpe, rpe_trans, rpe_rot) = match &opts.rpe {
         Some(r) => {
             let e = rpe(&pairs.reference, &est, r)?;
+            check()?;
             let (st, sr) = (Stats::of(&e.trans), Stats::of(&e.rot_deg));
             (Some(e), Some(st), Some(sr))
         }
