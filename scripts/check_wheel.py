@@ -135,7 +135,9 @@ def check_macho(data: bytes, tag: str) -> list:
         minos = None
     if minos is None or (minos[0], minos[1]) != (major, minor):
         failures.append(f"minimum macOS {minos}, the tag says {major}.{minor}")
-    libraries = [lib.name for lib in binary.libraries]
+    # lief lists the module's own install name (LC_ID_DYLIB, "@rpath/quatkit._quatkit...") among
+    # the libraries; it is not a dependency.
+    libraries = [lib.name for lib in binary.libraries if not lib.name.startswith("@rpath/quatkit.")]
     foreign = [n for n in libraries if not n.startswith(("/usr/lib/", "/System/Library/"))]
     if foreign or any("python" in n.lower() for n in libraries):
         failures.append(f"links {libraries}: only the system's libraries may be linked")
