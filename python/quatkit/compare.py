@@ -42,13 +42,7 @@ from typing import Any, Dict, Optional, Tuple
 import numpy as np
 
 from . import _quatkit as _rs
-from ._names import VOCABULARIES, check_order
-
-#: The associations, alignments and RPE delta units (frames, metres, degrees, radians,
-#: seconds): quat-io's vocabularies.
-SYNCS = VOCABULARIES["sync"]
-MODELS = VOCABULARIES["align"]
-DELTA_UNITS = VOCABULARIES["delta_unit"]
+from ._names import check_order
 
 
 @dataclass(frozen=True)

@@ -104,10 +104,7 @@ fn io_convert<'py>(
 ) -> PyResult<Bound<'py, PyDict>> {
     let input = format_of(fmt)?;
     let o = convert_options(&Opts(opts), input, input.frames())?;
-    let cb = Callback {
-        f: progress.as_ref(),
-        err: Mutex::new(None),
-    };
+    let cb = Callback::new(progress.as_ref());
     let r = py.detach(|| pipeline::convert_file(path, &o, &mut |rows| cb.call(rows)));
     let s = cb.finish(r)?;
     summary_dict(py, &s)
@@ -185,10 +182,7 @@ fn io_convert_arrays<'py>(
     let p = position_rows(&p, t.len())?;
     let reset = reset.as_ref().map(|r| r.as_slice()).transpose()?;
     let chunks = array_chunks(t, q, p, reset);
-    let cb = Callback {
-        f: progress.as_ref(),
-        err: Mutex::new(None),
-    };
+    let cb = Callback::new(progress.as_ref());
     let r = py.detach(|| pipeline::convert(chunks, name, &o, &mut |rows| cb.call(rows)));
     let s = cb.finish(r)?;
     summary_dict(py, &s)
