@@ -74,6 +74,7 @@ __all__ = [
     "compare_rpe",
     "compare_run",
     "compare_segments",
+    "compare_write_errors",
     "compose",
     "compose_one",
     "conjugate",
@@ -94,6 +95,7 @@ __all__ = [
     "io_info",
     "io_info_arrays",
     "io_writer",
+    "keep_freed_memory",
     "log_formats",
     "matrix_to_quat",
     "matrix_validity",
@@ -265,6 +267,9 @@ def set_num_threads(n: int) -> None:
 
 def get_num_threads() -> int: ...
 def default_num_threads() -> int: ...
+def keep_freed_memory() -> None:
+    """Keeps freed memory in this process for reuse (the ``quatkit`` command; glibc only)."""
+
 def set_min_parallel_rows(n: int) -> None:
     """Rows from which a call runs on several threads."""
 
@@ -394,6 +399,15 @@ def compare_read_pair(
     reference: Tuple[str, str, _Opts], estimate: Tuple[str, str, _Opts], progress: _Progress = None
 ) -> Tuple[Dict[str, Any], Dict[str, Any]]:
     """Two logs read at once (the estimate on a second thread), as ``compare_read`` reads one."""
+
+def compare_write_errors(
+    path: str,
+    dest: str,
+    header: List[str],
+    runs: List[Tuple[str, NDArray[np.int64], List[NDArray[np.float64]]]],
+) -> None:
+    """The per-pose errors CSV at ``path`` (``dest`` in messages): a line per pose, the
+    estimate's name, its stamp (ns) and each error column in shortest round-trip digits."""
 
 def compare_run(
     reference: _Traj,

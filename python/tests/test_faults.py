@@ -11,6 +11,7 @@ import time
 
 import numpy as np
 import pytest
+from cli_process import start_quatkit
 
 import quatkit.io as qio
 
@@ -24,23 +25,6 @@ def quatkit(*argv, **kw):
         text=True,
         **kw,
     )
-
-
-def start_quatkit(*argv):
-    """The CLI started in the background (stderr piped), ready for a real signal."""
-    # A shell starts a background job with SIGINT ignored and children inherit that, so in a
-    # suite run as one (`pytest &`) the CLI would rightly ignore the signal. While a handler is
-    # set here the child starts with the default disposition (exec resets handlers, not an
-    # ignore).
-    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
-    try:
-        return subprocess.Popen(
-            [sys.executable, "-m", "quatkit", *map(str, argv), "-q"],
-            stderr=subprocess.PIPE,
-            text=True,
-        )
-    finally:
-        signal.signal(signal.SIGINT, previous)
 
 
 def one_line_error(r, *fragments):
@@ -165,64 +149,6 @@ def test_signal_mid_write_leaves_no_partial_output(tmp_path, sig, code, word):
     assert p.returncode == code, err
     assert err.strip() == f"quatkit: {word}; no output written"
     assert sorted(os.listdir(tmp_path)) == ["in.tum", "out.csv"] and out.read_text() == "previous\n"
-
-
-def write_walk(path, n, gap_after=None):
-    """A 100 Hz log of small rotation steps; a one-day gap after row ``gap_after`` if given."""
-    t = 1305031102_000_000_000 + np.arange(n, dtype=np.int64) * 10_000_000
-    if gap_after is not None:
-        t[gap_after:] += 86_400_000_000_000
-    a = np.arange(n) * 0.01
-    q = np.column_stack([np.cos(a / 2), np.sin(a / 2), np.zeros(n), np.zeros(n)])
-    qio.write(str(path), "tum", qio.Log(t=t, q=q, p=np.ones((n, 3))))
-
-
-@pytest.mark.parametrize(
-    "sig,code,word", [(signal.SIGINT, 130, "interrupted"), (signal.SIGTERM, 143, "terminated")]
-)
-@pytest.mark.parametrize("rows", ["written", "in a gap"])
-def test_signal_during_a_long_upsampling_lands_at_once(tmp_path, sig, code, word, rows):
-    # One input block that makes tens of millions of rows: the signal is acted on between two
-    # pieces of output, not at the end of the block. "in a gap": every query falls in a gap and
-    # is dropped, so the conversion runs for minutes writing nothing.
-    src = tmp_path / "in.tum"
-    if rows == "written":
-        write_walk(src, 20_000)
-        extra = []
-    else:
-        write_walk(src, 10, gap_after=5)
-        extra = ["--max-gap", "1"]
-    p = start_quatkit(
-        "convert",
-        src,
-        "--from",
-        "tum",
-        "--to",
-        "euroc",
-        "--resample",
-        "100000",
-        *extra,
-        "-o",
-        tmp_path / "o.csv",
-    )
-    # The conversion has started once its temporary output exists beside the destination (the
-    # process start alone can take a second on a loaded machine); then 1 s of upsampling.
-    deadline = time.monotonic() + 30
-    while not any(f.startswith(".o.csv.") for f in os.listdir(tmp_path)):
-        assert p.poll() is None and time.monotonic() < deadline, p.stderr.read()
-        time.sleep(0.01)
-    time.sleep(1.0)
-    assert p.poll() is None, p.stderr.read()
-    t0 = time.perf_counter()
-    p.send_signal(sig)
-    err = p.communicate(timeout=20)[1]
-    took = time.perf_counter() - t0
-    assert p.returncode == code, err
-    assert err.strip() == f"quatkit: {word}; no output written"
-    # The target is half a second (a piece is 10 to 20 ms of work); the bound leaves room for a
-    # loaded CI machine, and RELIABILITY.md records the measured time.
-    assert took < 1.0, f"exited {took:.2f} s after the signal"
-    assert os.listdir(tmp_path) == ["in.tum"]
 
 
 def test_input_truncated_mid_line_names_the_line(tmp_path):

@@ -19,6 +19,9 @@ use quat_core::{Quat, Rigid};
 use quat_io::compare::{
     self as qc, AlignOn, Associated, CompareOptions, Comparison, RpeOptions, Stats, Trajectory,
 };
+use std::sync::atomic::{AtomicBool, Ordering::Relaxed};
+use std::sync::{mpsc, mpsc::RecvTimeoutError, Arc};
+use std::time::Duration;
 
 /// Rows of a `(n, K)` float64 array named `name`.
 fn rows<'a, const K: usize>(
@@ -259,10 +262,51 @@ pub fn compare_run<'py>(
 ) -> PyResult<Bound<'py, PyDict>> {
     let o = compare_options(&Opts(opts))?;
     let (r, e) = (reference.check(ref_name)?, estimate.check(est_name)?);
-    // Ctrl-C between the stages: the interrupt check of the progress callback, without one.
     let cb = Callback::new(None);
-    let c = py.detach(|| qc::compare_checked(&r, &e, &o, &mut || cb.call(0)));
+    let c = py.detach(|| interruptible(r, e, o, &cb));
     comparison_dict(py, cb.finish(c)?)
+}
+
+/// How often the waiting thread checks for Ctrl-C.
+const POLL: Duration = Duration::from_millis(20);
+
+/// The comparison on a thread of its own while this one checks for Ctrl-C every [`POLL`]: an
+/// interrupt returns at once, without waiting for the stage under way (one stage of 1e7 pairs
+/// takes about a second). The abandoned comparison stops at its next stage (its check sees the
+/// flag) and its result is dropped; it holds only its own copies of the trajectories.
+fn interruptible(
+    r: Trajectory,
+    e: Trajectory,
+    o: CompareOptions,
+    cb: &Callback,
+) -> quat_io::Result<Comparison> {
+    let stop = Arc::new(AtomicBool::new(false));
+    let (tx, rx) = mpsc::channel();
+    let flag = Arc::clone(&stop);
+    std::thread::spawn(move || {
+        let c = qc::compare_checked(&r, &e, &o, &mut || {
+            if flag.load(Relaxed) {
+                Err(quat_io::Error::Stopped)
+            } else {
+                Ok(())
+            }
+        });
+        let _ = tx.send(c); // the receiver is gone when the caller was interrupted
+    });
+    loop {
+        match rx.recv_timeout(POLL) {
+            Ok(c) => return c,
+            Err(RecvTimeoutError::Timeout) => {
+                if let Err(err) = cb.call(0) {
+                    stop.store(true, Relaxed);
+                    return Err(err);
+                }
+            }
+            Err(RecvTimeoutError::Disconnected) => {
+                return Err(quat_io::Error::Usage("the comparison panicked".into()))
+            }
+        }
+    }
 }
 
 /// Pairs the estimate with the reference (`sync`, `max_diff`, `max_gap`, `offset` of the

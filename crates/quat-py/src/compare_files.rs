@@ -1,14 +1,17 @@
 //! Log files read as comparison trajectories: one (`compare_read`), or a reference and an
 //! estimate at once (`compare_read_pair`), by quat-io's readers with the options `io_convert`
-//! takes. The trajectories go out as `compare.rs` hands them over (`t`, `p`, `q`).
+//! takes. The trajectories go out as `compare.rs` hands them over (`t`, `p`, `q`). And the
+//! per-pose errors written as CSV (`compare_write_errors`).
 
 use crate::compare::traj_dict;
 use crate::io::{format_of, input_meaning, read_options, Callback, Opts};
+use numpy::PyReadonlyArray1;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
-use quat_io::compare::Trajectory;
+use quat_io::compare::{write_errors_csv, ErrorRows, Trajectory};
 use quat_io::pipeline::{Invalid, Meaning};
 use quat_io::{Error, ReadOptions, Reader};
+use std::io::Write;
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering::Relaxed};
 use std::time::Duration;
 
@@ -148,8 +151,49 @@ fn read_both(
     })
 }
 
+/// One estimate's errors: its name, the stamps (int64 ns) and the error columns.
+type Run<'py> = (
+    String,
+    PyReadonlyArray1<'py, i64>,
+    Vec<PyReadonlyArray1<'py, f64>>,
+);
+
+/// Writes the per-pose errors CSV (quat-io's `write_errors_csv`) to the file `path`, named
+/// `dest` in messages: `header` the column names, `runs` one `(estimate, t, columns)` per
+/// estimate, the arrays contiguous. Ctrl-C is acted on after each block of lines.
+#[pyfunction]
+pub fn compare_write_errors(
+    py: Python<'_>,
+    path: &str,
+    dest: &str,
+    header: Vec<String>,
+    runs: Vec<Run<'_>>,
+) -> PyResult<()> {
+    let mut rows = Vec::with_capacity(runs.len());
+    for (name, t, cols) in &runs {
+        rows.push(ErrorRows {
+            estimate: name,
+            t: t.as_slice()?,
+            columns: cols
+                .iter()
+                .map(|c| c.as_slice())
+                .collect::<Result<_, _>>()?,
+        });
+    }
+    let header: Vec<&str> = header.iter().map(String::as_str).collect();
+    let cb = Callback::new(None);
+    let r = py.detach(|| {
+        let f = std::fs::File::create(path).map_err(|e| Error::io(dest, e))?;
+        let mut out = std::io::BufWriter::with_capacity(1 << 20, f);
+        write_errors_csv(&mut out, dest, &header, &rows, &mut || cb.call(0))?;
+        out.flush().map_err(|e| Error::io(dest, e))
+    });
+    cb.finish(r)
+}
+
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(compare_read, m)?)?;
     m.add_function(wrap_pyfunction!(compare_read_pair, m)?)?;
+    m.add_function(wrap_pyfunction!(compare_write_errors, m)?)?;
     Ok(())
 }

@@ -7,6 +7,7 @@
 //! `out=` and `errors=` live in the Python package; the option strings are parsed once, in the
 //! signatures ([`args`]). This file only registers the functions of [`ops`].
 
+mod alloc;
 mod args;
 mod arrays;
 mod compare;
@@ -17,9 +18,14 @@ mod ops;
 mod par;
 mod vocabularies;
 
+#[global_allocator]
+static ALLOC: alloc::HugePages = alloc::HugePages;
+
 /// The compiled core of quatkit (use the functions of `quatkit` itself).
 #[pyo3::pymodule]
 mod _quatkit {
+    #[pymodule_export]
+    use crate::alloc::keep_freed_memory;
     #[pymodule_export]
     use crate::args::{parse_euler_seq, parse_order};
     #[pymodule_export]
@@ -62,6 +68,9 @@ mod _quatkit {
         // The package's version: the Cargo workspace's, which maturin also writes into the
         // package metadata (read here, it costs nothing at start-up).
         m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+        // rust-numpy loads NumPy's C API on first use, running Python code: done now, so that
+        // a signal arriving then cannot fail that load (a panic) in the middle of a job.
+        numpy::PyArray1::<f64>::zeros(m.py(), 0, false);
         crate::io::register(m)?;
         crate::compare::register(m)?;
         crate::compare_files::register(m)

@@ -53,6 +53,12 @@ def _command(args):
 
 
 def main(argv: Optional[List[str]] = None) -> int:
+    """The ``quatkit`` command on ``argv`` (``sys.argv`` when None: run as the program, which then
+    keeps the memory it frees for reuse, see ``keep_freed_memory``); the exit code."""
+    if argv is None:
+        from .._quatkit import keep_freed_memory
+
+        keep_freed_memory()
     ap = build_parser()
     args = ap.parse_args(argv)
     if args.cmd is None:
@@ -61,20 +67,22 @@ def main(argv: Optional[List[str]] = None) -> int:
     # SIGTERM stops a conversion like Ctrl-C: the partial output is removed, not left behind.
     previous = signal.signal(signal.SIGTERM, _terminate)
     try:
-        return _command(args)(args)
-    except _Terminated:
-        err("terminated; no output written")
-        return 143
-    except KeyboardInterrupt:
-        err("interrupted; no output written")
+        try:
+            return _command(args)(args)
+        finally:  # a signal still pending is raised here at the latest, and reported below
+            signal.signal(signal.SIGTERM, previous)
+    except KeyboardInterrupt as e:  # what was kept, if anything: a fleet keeps finished files
+        what = e.args[0] if e.args else "no output written"
+        if isinstance(e, _Terminated):
+            err(f"terminated; {what}")
+            return 143
+        err(f"interrupted; {what}")
         return 130
     except (CliError, qio.LogFormatError, ValueError, ImportError, OSError) as e:
         if isinstance(e, BrokenPipeError):
             return 1
         err(str(e))
         return 2
-    finally:
-        signal.signal(signal.SIGTERM, previous)
 
 
 if __name__ == "__main__":

@@ -14,6 +14,7 @@ from typing import List
 
 import numpy as np
 
+from .. import _quatkit
 from .. import compare as qc
 from ._common import CliError
 
@@ -129,32 +130,37 @@ def _json(args, results, path: str) -> None:
         f.write("\n")
 
 
+def _error_names(results) -> List[str]:
+    names = ["estimate", "t_ns", "ape_translation_m", "ape_rotation_deg"]
+    if results[0].rpe is not None:
+        names += ["rpe_translation_m", "rpe_rotation_deg"]
+    return names
+
+
+def _at_starts(r: qc.Comparison, rpe_errors: np.ndarray) -> np.ndarray:
+    """An RPE error per pair at the pair's first pose, NaN where no RPE pair starts (with all
+    pairs each start has one pair; else the starts differ)."""
+    a = np.full(r.association.pairs, np.nan)
+    a[r.rpe.i] = rpe_errors
+    return a
+
+
 def error_columns(args, results) -> dict:
-    """The per-pose errors of every estimate: one row per pair, the RPE at the pair's first
-    pose (NaN where no RPE pair starts)."""
-    cols = {k: [] for k in ("estimate", "t_ns", "ape_translation_m", "ape_rotation_deg")}
-    with_rpe = results[0].rpe is not None
-    if with_rpe:
-        cols.update(rpe_translation_m=[], rpe_rotation_deg=[])
+    """The per-pose errors of every estimate as columns: one row per pair, the RPE at the
+    pair's first pose."""
+    cols = {k: [] for k in _error_names(results)}
     for est, r in zip(args.est, results):
-        n = r.association.pairs
-        cols["estimate"].append(np.full(n, est, dtype=object))
+        cols["estimate"].append(np.full(r.association.pairs, est, dtype=object))
         cols["t_ns"].append(r.association.est_t)
         cols["ape_translation_m"].append(r.ape.translation_errors)
         cols["ape_rotation_deg"].append(r.ape.rotation_errors)
-        if with_rpe:
-            for name, v in (
-                ("rpe_translation_m", r.rpe.translation_errors),
-                ("rpe_rotation_deg", r.rpe.rotation_errors),
-            ):
-                a = np.full(n, np.nan)
-                a[r.rpe.i] = v  # with all pairs each start has one pair; else starts differ
-                cols[name].append(a)
+        if r.rpe is not None:
+            cols["rpe_translation_m"].append(_at_starts(r, r.rpe.translation_errors))
+            cols["rpe_rotation_deg"].append(_at_starts(r, r.rpe.rotation_errors))
     return {k: np.concatenate(v) for k, v in cols.items()}
 
 
 def _errors(args, results, path: str, dest: str) -> None:
-    cols = error_columns(args, results)
     if dest.lower().endswith(".parquet"):
         try:
             import pyarrow as pa
@@ -163,6 +169,7 @@ def _errors(args, results, path: str, dest: str) -> None:
             raise CliError(
                 "--errors FILE.parquet needs pyarrow: pip install 'quatkit[parquet]'"
             ) from None
+        cols = error_columns(args, results)
         pq.write_table(
             pa.table(
                 {k: pa.array(v.tolist() if v.dtype == object else v) for k, v in cols.items()}
@@ -170,15 +177,14 @@ def _errors(args, results, path: str, dest: str) -> None:
             path,
         )
         return
-    names = list(cols)
-    with open(path, "w") as f:
-        f.write(",".join(names) + "\n")
-        for i in range(len(cols["t_ns"])):
-            row = []
-            for k in names:
-                v = cols[k][i]
-                row.append(str(v) if k in ("estimate", "t_ns") else repr(float(v)))
-            f.write(",".join(row) + "\n")
+    runs = []
+    for est, r in zip(args.est, results):
+        errs = [r.ape.translation_errors, r.ape.rotation_errors]
+        if r.rpe is not None:
+            errs += [_at_starts(r, r.rpe.translation_errors), _at_starts(r, r.rpe.rotation_errors)]
+        t = np.ascontiguousarray(r.association.est_t, np.int64)
+        runs.append((est, t, [np.ascontiguousarray(e, np.float64) for e in errs]))
+    _quatkit.compare_write_errors(path, dest, _error_names(results), runs)
 
 
 def write_all(args, results, ref) -> List[str]:

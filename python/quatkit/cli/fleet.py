@@ -11,13 +11,13 @@ per finished file, so a file is recorded once however often a lost worker made D
 from __future__ import annotations
 
 import argparse
-import concurrent.futures as cf
 import copy
 import glob
 import hashlib
 import json
 import multiprocessing
 import os
+import signal
 import time
 from dataclasses import dataclass
 from typing import Dict, Iterable, List, Optional
@@ -239,24 +239,32 @@ class FleetProgress(Progress):
 
 
 def _worker_init(threads: int) -> None:
+    # The main process handles Ctrl-C (a terminal sends it to the whole group): it ends the
+    # workers itself, so that none prints a traceback or finishes its file first.
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
     set_num_threads(threads)
 
 
 def run_local(jobs: List[Job], n: int, on_done, job=run_job) -> None:
     """``job`` (a module-level function: it is pickled) on each of the jobs on ``n`` processes
-    (in this one when ``n`` is 1), each on its share of the cores."""
+    (in this one when ``n`` is 1), each on its share of the cores. An interrupt terminates the
+    workers at once, mid-file: their temporary outputs are removed by the caller."""
     if n == 1:
         for j in jobs:
             on_done(job(j))
         return
     threads = max(1, (os.cpu_count() or 1) // n)
     ctx = multiprocessing.get_context("spawn")  # no fork of a process that may hold Rust threads
-    pool = cf.ProcessPoolExecutor(n, mp_context=ctx, initializer=_worker_init, initargs=(threads,))
+    pool = ctx.Pool(n, initializer=_worker_init, initargs=(threads,))
     try:
-        for fut in cf.as_completed([pool.submit(job, j) for j in jobs]):
-            on_done(fut.result())
+        for rec in pool.imap_unordered(job, jobs):
+            on_done(rec)
+        pool.close()
+    except BaseException:
+        pool.terminate()
+        raise
     finally:
-        pool.shutdown(wait=True, cancel_futures=True)
+        pool.join()
 
 
 def _remove_stale_temps(jobs: List[Job]) -> None:
@@ -311,6 +319,12 @@ def execute(args, jobs: List[Job], job, config: str, done: str):
             run_dask(todo, args.scheduler, args.out_dir, on_done, job)
         else:
             run_local(todo, args.jobs or os.cpu_count() or 1, on_done, job)
+    except KeyboardInterrupt as e:  # Ctrl-C or SIGTERM: the finished files stay, with --resume
+        e.args = (
+            f"{len(records)} of {len(todo)} files {done} and recorded in {manifest.path}; "
+            "--resume does the rest",
+        )
+        raise
     finally:
         progress.done()
         manifest.close()

@@ -150,12 +150,18 @@ def _serialised(t, q, p, frame: str, cdr: bool) -> np.ndarray:
 
 
 def write_rosbag(
-    path, log: Log, topic="/pose", frame_id="map", storage: Optional[str] = None
+    path,
+    log: Log,
+    topic="/pose",
+    frame_id="map",
+    storage: Optional[str] = None,
+    compression: Optional[str] = None,
 ) -> int:
     """Writes ``log`` (t ns, q w x y z, p) as geometry_msgs/PoseStamped on ``topic``: a ROS 1
-    bag when ``path`` ends in ``.bag``, else a ROS 2 bag folder in ``storage`` (``"mcap"``,
-    the default, or ``"sqlite3"``). Header stamps and bag times are ``log.t``, exact. Returns the
-    messages written."""
+    bag when ``path`` ends in ``.bag`` (its chunks compressed if ``compression`` is ``"bz2"`` or
+    ``"lz4"``), else a ROS 2 bag folder in ``storage`` (``"mcap"``, the default, or
+    ``"sqlite3"``). Header stamps and bag times are ``log.t``, exact. Returns the messages
+    written."""
     _rosbags()
     from rosbags.typesys import Stores, get_typestore
 
@@ -165,6 +171,10 @@ def write_rosbag(
         raise ValueError(f"storage must be one of {', '.join(STORAGES)}, not {storage!r}")
     if ros1 and storage is not None:
         raise ValueError("a .bag path is a ROS 1 bag: give another path for a ROS 2 bag")
+    if compression not in (None, "bz2", "lz4"):
+        raise ValueError(f"compression must be bz2 or lz4, not {compression!r}")
+    if compression and not ros1:
+        raise ValueError("compression is for ROS 1 bags (a path ending in .bag)")
     t = np.ascontiguousarray(log.t, np.int64)
     q = np.ascontiguousarray(log.q, np.float64).reshape(-1, 4)
     raw = _serialised(t, q, log.p, frame_id, cdr=not ros1)
@@ -176,6 +186,8 @@ def write_rosbag(
 
             ts = get_typestore(Stores.ROS1_NOETIC)
             w = Writer(tmp)
+            if compression:
+                w.set_compression(Writer.CompressionFormat[compression.upper()])
         else:
             from rosbags.rosbag2 import StoragePlugin, Writer
 

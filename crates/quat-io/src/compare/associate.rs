@@ -135,24 +135,31 @@ fn take(traj: &Trajectory, idx: &[usize], t: Option<&[i64]>) -> Trajectory {
     }
 }
 
-/// The index of the stamp of `long` nearest to `s` (the first on a tie), and its |dt|.
-fn nearest_in(long: &[i64], s: i64) -> (usize, i64) {
-    let k = long.partition_point(|&x| x < s);
-    // Candidates: the last stamp below s (the first of its run of equal stamps, numpy's first
-    // minimum) and the first stamp at or above s.
-    let mut best = (usize::MAX, i64::MAX);
-    if k > 0 {
-        let v = long[k - 1];
-        let first = long[..k].partition_point(|&x| x < v);
-        best = (first, s.abs_diff(v).min(i64::MAX as u64) as i64);
-    }
-    if k < long.len() {
-        let d = long[k].abs_diff(s).min(i64::MAX as u64) as i64;
-        if d < best.1 {
-            best = (k, d);
+/// For each stamp of `short`, the index of the stamp of `long` nearest to it (the first on a
+/// tie, as `numpy.argmin`) and their |dt|. Both are sorted, so one merge walk finds them all,
+/// O(N + M).
+fn nearest_all(long: &[i64], short: &[i64]) -> Vec<(usize, i64)> {
+    let dist = |a: i64, b: i64| a.abs_diff(b).min(i64::MAX as u64) as i64;
+    let mut out = Vec::with_capacity(short.len());
+    // k: the first stamp at or above s; run: the first of the stamps equal to long[k - 1].
+    let (mut k, mut run) = (0, 0);
+    for &s in short {
+        while k < long.len() && long[k] < s {
+            if k == 0 || long[k] != long[k - 1] {
+                run = k;
+            }
+            k += 1;
         }
+        let mut best = (usize::MAX, i64::MAX);
+        if k > 0 {
+            best = (run, dist(s, long[k - 1]));
+        }
+        if k < long.len() && dist(long[k], s) < best.1 {
+            best = (k, dist(long[k], s));
+        }
+        out.push(best);
     }
-    best
+    out
 }
 
 fn nearest(
@@ -169,17 +176,22 @@ fn nearest(
     } else {
         (&reference.t, et)
     };
-    let found: Vec<(usize, usize, i64)> = short
-        .par_iter()
-        .enumerate()
-        .map(|(i, &s)| {
-            let (j, d) = nearest_in(long, s);
-            (i, j, d)
-        })
-        .collect();
-    let least = found.iter().map(|f| f.2).min().unwrap_or(i64::MAX);
-    let kept: Vec<&(usize, usize, i64)> = found.iter().filter(|f| f.2 <= max_diff_ns).collect();
-    if kept.is_empty() {
+    let found = nearest_all(long, short);
+    let least = found.iter().map(|f| f.1).min().unwrap_or(i64::MAX);
+    let (mut ri, mut ei) = (
+        Vec::with_capacity(short.len()),
+        Vec::with_capacity(short.len()),
+    );
+    let mut largest = 0;
+    for (i, &(j, d)) in found.iter().enumerate() {
+        if d <= max_diff_ns {
+            let (r, e) = if est_short { (j, i) } else { (i, j) };
+            ri.push(r);
+            ei.push(e);
+            largest = largest.max(d);
+        }
+    }
+    if ri.is_empty() {
         return Err(Error::input(
             &estimate.name,
             format!(
@@ -190,16 +202,12 @@ fn nearest(
             ),
         ));
     }
-    let (ri, ei): (Vec<usize>, Vec<usize>) = kept
-        .iter()
-        .map(|&&(i, j, _)| if est_short { (j, i) } else { (i, j) })
-        .unzip();
     Ok(Associated {
         reference: take(reference, &ri, None),
         estimate: take(estimate, &ei, Some(et)),
-        max_abs_dt_ns: kept.iter().map(|f| f.2).max().unwrap_or(0),
+        max_abs_dt_ns: largest,
         in_gaps: 0,
-        unmatched: short.len() - kept.len(),
+        unmatched: short.len() - ri.len(),
         est_index: ei,
     })
 }
@@ -215,14 +223,18 @@ fn interpolate(
     let mut in_gaps = 0;
     let mut unmatched = 0;
     let mut idx = Vec::with_capacity(et.len());
-    // For each kept stamp: the key j at or before it (the last of repeated stamps).
+    // For each kept stamp: the key j at or before it (the last of repeated stamps). Both
+    // stamp lists are sorted, so j only moves forward: a merge walk, O(N + M).
     let mut keys = Vec::with_capacity(et.len());
+    let mut j = 0;
     for (i, &s) in et.iter().enumerate() {
         if s < r0 || s > r1 {
             unmatched += 1;
             continue;
         }
-        let j = rt.partition_point(|&x| x <= s) - 1;
+        while j + 1 < rt.len() && rt[j + 1] <= s {
+            j += 1;
+        }
         if rt[j] != s {
             let gap = rt[j + 1] - rt[j];
             if max_gap_ns.is_some_and(|g| gap > g) {
@@ -284,15 +296,13 @@ fn interpolate(
 
 #[cfg(test)]
 mod tests {
-    use super::nearest_in;
+    use super::nearest_all;
 
     #[test]
     fn ties_take_the_first_minimum() {
         let long = [0, 10, 10, 20];
-        assert_eq!(nearest_in(&long, 5), (0, 5));
-        assert_eq!(nearest_in(&long, 15), (1, 5));
-        assert_eq!(nearest_in(&long, 10), (1, 0));
-        assert_eq!(nearest_in(&long, 25), (3, 5));
-        assert_eq!(nearest_in(&long, -3), (0, 3));
+        let found = nearest_all(&long, &[-3, 5, 10, 15, 25]);
+        assert_eq!(found, vec![(0, 3), (0, 5), (1, 0), (1, 5), (3, 5)]);
+        assert_eq!(nearest_all(&[], &[1]), vec![(usize::MAX, i64::MAX)]);
     }
 }

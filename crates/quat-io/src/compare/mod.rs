@@ -29,12 +29,14 @@
 //! files are read in. The readers stream the files in blocks of `block_bytes`.
 
 mod associate;
+mod errors_csv;
 mod metrics;
 mod offset;
 mod segments;
 mod stats;
 
 pub use associate::{associate, Associated};
+pub use errors_csv::{write_errors_csv, ErrorRows};
 pub use metrics::{ape, rpe, rpe_pairs, PoseErrors, RpeErrors};
 pub use offset::{estimate_offset, OffsetEstimate};
 pub use segments::{segments, SegmentError, Segments, SEGMENT_LENGTHS, SEGMENT_STEP};

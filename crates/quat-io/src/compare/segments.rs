@@ -76,7 +76,13 @@ pub fn segments(reference: &Trajectory, estimate: &Trajectory) -> Segments {
             let dist = &dist;
             SEGMENT_LENGTHS.iter().filter_map(move |&len| {
                 let bound = dist[first] + len as f32;
-                let last = first + dist[first..].iter().position(|&d| d > bound)?;
+                // `dist` never decreases (non-negative steps, each sum rounded to f32, a
+                // monotone rounding), so the devkit's scan for the first `d > bound` is a
+                // binary search.
+                let last = first + dist[first..].partition_point(|&d| d <= bound);
+                if last == n {
+                    return None;
+                }
                 let e = relative_error(reference, estimate, first, last);
                 Some(SegmentError {
                     first,

@@ -55,15 +55,16 @@ impl<'a> Callback<'a> {
         })
     }
 
+    /// The result, or the error the callback raised (an interrupt) even when the work ended
+    /// anyway: a thread that finished its last block before it heard of the stop must not
+    /// swallow a Ctrl-C.
     pub(crate) fn finish<T>(self, r: quat_io::Result<T>) -> PyResult<T> {
-        match r {
-            Ok(v) => Ok(v),
-            Err(Error::Stopped) => Err(self
-                .err
-                .into_inner()
-                .unwrap_or_else(|p| p.into_inner())
-                .unwrap_or_else(|| py_err(Error::Stopped))),
-            Err(e) => Err(py_err(e)),
+        let raised = self.err.into_inner().unwrap_or_else(|p| p.into_inner());
+        match (r, raised) {
+            (Err(Error::Stopped), None) => Err(py_err(Error::Stopped)),
+            (Err(Error::Stopped), Some(e)) | (Ok(_), Some(e)) => Err(e),
+            (Ok(v), None) => Ok(v),
+            (Err(e), _) => Err(py_err(e)),
         }
     }
 }
