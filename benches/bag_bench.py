@@ -3,7 +3,7 @@
 quatkit (the CLI as a subprocess, process start included: Rust decodes the records, the pipeline
 writes the TUM file) vs evo (`evo_traj bag|bag2 BAG TOPIC --save_as_tum`: rosbags' reader, a
 Python deserialisation per message, evo's TUM writer), one run each, on the same bag, for a ROS 1
-bag and a ROS 2 MCAP bag. The bags are written once with rosbags' writers (the messages
+bag (plain chunks and bz2 chunks) and a ROS 2 MCAP bag. The bags are written once with rosbags' writers (the messages
 serialised in bulk by quatkit.io.write_rosbag); the time that took is reported too.
 
     python benches/bag_bench.py [--rows 1000000] [--skip-evo]
@@ -23,6 +23,10 @@ import time
 import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+
+
+# (kind, file name, ROS 1 chunk compression)
+BAGS = (("ros1", "poses.bag", None), ("ros1", "poses_bz2.bag", "bz2"), ("mcap", "poses_ros2", None))
 
 
 def make_log(n, seed=1):
@@ -58,20 +62,23 @@ def main():
     with tempfile.TemporaryDirectory() as tmp:
         log = make_log(a.rows)
         load = os.getloadavg()[0]
-        for kind, name in (("ros1", "poses.bag"), ("mcap", "poses_ros2")):
+        for kind, name, compression in BAGS:
             bag = os.path.join(tmp, name)
             t0 = time.perf_counter()
-            qio.write_rosbag(bag, log, storage=None if kind == "ros1" else "mcap")
+            storage = "mcap" if kind == "mcap" else None
+            qio.write_rosbag(bag, log, storage=storage, compression=compression)
             t_write = time.perf_counter() - t0
+            size = _size(bag)
             out = os.path.join(tmp, f"{kind}.tum")
             t_q = timed(
                 quatkit + ["convert", bag, "--topic", "/pose", "--to", "tum", "-o", out, "-q"]
             )
             back = qio.read(out, "tum")
             assert np.array_equal(back.t, log.t) and np.array_equal(back.q, log.q)
-            row = dict(kind=kind, write=t_write, quatkit=t_q, evo=None)
+            row = dict(kind=kind, compression=compression, write=t_write, quatkit=t_q, evo=None)
+            row["mb"] = size / 1e6
             if evo_traj and not a.skip_evo:
-                evo_dir = os.path.join(tmp, f"evo_{kind}")
+                evo_dir = os.path.join(tmp, f"evo_{name}")
                 os.mkdir(evo_dir)
                 sub = "bag" if kind == "ros1" else "bag2"
                 row["evo"] = timed([evo_traj, sub, bag, "/pose", "--save_as_tum"], cwd=evo_dir)
@@ -90,20 +97,41 @@ def main():
         f"{a.rows:,} messages (written with rosbags' writers) converted to TUM; quatkit's output "
         "checked equal to the bag's stamps and quaternions.",
         "",
-        "| bag | write (rosbags) | quatkit convert | evo_traj --save_as_tum | speed-up |",
-        "|---|---|---|---|---|",
+        "MB/s is the bag's size over quatkit's wall time, process start included; chunks are "
+        "decompressed on all cores.",
+        "",
+        "| bag | size | write (rosbags) | quatkit convert | MB/s | evo_traj --save_as_tum | "
+        "speed-up |",
+        "|---|---:|---|---|---:|---|---|",
     ]
     for r in lines:
         evo = f"{r['evo']:.2f} s" if r["evo"] else "not run"
         up = f"{r['evo'] / r['quatkit']:.1f}x" if r["evo"] else "-"
+        name = "ROS 2 MCAP" if r["kind"] == "mcap" else "ROS 1 .bag"
+        if r["compression"]:
+            name += f", {r['compression']} chunks"
         md.append(
-            f"| {'ROS 1 .bag' if r['kind'] == 'ros1' else 'ROS 2 MCAP'} | {r['write']:.2f} s | "
-            f"{r['quatkit']:.2f} s | {evo} | {up} |"
+            f"| {name} | {r['mb']:.0f} MB | {r['write']:.2f} s | {r['quatkit']:.2f} s | "
+            f"{r['mb'] / r['quatkit']:.0f} | {evo} | {up} |"
         )
     md.append("")
-    with open(os.path.join(HERE, "BAG_RESULTS.md"), "w") as f:
-        f.write("\n".join(md))
+    out = os.path.join(HERE, "BAG_RESULTS.md")
+    # The sections measured by hand (peak memory) follow the table: kept as they are.
+    kept = ""
+    if os.path.exists(out):
+        with open(out) as f:
+            old = f.read()
+        if "\n## " in old:
+            kept = old[old.index("\n## ") + 1 :]
+    with open(out, "w") as f:
+        f.write("\n".join(md) + ("\n" + kept if kept else ""))
     print("\n".join(md))
+
+
+def _size(path):
+    if os.path.isfile(path):
+        return os.path.getsize(path)
+    return sum(os.path.getsize(os.path.join(d, f)) for d, _, fs in os.walk(path) for f in fs)
 
 
 if __name__ == "__main__":

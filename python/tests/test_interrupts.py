@@ -81,9 +81,9 @@ def test_a_long_upsampling(tmp_path, sig, code, word, rows):
 
 @pytest.fixture(scope="module")
 def long_bag(tmp_path_factory):
-    """A ROS 1 bag of 5e5 PoseStamped messages in bz2 chunks (rosbags' writer): about two
+    """A ROS 1 bag of 1e6 PoseStamped messages in bz2 chunks (rosbags' writer): about two
     seconds of conversion on this project's 2-core machine, most of it bz2's decompression."""
-    n = 500_000
+    n = 1_000_000
     t = 1_700_000_000_000_000_000 + np.arange(n, dtype=np.int64) * 10_000_000
     a = np.arange(n) * 1e-3
     q = np.column_stack([np.cos(a / 2), np.sin(a / 2), np.zeros(n), np.zeros(n)])

@@ -6,8 +6,9 @@
 //! needed (schema, channel, message) and the chunks are parsed here, each length checked
 //! against the bytes it lies in: the crate's record parser reserves a string's claimed length
 //! before reading it, and its chunk streaming trusts an inner record's length. A chunk is
-//! decompressed whole (zstd or lz4, at most [`MAX_RECORD`] bytes), so memory is bounded by
-//! one chunk, compressed and plain, whatever the file's size.
+//! decompressed whole (zstd or lz4, at most [`MAX_RECORD`] bytes), a batch of chunks at once
+//! on all cores, so memory is bounded by one batch, compressed and plain, whatever the file's
+//! size.
 //!
 //! The channel's `message_encoding` says the wire format: `cdr` (ROS 2) or `ros1`; the schema
 //! name is the message type. The bag time of a message is its `log_time`.
@@ -120,26 +121,28 @@ impl Channels<'_> {
         Ok(())
     }
 
-    /// A chunk record: its records, decompressed into `plain` when compressed.
-    fn chunk(&mut self, data: &[u8], plain: &mut Vec<u8>, visit: &mut Visit) -> Result<()> {
+    /// The records of a chunk record `data`: its own bytes, or their decompression into `plain`.
+    fn unpack<'a>(&self, data: &'a [u8], plain: &'a mut Vec<u8>) -> Result<&'a [u8]> {
         let mut f = Fields(data);
         let cut = || self.corrupt(format!("a chunk record cut short ({} bytes)", data.len()));
         f.u64().zip(f.u64()).ok_or_else(cut)?; // message start and end times
         let (size, _crc) = f.u64().zip(f.u32()).ok_or_else(cut)?;
         let compression = f.string().ok_or_else(cut)?;
         let records = f.u64().and_then(|n| f.bytes(n)).ok_or_else(cut)?;
-        let records = match compression.as_str() {
-            "" => records,
+        match compression.as_str() {
+            "" => Ok(records),
             "lz4" | "zstd" => {
                 self.inflate(&compression, records, size, plain)?;
-                plain
+                Ok(plain)
             }
-            other => {
-                return Err(self.corrupt(format!(
-                    "chunk compression {other:?} is not zstd, lz4 or none"
-                )))
-            }
-        };
+            other => Err(self.corrupt(format!(
+                "chunk compression {other:?} is not zstd, lz4 or none"
+            ))),
+        }
+    }
+
+    /// The records of a chunk, in order.
+    fn chunk_records(&mut self, records: &[u8], visit: &mut Visit) -> Result<()> {
         let mut f = Fields(records);
         while !f.0.is_empty() {
             let (opcode, len) = f.take::<1>().zip(f.u64()).ok_or_else(|| {
@@ -155,6 +158,23 @@ impl Channels<'_> {
                 ))
             })?;
             self.record(opcode[0], body, visit)?;
+        }
+        Ok(())
+    }
+
+    /// Decompresses the chunks held in `batch` on all cores, then reads their records in file
+    /// order; the first error in file order is returned, as a chunk-by-chunk read gives it.
+    fn flush(&mut self, batch: &mut Batch, visit: &mut Visit) -> Result<()> {
+        use rayon::prelude::*;
+        let used = std::mem::take(&mut batch.used);
+        batch.bytes = 0;
+        let this = &*self;
+        let unpacked: Vec<Result<&[u8]>> = batch.slots[..used]
+            .par_iter_mut()
+            .map(|(data, plain)| this.unpack(data, plain))
+            .collect();
+        for records in unpacked {
+            self.chunk_records(records?, visit)?;
         }
         Ok(())
     }
@@ -195,8 +215,59 @@ impl Channels<'_> {
     }
 }
 
-/// Reads the MCAP file at `path`, calling `visit` for every message in file order.
+/// Chunks decompressed at once, on all cores, and the most compressed bytes held for them (an
+/// MCAP chunk is a few MB at most by the writers' defaults).
+const BATCH_CHUNKS: usize = 16;
+const BATCH_BYTES: usize = 32 << 20;
+
+/// Chunk records read ahead: `used` of `slots` hold a record's bytes (copied from the reader's
+/// buffer) and the buffer it decompresses into.
+#[derive(Default)]
+struct Batch {
+    slots: Vec<(Vec<u8>, Vec<u8>)>,
+    used: usize,
+    bytes: usize,
+}
+
+impl Batch {
+    fn push(&mut self, data: &[u8]) {
+        if self.used == self.slots.len() {
+            self.slots.push(Default::default());
+        }
+        let slot = &mut self.slots[self.used].0;
+        slot.clear();
+        slot.extend_from_slice(data);
+        self.used += 1;
+        self.bytes += data.len();
+    }
+
+    fn full(&self) -> bool {
+        self.used == BATCH_CHUNKS || self.bytes >= BATCH_BYTES
+    }
+}
+
+/// Reads the MCAP file at `path`, calling `visit` for every message in file order. Chunks are
+/// read ahead in batches of up to [`BATCH_CHUNKS`] ([`BATCH_BYTES`]) and decompressed on all
+/// cores; a batch is read before any schema, channel or message record outside a chunk.
 pub fn scan(path: &str, visit: &mut Visit) -> Result<()> {
+    let mut channels = Channels {
+        path,
+        schemas: HashMap::new(),
+        conns: HashMap::new(),
+    };
+    let mut batch = Batch::default();
+    let result = records(path, &mut channels, &mut batch, visit);
+    // The chunks read before a failure come first: their errors (and messages) precede it.
+    channels.flush(&mut batch, visit)?;
+    result
+}
+
+fn records(
+    path: &str,
+    channels: &mut Channels,
+    batch: &mut Batch,
+    visit: &mut Visit,
+) -> Result<()> {
     let mut file = super::open(path)?;
     let bad = |e: mcap::McapError| Error::input(path, format!("corrupt MCAP: {e}"));
     let mut reader = LinearReader::new_with_options(
@@ -204,12 +275,6 @@ pub fn scan(path: &str, visit: &mut Visit) -> Result<()> {
             .with_emit_chunks(true)
             .with_record_length_limit(MAX_RECORD),
     );
-    let mut channels = Channels {
-        path,
-        schemas: HashMap::new(),
-        conns: HashMap::new(),
-    };
-    let mut plain = Vec::new();
     while let Some(event) = reader.next_event() {
         match event.map_err(bad)? {
             LinearReadEvent::ReadRequest(need) => {
@@ -223,9 +288,18 @@ pub fn scan(path: &str, visit: &mut Visit) -> Result<()> {
                 reader.notify_read(n);
             }
             LinearReadEvent::Record { opcode, data } if opcode == op::CHUNK => {
-                channels.chunk(data, &mut plain, visit)?;
+                batch.push(data);
+                if batch.full() {
+                    channels.flush(batch, visit)?;
+                }
             }
-            LinearReadEvent::Record { opcode, data } => channels.record(opcode, data, visit)?,
+            LinearReadEvent::Record { opcode, data }
+                if matches!(opcode, op::SCHEMA | op::CHANNEL | op::MESSAGE) =>
+            {
+                channels.flush(batch, visit)?;
+                channels.record(opcode, data, visit)?;
+            }
+            LinearReadEvent::Record { .. } => {}
         }
     }
     Ok(())

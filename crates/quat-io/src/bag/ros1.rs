@@ -83,12 +83,90 @@ fn word(path: &str, r: &mut impl Read) -> Result<Option<u64>> {
     Ok(fill(path, r, &mut w)?.then(|| u64::from(u32::from_le_bytes(w))))
 }
 
+/// Chunks decompressed at once, on all cores: enough to keep the cores busy, and at most
+/// [`BATCH_BYTES`] of them held (a rosbag chunk is 768 KiB by default).
+const BATCH_CHUNKS: usize = 16;
+
+/// The most compressed bytes a batch holds before it is decompressed (a chunk of up to
+/// [`MAX_RECORD`] is a batch of its own).
+const BATCH_BYTES: usize = 32 << 20;
+
+/// A chunk read and waiting for its batch: where it starts, its header and data, and the buffer
+/// it decompresses into.
+#[derive(Default)]
+struct Pending {
+    at: u64,
+    header: Vec<u8>,
+    body: Vec<u8>,
+    plain: Vec<u8>,
+}
+
+/// Chunks read ahead and decompressed together: `used` of `slots` hold chunks, in file order.
+#[derive(Default)]
+struct Batch {
+    slots: Vec<Pending>,
+    used: usize,
+    bytes: usize,
+}
+
+impl Batch {
+    /// The next free slot, for a chunk at byte `at`.
+    fn slot(&mut self, at: u64) -> &mut Pending {
+        if self.used == self.slots.len() {
+            self.slots.push(Pending::default());
+        }
+        self.used += 1;
+        let p = &mut self.slots[self.used - 1];
+        p.at = at;
+        p
+    }
+
+    fn full(&self) -> bool {
+        self.used == BATCH_CHUNKS || self.bytes >= BATCH_BYTES
+    }
+
+    /// Decompresses the held chunks in parallel, then visits their records in file order; the
+    /// first error in file order is returned, as a chunk-by-chunk scan would give it.
+    fn flush(
+        &mut self,
+        path: &str,
+        conns: &mut HashMap<u32, Conn>,
+        visit: &mut Visit,
+    ) -> Result<()> {
+        use rayon::prelude::*;
+        let held = &mut self.slots[..self.used];
+        let done: Vec<Result<bool>> = held
+            .par_iter_mut()
+            .map(|p| {
+                let bad = |what: &str| Error::input(path, format!("{what} at byte {}", p.at));
+                let plain = chunk(&p.header, &p.body, &mut p.plain, &bad)?;
+                Ok(!std::ptr::eq(plain, p.body.as_slice()))
+            })
+            .collect();
+        let (used, mut first_error) = (self.used, Ok(()));
+        self.used = 0;
+        self.bytes = 0;
+        for (p, d) in self.slots[..used].iter().zip(done) {
+            let r = d.and_then(|decompressed| {
+                let inner = if decompressed { &p.plain } else { &p.body };
+                chunk_records(path, inner, p.at, conns, visit)
+            });
+            if let Err(e) = r {
+                first_error = Err(e);
+                break;
+            }
+        }
+        first_error
+    }
+}
+
 /// Reads the bag at `path`, calling `visit` for every message in file order.
 ///
-/// The file is streamed, one top-level record at a time: memory is bounded by the largest
-/// record (a chunk, 768 KiB by rosbag's default) and its decompressed bytes, both at most
-/// [`MAX_RECORD`]. Lengths are checked against the bytes the file has before anything is
-/// allocated for them.
+/// The file is streamed, one top-level record at a time; chunks are read ahead in batches of
+/// up to [`BATCH_CHUNKS`] ([`BATCH_BYTES`]) and decompressed on all cores, then their messages
+/// visited in order. Memory is bounded by one batch: its chunks (768 KiB each by rosbag's
+/// default) and their decompressed bytes, a record at most [`MAX_RECORD`]. Lengths are checked
+/// against the bytes the file has before anything is allocated for them.
 pub fn scan(path: &str, visit: &mut Visit) -> Result<()> {
     let file = super::open(path)?;
     let len = file.limit();
@@ -98,7 +176,24 @@ pub fn scan(path: &str, visit: &mut Visit) -> Result<()> {
         return Err(Error::input(path, "not a ROS 1 bag (no #ROSBAG V2.0 line)"));
     }
     let mut conns: HashMap<u32, Conn> = HashMap::new();
-    let (mut header, mut body, mut plain) = (Vec::new(), Vec::new(), Vec::new());
+    let mut batch = Batch::default();
+    let result = records(path, &mut r, len, &mut batch, &mut conns, visit);
+    // The chunks read before a failure come first: their errors (and messages) precede it.
+    batch.flush(path, &mut conns, visit)?;
+    result
+}
+
+/// The top-level records after the magic line, chunks into `batch` (flushed when full and
+/// before a record that `visit`s or adds a connection outside a chunk).
+fn records(
+    path: &str,
+    r: &mut impl Read,
+    len: u64,
+    batch: &mut Batch,
+    conns: &mut HashMap<u32, Conn>,
+    visit: &mut Visit,
+) -> Result<()> {
+    let (mut header, mut body) = (Vec::new(), Vec::new());
     let mut at = MAGIC.len() as u64;
     while at < len {
         let bad = |what: &str| Error::input(path, format!("{what} at byte {at}"));
@@ -110,17 +205,17 @@ pub fn scan(path: &str, visit: &mut Visit) -> Result<()> {
             ))
         };
         let left = len - at;
-        let hlen = word(path, &mut r)?
+        let hlen = word(path, r)?
             .filter(|&n| n + 4 <= left)
             .ok_or_else(|| bad("truncated record header"))?;
         if hlen > MAX_RECORD as u64 {
             return Err(over("a record header", hlen));
         }
         header.resize(hlen as usize, 0);
-        if !fill(path, &mut r, &mut header)? {
+        if !fill(path, r, &mut header)? {
             return Err(bad("truncated record header"));
         }
-        let dlen = word(path, &mut r)?
+        let dlen = word(path, r)?
             .filter(|_| hlen + 8 <= left)
             .ok_or_else(|| bad("truncated record"))?;
         if dlen > left - 8 - hlen {
@@ -134,8 +229,8 @@ pub fn scan(path: &str, visit: &mut Visit) -> Result<()> {
                 if op(&header) == Some(0x03) {
                     bag_header(&header, len).map_err(|m| bad(&m))?;
                 }
-                let skipped = io::copy(&mut (&mut r).take(dlen), &mut io::sink())
-                    .map_err(|e| Error::io(path, e))?;
+                let skipped =
+                    io::copy(&mut r.take(dlen), &mut io::sink()).map_err(|e| Error::io(path, e))?;
                 if skipped < dlen {
                     return Err(truncated());
                 }
@@ -144,15 +239,24 @@ pub fn scan(path: &str, visit: &mut Visit) -> Result<()> {
                 if dlen > MAX_RECORD as u64 {
                     return Err(over("a record", dlen));
                 }
-                body.resize(dlen as usize, 0);
-                if !fill(path, &mut r, &mut body)? {
-                    return Err(truncated());
-                }
                 if op == 0x05 {
-                    let inner = chunk(&header, &body, &mut plain, &bad)?;
-                    chunk_records(path, inner, at, &mut conns, visit)?;
+                    let p = batch.slot(at);
+                    std::mem::swap(&mut p.header, &mut header);
+                    p.body.resize(dlen as usize, 0);
+                    if !fill(path, r, &mut p.body)? {
+                        return Err(truncated());
+                    }
+                    batch.bytes += dlen as usize;
+                    if batch.full() {
+                        batch.flush(path, conns, visit)?;
+                    }
                 } else {
-                    entry(op, &header, &body, &mut conns, visit, &bad)?;
+                    batch.flush(path, conns, visit)?;
+                    body.resize(dlen as usize, 0);
+                    if !fill(path, r, &mut body)? {
+                        return Err(truncated());
+                    }
+                    entry(op, &header, &body, conns, visit, &bad)?;
                 }
             }
             _ => return Err(bad("unknown record op")),
