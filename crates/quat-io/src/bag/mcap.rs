@@ -13,6 +13,7 @@
 //! The channel's `message_encoding` says the wire format: `cdr` (ROS 2) or `ros1`; the schema
 //! name is the message type. The bag time of a message is its `log_time`.
 
+use super::batch::Batch;
 use super::decode::{normalise_type, Wire};
 use super::{Conn, Visit, MAX_RECORD};
 use crate::{Error, Result};
@@ -164,12 +165,11 @@ impl Channels<'_> {
 
     /// Decompresses the chunks held in `batch` on all cores, then reads their records in file
     /// order; the first error in file order is returned, as a chunk-by-chunk read gives it.
-    fn flush(&mut self, batch: &mut Batch, visit: &mut Visit) -> Result<()> {
+    fn flush(&mut self, batch: &mut Batch<Held>, visit: &mut Visit) -> Result<()> {
         use rayon::prelude::*;
-        let used = std::mem::take(&mut batch.used);
-        batch.bytes = 0;
         let this = &*self;
-        let unpacked: Vec<Result<&[u8]>> = batch.slots[..used]
+        let unpacked: Vec<Result<&[u8]>> = batch
+            .take()
             .par_iter_mut()
             .map(|(data, plain)| this.unpack(data, plain))
             .collect();
@@ -215,40 +215,13 @@ impl Channels<'_> {
     }
 }
 
-/// Chunks decompressed at once, on all cores, and the most compressed bytes held for them (an
-/// MCAP chunk is a few MB at most by the writers' defaults).
-const BATCH_CHUNKS: usize = 16;
-const BATCH_BYTES: usize = 32 << 20;
-
-/// Chunk records read ahead: `used` of `slots` hold a record's bytes (copied from the reader's
-/// buffer) and the buffer it decompresses into.
-#[derive(Default)]
-struct Batch {
-    slots: Vec<(Vec<u8>, Vec<u8>)>,
-    used: usize,
-    bytes: usize,
-}
-
-impl Batch {
-    fn push(&mut self, data: &[u8]) {
-        if self.used == self.slots.len() {
-            self.slots.push(Default::default());
-        }
-        let slot = &mut self.slots[self.used].0;
-        slot.clear();
-        slot.extend_from_slice(data);
-        self.used += 1;
-        self.bytes += data.len();
-    }
-
-    fn full(&self) -> bool {
-        self.used == BATCH_CHUNKS || self.bytes >= BATCH_BYTES
-    }
-}
+/// A chunk record held for its batch (copied out of the reader's buffer) and the buffer it
+/// decompresses into.
+type Held = (Vec<u8>, Vec<u8>);
 
 /// Reads the MCAP file at `path`, calling `visit` for every message in file order. Chunks are
-/// read ahead in batches of up to [`BATCH_CHUNKS`] ([`BATCH_BYTES`]) and decompressed on all
-/// cores; a batch is read before any schema, channel or message record outside a chunk.
+/// read ahead in a [`Batch`] and decompressed on all cores; a batch is read before any schema,
+/// channel or message record outside a chunk.
 pub fn scan(path: &str, visit: &mut Visit) -> Result<()> {
     let mut channels = Channels {
         path,
@@ -257,15 +230,20 @@ pub fn scan(path: &str, visit: &mut Visit) -> Result<()> {
     };
     let mut batch = Batch::default();
     let result = records(path, &mut channels, &mut batch, visit);
+    if matches!(result, Err(Error::Stopped)) {
+        return result; // the consumer stopped: nothing more to decompress
+    }
     // The chunks read before a failure come first: their errors (and messages) precede it.
     channels.flush(&mut batch, visit)?;
     result
 }
 
+/// The file's records through the linear reader: chunks into `batch`, schemas, channels and
+/// messages outside chunks read in order after it.
 fn records(
     path: &str,
     channels: &mut Channels,
-    batch: &mut Batch,
+    batch: &mut Batch<Held>,
     visit: &mut Visit,
 ) -> Result<()> {
     let mut file = super::open(path)?;
@@ -288,7 +266,9 @@ fn records(
                 reader.notify_read(n);
             }
             LinearReadEvent::Record { opcode, data } if opcode == op::CHUNK => {
-                batch.push(data);
+                let (held, _) = batch.slot(data.len());
+                held.clear();
+                held.extend_from_slice(data);
                 if batch.full() {
                     channels.flush(batch, visit)?;
                 }

@@ -10,6 +10,7 @@
 //! Paths: a `.bag` file (ROS 1), a `.db3` or `.mcap` file, or a ROS 2 bag folder (its `.db3` or
 //! `.mcap` files, in name order). Unknown extensions are recognised by their first bytes.
 
+mod batch;
 mod db3;
 pub mod decode;
 mod mcap;

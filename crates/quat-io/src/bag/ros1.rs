@@ -8,6 +8,7 @@
 //! writer stopped before the index (a recording cut off) still reads up to its last complete
 //! record; a record cut in the middle is an error naming its offset.
 
+use super::batch::Batch;
 use super::decode::{normalise_type, Wire};
 use super::{Conn, Visit, MAX_RECORD};
 use crate::{Error, Result};
@@ -83,14 +84,6 @@ fn word(path: &str, r: &mut impl Read) -> Result<Option<u64>> {
     Ok(fill(path, r, &mut w)?.then(|| u64::from(u32::from_le_bytes(w))))
 }
 
-/// Chunks decompressed at once, on all cores: enough to keep the cores busy, and at most
-/// [`BATCH_BYTES`] of them held (a rosbag chunk is 768 KiB by default).
-const BATCH_CHUNKS: usize = 16;
-
-/// The most compressed bytes a batch holds before it is decompressed (a chunk of up to
-/// [`MAX_RECORD`] is a batch of its own).
-const BATCH_BYTES: usize = 32 << 20;
-
 /// A chunk read and waiting for its batch: where it starts, its header and data, and the buffer
 /// it decompresses into.
 #[derive(Default)]
@@ -101,71 +94,37 @@ struct Pending {
     plain: Vec<u8>,
 }
 
-/// Chunks read ahead and decompressed together: `used` of `slots` hold chunks, in file order.
-#[derive(Default)]
-struct Batch {
-    slots: Vec<Pending>,
-    used: usize,
-    bytes: usize,
-}
-
-impl Batch {
-    /// The next free slot, for a chunk at byte `at`.
-    fn slot(&mut self, at: u64) -> &mut Pending {
-        if self.used == self.slots.len() {
-            self.slots.push(Pending::default());
-        }
-        self.used += 1;
-        let p = &mut self.slots[self.used - 1];
-        p.at = at;
-        p
+/// Decompresses the chunks held in `batch` on all cores, then visits their records in file
+/// order; the first error in file order is returned, as a chunk-by-chunk scan would give it.
+fn flush(
+    path: &str,
+    batch: &mut Batch<Pending>,
+    conns: &mut HashMap<u32, Conn>,
+    visit: &mut Visit,
+) -> Result<()> {
+    use rayon::prelude::*;
+    let held = batch.take();
+    let decompressed: Vec<Result<bool>> = held
+        .par_iter_mut()
+        .map(|p| {
+            let bad = |what: &str| Error::input(path, format!("{what} at byte {}", p.at));
+            let plain = chunk(&p.header, &p.body, &mut p.plain, &bad)?;
+            Ok(!std::ptr::eq(plain, p.body.as_slice()))
+        })
+        .collect();
+    for (p, d) in held.iter().zip(decompressed) {
+        let inner = if d? { &p.plain } else { &p.body };
+        chunk_records(path, inner, p.at, conns, visit)?;
     }
-
-    fn full(&self) -> bool {
-        self.used == BATCH_CHUNKS || self.bytes >= BATCH_BYTES
-    }
-
-    /// Decompresses the held chunks in parallel, then visits their records in file order; the
-    /// first error in file order is returned, as a chunk-by-chunk scan would give it.
-    fn flush(
-        &mut self,
-        path: &str,
-        conns: &mut HashMap<u32, Conn>,
-        visit: &mut Visit,
-    ) -> Result<()> {
-        use rayon::prelude::*;
-        let held = &mut self.slots[..self.used];
-        let done: Vec<Result<bool>> = held
-            .par_iter_mut()
-            .map(|p| {
-                let bad = |what: &str| Error::input(path, format!("{what} at byte {}", p.at));
-                let plain = chunk(&p.header, &p.body, &mut p.plain, &bad)?;
-                Ok(!std::ptr::eq(plain, p.body.as_slice()))
-            })
-            .collect();
-        let (used, mut first_error) = (self.used, Ok(()));
-        self.used = 0;
-        self.bytes = 0;
-        for (p, d) in self.slots[..used].iter().zip(done) {
-            let r = d.and_then(|decompressed| {
-                let inner = if decompressed { &p.plain } else { &p.body };
-                chunk_records(path, inner, p.at, conns, visit)
-            });
-            if let Err(e) = r {
-                first_error = Err(e);
-                break;
-            }
-        }
-        first_error
-    }
+    Ok(())
 }
 
 /// Reads the bag at `path`, calling `visit` for every message in file order.
 ///
-/// The file is streamed, one top-level record at a time; chunks are read ahead in batches of
-/// up to [`BATCH_CHUNKS`] ([`BATCH_BYTES`]) and decompressed on all cores, then their messages
-/// visited in order. Memory is bounded by one batch: its chunks (768 KiB each by rosbag's
-/// default) and their decompressed bytes, a record at most [`MAX_RECORD`]. Lengths are checked
+/// The file is streamed, one top-level record at a time; chunks are read ahead in a [`Batch`]
+/// and decompressed on all cores, then their messages visited in order. Memory is bounded by
+/// one batch: its chunks (768 KiB each by rosbag's default) and their decompressed bytes, a
+/// record at most [`MAX_RECORD`]. Lengths are checked
 /// against the bytes the file has before anything is allocated for them.
 pub fn scan(path: &str, visit: &mut Visit) -> Result<()> {
     let file = super::open(path)?;
@@ -178,8 +137,11 @@ pub fn scan(path: &str, visit: &mut Visit) -> Result<()> {
     let mut conns: HashMap<u32, Conn> = HashMap::new();
     let mut batch = Batch::default();
     let result = records(path, &mut r, len, &mut batch, &mut conns, visit);
+    if matches!(result, Err(Error::Stopped)) {
+        return result; // the consumer stopped: nothing more to decompress
+    }
     // The chunks read before a failure come first: their errors (and messages) precede it.
-    batch.flush(path, &mut conns, visit)?;
+    flush(path, &mut batch, &mut conns, visit)?;
     result
 }
 
@@ -189,7 +151,7 @@ fn records(
     path: &str,
     r: &mut impl Read,
     len: u64,
-    batch: &mut Batch,
+    batch: &mut Batch<Pending>,
     conns: &mut HashMap<u32, Conn>,
     visit: &mut Visit,
 ) -> Result<()> {
@@ -240,18 +202,18 @@ fn records(
                     return Err(over("a record", dlen));
                 }
                 if op == 0x05 {
-                    let p = batch.slot(at);
+                    let p = batch.slot(dlen as usize);
+                    p.at = at;
                     std::mem::swap(&mut p.header, &mut header);
                     p.body.resize(dlen as usize, 0);
                     if !fill(path, r, &mut p.body)? {
                         return Err(truncated());
                     }
-                    batch.bytes += dlen as usize;
                     if batch.full() {
-                        batch.flush(path, conns, visit)?;
+                        flush(path, batch, conns, visit)?;
                     }
                 } else {
-                    batch.flush(path, conns, visit)?;
+                    flush(path, batch, conns, visit)?;
                     body.resize(dlen as usize, 0);
                     if !fill(path, r, &mut body)? {
                         return Err(truncated());
