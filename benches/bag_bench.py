@@ -3,8 +3,9 @@
 quatkit (the CLI as a subprocess, process start included: Rust decodes the records, the pipeline
 writes the TUM file) vs evo (`evo_traj bag|bag2 BAG TOPIC --save_as_tum`: rosbags' reader, a
 Python deserialisation per message, evo's TUM writer), one run each, on the same bag, for a ROS 1
-bag (plain chunks and bz2 chunks) and a ROS 2 MCAP bag. The bags are written once with rosbags' writers (the messages
-serialised in bulk by quatkit.io.write_rosbag); the time that took is reported too.
+bag (plain chunks and bz2 chunks) and a ROS 2 MCAP bag. The bags are written once with rosbags'
+writers (the messages serialised in bulk by quatkit.io.write_rosbag); the time that took is
+reported too.
 
     python benches/bag_bench.py [--rows 1000000] [--skip-evo]
 """
