@@ -4,6 +4,7 @@ FIFO fed by a thread for an input that is still being written, real signals."""
 
 import os
 import signal
+import stat
 import subprocess
 import sys
 import threading
@@ -100,6 +101,39 @@ def test_read_only_destination(tmp_path, mount):
     assert r.returncode == 2
     one_line_error(r, "Read-only file system")
     assert os.listdir(fs) == []
+
+
+def test_a_device_or_fifo_destination_is_written_in_place(tmp_path):
+    # `-o /dev/null` and any device or FIFO are written into, never renamed over: a rename would
+    # replace the device by a regular file (run as root, /dev/null itself).
+    n = 500
+    a = np.arange(n) * 0.05
+    log = qio.Log(
+        t=1305031102_000_000_000 + np.arange(n, dtype=np.int64) * 10_000_000,
+        q=np.column_stack([np.cos(a / 2), np.zeros(n), np.zeros(n), np.sin(a / 2)]),
+        p=np.column_stack([np.cos(a), np.sin(a), 0.1 * a]),
+    )
+    src = tmp_path / "in.tum"
+    qio.write(str(src), "tum", log)
+    fifo = tmp_path / "out.fifo"
+    os.mkfifo(fifo)
+    for argv, first in (
+        (["convert", src, "--from", "tum", "--to", "euroc", "-o", fifo], b"#timestamp"),
+        (["compare", src, src, "--json", fifo], b"{"),
+        (["compare", src, src, "--errors", fifo], b"estimate,t_ns"),
+    ):
+        got = []
+        reader = threading.Thread(target=lambda got=got: got.append(fifo.read_bytes()))
+        reader.start()
+        r = quatkit(*argv)
+        reader.join(timeout=60)
+        assert r.returncode == 0, r.stderr
+        assert stat.S_ISFIFO(os.stat(fifo).st_mode), argv
+        assert got and got[0].startswith(first), argv
+    assert sorted(os.listdir(tmp_path)) == ["in.tum", "out.fifo"]
+    r = quatkit("convert", src, "--from", "tum", "--to", "euroc", "-o", os.devnull)
+    assert r.returncode == 0, r.stderr
+    assert stat.S_ISCHR(os.stat(os.devnull).st_mode)
 
 
 def test_missing_output_folder_and_folder_input(tmp_path):

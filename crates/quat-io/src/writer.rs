@@ -84,7 +84,18 @@ impl Drop for Background {
 
 enum Sink {
     Stdout(std::io::Stdout),
-    File { w: Background, path: String },
+    /// A destination that is not a regular file (`/dev/null`, a FIFO, a terminal): written
+    /// in place, as stdout is, since renaming a file onto it would replace the device.
+    Device(std::fs::File),
+    File {
+        w: Background,
+        path: String,
+    },
+}
+
+/// Whether `dest` exists and is neither a regular file nor a folder (followed through links).
+fn is_device(dest: &Path) -> bool {
+    std::fs::metadata(dest).is_ok_and(|m| !m.is_file() && !m.is_dir())
 }
 
 /// One delimited text file being written.
@@ -94,10 +105,17 @@ struct Text {
 }
 
 impl Text {
-    /// `path` `None` or `"-"` is standard output (not atomic).
+    /// `path` `None` or `"-"` is standard output, and a device or FIFO is written in place
+    /// (neither is atomic); a file is written to a temporary file beside it, renamed at commit.
     fn create(path: Option<&str>, header: Option<&str>) -> Result<Self> {
         let sink = match path {
             None | Some("-") => Sink::Stdout(std::io::stdout()),
+            Some(p) if is_device(Path::new(p)) => Sink::Device(
+                std::fs::OpenOptions::new()
+                    .write(true)
+                    .open(p)
+                    .map_err(|e| Error::io(p, e))?,
+            ),
             Some(p) => {
                 let dest = Path::new(p);
                 let dir = match dest.parent() {
@@ -139,6 +157,7 @@ impl Text {
     fn put(&mut self, bytes: Vec<u8>) -> Result<()> {
         let r = match &mut self.sink {
             Sink::Stdout(s) => s.write_all(&bytes),
+            Sink::Device(f) => f.write_all(&bytes),
             Sink::File { w, .. } => w.send(bytes),
         };
         r.map_err(|e| Error::io(&self.name, e))
@@ -163,6 +182,7 @@ impl Text {
     fn commit(self) -> Result<()> {
         match self.sink {
             Sink::Stdout(mut s) => s.flush().map_err(|e| Error::io("-", e)),
+            Sink::Device(_) => Ok(()),
             Sink::File { w, path } => {
                 let tmp = w.finish().map_err(|e| Error::io(&path, e))?;
                 tmp.persist(&path).map_err(|e| Error::io(&path, e.error))?;

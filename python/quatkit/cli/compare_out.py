@@ -16,6 +16,7 @@ import numpy as np
 
 from .. import _quatkit
 from .. import compare as qc
+from .._files import put_in_place
 from ._common import CliError
 
 _STATS = ("rmse", "mean", "median", "std", "min", "max", "count")
@@ -208,5 +209,5 @@ def write_all(args, results, ref) -> List[str]:
         os.umask(umask)
         for tmp, dest in made:
             os.chmod(tmp, 0o666 & ~umask)
-            os.replace(tmp, dest)
+            put_in_place(tmp, dest)
     return [d for _, d in made]

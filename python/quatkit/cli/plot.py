@@ -9,6 +9,7 @@ import tempfile
 import numpy as np
 
 from .. import _quatkit as _rs
+from .._files import put_in_place
 from ..io.formats import read, read_ulog
 from . import _bags
 from ._common import CliError, reader_kwargs, src_format
@@ -81,7 +82,7 @@ def plot(args) -> int:
         umask = os.umask(0)
         os.umask(umask)
         os.chmod(tmp, 0o666 & ~umask)  # mkstemp's 0600 is for secrets, not figures
-        os.replace(tmp, out)
+        put_in_place(tmp, out)
     finally:
         if os.path.exists(tmp):
             os.unlink(tmp)

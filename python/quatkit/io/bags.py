@@ -23,6 +23,7 @@ from typing import List, Optional
 import numpy as np
 
 from .. import _quatkit as _rs
+from .._files import is_device
 from .log import Log, LogFormatError
 
 STORAGES = ("mcap", "sqlite3")
@@ -175,6 +176,8 @@ def write_rosbag(
         raise ValueError(f"compression must be bz2 or lz4, not {compression!r}")
     if compression and not ros1:
         raise ValueError("compression is for ROS 1 bags (a path ending in .bag)")
+    if is_device(path):
+        raise ValueError(f"{path} is a device or FIFO: a bag is written to a file or folder")
     t = np.ascontiguousarray(log.t, np.int64)
     q = np.ascontiguousarray(log.q, np.float64).reshape(-1, 4)
     raw = _serialised(t, q, log.p, frame_id, cdr=not ros1)

@@ -29,6 +29,7 @@ from typing import Optional
 
 import numpy as np
 
+from .._files import put_in_place
 from .log import Log, LogFormatError
 
 POSE = "foxglove.PoseInFrame"
@@ -97,7 +98,7 @@ def write_foxglove(
                 rot.x, rot.y, rot.z, rot.w = qx, qy, qz, qw
                 w.write_message(topic, msg, log_time=ns, publish_time=ns)
             w.finish()
-        os.replace(tmp, path)
+        put_in_place(tmp, path)
     finally:
         if os.path.exists(tmp):
             os.remove(tmp)

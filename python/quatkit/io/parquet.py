@@ -22,6 +22,7 @@ from typing import Optional, Tuple
 import numpy as np
 
 from .. import _quatkit as _rs
+from .._files import put_in_place
 from .._names import check_order
 from .frames import META_KEY
 from .log import Log, LogFormatError
@@ -86,7 +87,7 @@ def write_parquet(
     tmp = f"{path}.quatkit-tmp"
     try:
         pq.write_table(table, tmp)
-        os.replace(tmp, path)
+        put_in_place(tmp, path)
     finally:
         if os.path.exists(tmp):
             os.remove(tmp)

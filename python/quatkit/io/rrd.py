@@ -24,6 +24,7 @@ from typing import Dict, Optional
 
 import numpy as np
 
+from .._files import put_in_place
 from .log import Log, LogFormatError
 
 TIMELINE = "time"
@@ -107,7 +108,7 @@ def write_rerun(
             rec.send_columns(f"errors/{name}", indexes=time, columns=rr.Scalars.columns(scalars=v))
         rec.flush()
         rec.disconnect()
-        os.replace(tmp, path)
+        put_in_place(tmp, path)
     finally:
         if os.path.exists(tmp):
             os.remove(tmp)
