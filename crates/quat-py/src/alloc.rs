@@ -8,7 +8,8 @@
 //! `madvise` mode (most distributions' default) or `always`; in `never` mode, or on a kernel
 //! without them, the call fails and nothing changes. It is what glibc's `glibc.malloc.hugetlb=1`
 //! tunable does, which an extension module cannot set (glibc reads it at process start).
-//! Measured: `quatkit compare` of two 1e6-pose files 1.24 s -> about 1.05 s (benches/COMPARE_RESULTS.md).
+//! Measured on `quatkit compare` of two 1e6-pose files (median of 5): 1.24 s -> 1.14 s with the
+//! huge pages, 1.04 s with [`keep_freed_memory`] as well.
 
 use std::alloc::{GlobalAlloc, Layout, System};
 
