@@ -21,6 +21,12 @@ examples:
 
 Run 'quatkit COMMAND --help' for each command's options. The bundled sample log:
   python -c "import quatkit.io; print(quatkit.io.sample_path())"
+
+exit status: 0 done; 1 some files of an --out-dir run failed (each named); 2 bad input or
+options (one line on stderr, nothing written); 130 Ctrl-C, 143 SIGTERM: stopped within a
+fraction of a second, nothing written (an --out-dir run keeps the files it finished, in its
+manifest, and --resume does the rest). Outputs are written to a temporary file and renamed into
+place when complete; a device or FIFO (-o /dev/null) is written directly.
 """
 
 EPILOG_CONVERT = """\
