@@ -22,7 +22,7 @@ pub fn write_f64(x: f64, out: &mut Vec<u8>) {
         let s = b.format_finite(x).as_bytes();
         // zmij's positional layout is Python's in this range (see `layout`).
         if (1e-4..1e16).contains(&x.abs()) || x == 0.0 {
-            push_short(s, out);
+            out.extend_from_slice(s);
         } else {
             layout(s, out);
         }
@@ -33,33 +33,6 @@ pub fn write_f64(x: f64, out: &mut Vec<u8>) {
     } else {
         out.extend_from_slice(b"-inf");
     }
-}
-
-/// Appends `s` (at most 32 bytes: a formatted float) with fixed-size copies: two overlapping
-/// moves of 16, 8 or 4 bytes instead of a call to `memcpy` of a variable length, which cost
-/// 14% of an upsampling's time.
-#[inline(always)]
-fn push_short(s: &[u8], out: &mut Vec<u8>) {
-    let (n, len) = (s.len(), out.len());
-    if n > 32 {
-        out.extend_from_slice(s);
-        return;
-    }
-    out.extend_from_slice(&[0u8; 32]);
-    let d = &mut out[len..len + n];
-    if n >= 16 {
-        d[..16].copy_from_slice(&s[..16]);
-        d[n - 16..].copy_from_slice(&s[n - 16..]);
-    } else if n >= 8 {
-        d[..8].copy_from_slice(&s[..8]);
-        d[n - 8..].copy_from_slice(&s[n - 8..]);
-    } else if n >= 4 {
-        d[..4].copy_from_slice(&s[..4]);
-        d[n - 4..].copy_from_slice(&s[n - 4..]);
-    } else {
-        d.copy_from_slice(s);
-    }
-    out.truncate(len + n);
 }
 
 /// Re-lays zmij's output (`[-]int[.frac][e[+-]exp]`, positional or scientific) as Python's
@@ -128,17 +101,6 @@ mod tests {
             write_f64(x, &mut s);
             let y = parse_f64(&s).unwrap();
             prop_assert!(y.to_bits() == x.to_bits() || (x.is_nan() && y.is_nan()));
-        }
-    }
-
-    #[test]
-    fn short_pushes_copy_every_length() {
-        let src: Vec<u8> = (b'a'..=b'z').chain(b'A'..=b'Z').collect();
-        for n in 0..=40 {
-            let mut out = b"head".to_vec();
-            push_short(&src[..n], &mut out);
-            assert_eq!(&out[..4], b"head");
-            assert_eq!(&out[4..], &src[..n], "{n} bytes");
         }
     }
 
