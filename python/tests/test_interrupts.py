@@ -81,8 +81,9 @@ def test_a_long_upsampling(tmp_path, sig, code, word, rows):
 
 @pytest.fixture(scope="module")
 def long_bag(tmp_path_factory):
-    """A ROS 1 bag of 1e6 PoseStamped messages in bz2 chunks (rosbags' writer): about two
-    seconds of conversion on this project's 2-core machine, most of it bz2's decompression."""
+    """A ROS 1 bag of 1e6 PoseStamped messages in bz2 chunks (rosbags' writer): about four
+    seconds of conversion on one core of this project's machine, most of it bz2's
+    decompression."""
     n = 1_000_000
     t = 1_700_000_000_000_000_000 + np.arange(n, dtype=np.int64) * 10_000_000
     a = np.arange(n) * 1e-3
@@ -95,7 +96,9 @@ def long_bag(tmp_path_factory):
 @SIGNALS
 def test_a_long_bag_conversion(tmp_path, long_bag, sig, code, word):
     out = tmp_path / "o.tum"
-    p = start_quatkit("convert", long_bag, "--topic", "/pose", "--to", "tum", "-o", out)
+    p = start_quatkit(
+        "convert", long_bag, "--topic", "/pose", "--to", "tum", "-o", out, one_core=True
+    )
     err, took = interrupt(p, sig, temp_beside(tmp_path, "o.tum"))
     assert p.returncode == code, err
     assert err.strip() == f"quatkit: {word}; no output written"
@@ -140,8 +143,8 @@ def test_a_long_fleet(tmp_path, sig, code, word, to):
 
 @pytest.fixture(scope="module")
 def long_pair(tmp_path_factory):
-    """A reference and an estimate of 3e6 poses (100 Hz, a circle at 1 m/s): about three
-    seconds of reading and comparing on this project's 2-core machine."""
+    """A reference and an estimate of 3e6 poses (100 Hz, a circle at 1 m/s): about five
+    seconds of reading and comparing on one core of this project's machine."""
     d = tmp_path_factory.mktemp("pair")
     n = 3_000_000
     t = 1_700_000_000_000_000_000 + np.arange(n, dtype=np.int64) * 10_000_000
@@ -157,7 +160,7 @@ def long_pair(tmp_path_factory):
 def test_a_long_comparison(tmp_path, long_pair, sig, code, word):
     ref, est = long_pair
     outs = ["--json", tmp_path / "r.json", "--errors", tmp_path / "e.csv"]
-    p = start_quatkit("compare", ref, est, *outs)
+    p = start_quatkit("compare", ref, est, *outs, one_core=True)
     err, took = interrupt(p, sig)
     assert p.returncode == code, err
     assert err.strip() == f"quatkit: {word}; no output written"
