@@ -146,18 +146,24 @@ def _at_starts(r: qc.Comparison, rpe_errors: np.ndarray) -> np.ndarray:
     return a
 
 
+def _error_values(r: qc.Comparison) -> List[np.ndarray]:
+    """One estimate's error columns, in the order of ``_error_names`` after the stamp."""
+    values = [r.ape.translation_errors, r.ape.rotation_errors]
+    if r.rpe is not None:
+        values += [_at_starts(r, r.rpe.translation_errors), _at_starts(r, r.rpe.rotation_errors)]
+    return values
+
+
 def error_columns(args, results) -> dict:
     """The per-pose errors of every estimate as columns: one row per pair, the RPE at the
     pair's first pose."""
-    cols = {k: [] for k in _error_names(results)}
+    names = _error_names(results)
+    cols = {k: [] for k in names}
     for est, r in zip(args.est, results):
         cols["estimate"].append(np.full(r.association.pairs, est, dtype=object))
         cols["t_ns"].append(r.association.est_t)
-        cols["ape_translation_m"].append(r.ape.translation_errors)
-        cols["ape_rotation_deg"].append(r.ape.rotation_errors)
-        if r.rpe is not None:
-            cols["rpe_translation_m"].append(_at_starts(r, r.rpe.translation_errors))
-            cols["rpe_rotation_deg"].append(_at_starts(r, r.rpe.rotation_errors))
+        for name, v in zip(names[2:], _error_values(r)):
+            cols[name].append(v)
     return {k: np.concatenate(v) for k, v in cols.items()}
 
 
@@ -178,13 +184,14 @@ def _errors(args, results, path: str, dest: str) -> None:
             path,
         )
         return
-    runs = []
-    for est, r in zip(args.est, results):
-        errs = [r.ape.translation_errors, r.ape.rotation_errors]
-        if r.rpe is not None:
-            errs += [_at_starts(r, r.rpe.translation_errors), _at_starts(r, r.rpe.rotation_errors)]
-        t = np.ascontiguousarray(r.association.est_t, np.int64)
-        runs.append((est, t, [np.ascontiguousarray(e, np.float64) for e in errs]))
+    runs = [
+        (
+            est,
+            np.ascontiguousarray(r.association.est_t, np.int64),
+            [np.ascontiguousarray(v, np.float64) for v in _error_values(r)],
+        )
+        for est, r in zip(args.est, results)
+    ]
     _quatkit.compare_write_errors(path, dest, _error_names(results), runs)
 
 
